@@ -1,0 +1,71 @@
+cmake_minimum_required(VERSION 3.25)
+project(skinlab LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(SKINLAB_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(SKINLAB_TESTS "Build the tests" ON)
+option(SKINLAB_BENCH "Build the benchmarks" ON)
+
+if(SKINLAB_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+add_compile_options(-Wall -Wextra -Wno-missing-field-initializers)
+
+find_package(glm REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_path(TINYGLTF_INCLUDE_DIR tiny_gltf.h REQUIRED)
+find_package(Threads REQUIRED)
+
+# Core: GL-free. glm + tinygltf (tinygltf only inside src/core/gltf/*.cpp).
+add_library(skin_core STATIC
+  src/core/model.cpp
+  src/core/util/result.cpp
+  src/core/util/text.cpp
+  src/core/math/transform.cpp
+  src/core/math/dual_quat.cpp
+  src/core/math/polar.cpp
+  src/core/gltf/tinygltf_impl.cpp
+  src/core/gltf/safe_fs.cpp
+  src/core/gltf/accessor_reader.cpp
+  src/core/gltf/validate.cpp
+  src/core/gltf/import.cpp
+  src/core/gltf/export.cpp
+  src/core/rig/pose.cpp
+  src/core/anim/sample.cpp
+  src/core/skinning/reference.cpp
+  src/core/skinning/fast.cpp
+  src/core/skinning/palette.cpp
+  src/core/skinning/skin_model.cpp
+  src/core/mesh/morph.cpp
+  src/core/mesh/obj_writer.cpp
+  src/core/mesh/measure.cpp
+  src/core/rig/generate.cpp
+  src/core/model_info.cpp
+)
+target_include_directories(skin_core PUBLIC src)
+target_include_directories(skin_core PRIVATE ${TINYGLTF_INCLUDE_DIR})
+# Images stay encoded in core (the renderer decodes them), so tinygltf needs no stb here.
+target_compile_definitions(skin_core PRIVATE TINYGLTF_NO_STB_IMAGE TINYGLTF_NO_STB_IMAGE_WRITE TINYGLTF_NO_INCLUDE_STB_IMAGE TINYGLTF_NO_INCLUDE_STB_IMAGE_WRITE)
+target_compile_definitions(skin_core PUBLIC GLM_FORCE_XYZW_ONLY GLM_ENABLE_EXPERIMENTAL)
+target_link_libraries(skin_core PUBLIC glm::glm Threads::Threads PRIVATE nlohmann_json::nlohmann_json)
+# The SIMD kernels pick AVX2+FMA at run time; the rest stays baseline x86-64.
+set_source_files_properties(src/core/skinning/fast.cpp PROPERTIES COMPILE_OPTIONS "-O3;-fno-math-errno")
+
+add_executable(skinlab src/main.cpp src/cli/commands.cpp src/cli/args.cpp)
+target_link_libraries(skinlab PRIVATE skin_core)
+
+if(SKINLAB_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(SKINLAB_BENCH)
+  add_subdirectory(bench)
+endif()

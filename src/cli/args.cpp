@@ -1,0 +1,51 @@
+#include "cli/args.h"
+
+#include <cctype>
+
+namespace skin::cli {
+
+std::optional<ParsedArgs> parseArgs(int argc, char** argv, int first, const std::vector<OptionSpec>& specs,
+                                    std::string& error) {
+  ParsedArgs out;
+  for (int i = first; i < argc; ++i) {
+    std::string a = argv[i];
+    if (a == "-o") a = "--output";
+    if (a.size() > 1 && a[0] == '-' && !(a.size() > 1 && (std::isdigit(static_cast<unsigned char>(a[1])) || a[1] == '.'))) {
+      std::string value;
+      bool inlineValue = false;
+      if (auto eq = a.find('='); eq != std::string::npos) {
+        value = a.substr(eq + 1);
+        a = a.substr(0, eq);
+        inlineValue = true;
+      }
+      const OptionSpec* spec = nullptr;
+      for (const auto& s : specs)
+        if (s.name == a) spec = &s;
+      if (!spec) {
+        error = "unknown option '" + a + "'; expected one of:";
+        for (const auto& s : specs) error += " " + s.name;
+        return std::nullopt;
+      }
+      if (spec->takesValue && !inlineValue) {
+        if (i + 1 >= argc) {
+          error = "option " + a + " expects a value (" + spec->help + ")";
+          return std::nullopt;
+        }
+        value = argv[++i];
+      } else if (!spec->takesValue && inlineValue) {
+        error = "option " + a + " takes no value";
+        return std::nullopt;
+      }
+      if (out.values.count(a)) {
+        error = "option " + a + " given twice";
+        return std::nullopt;
+      }
+      out.values[a] = value;
+    } else {
+      out.positional.push_back(a);
+    }
+  }
+  return out;
+}
+
+}  // namespace skin::cli

@@ -1,0 +1,186 @@
+#include "cli/commands.h"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
+#include "cli/args.h"
+#include "core/anim/sample.h"
+#include "core/gltf/export.h"
+#include "core/gltf/import.h"
+#include "core/mesh/obj_writer.h"
+#include "core/model_info.h"
+#include "core/rig/generate.h"
+#include "core/skinning/skin_model.h"
+#include "core/util/text.h"
+
+namespace skin::cli {
+namespace {
+
+const char* kInfoHelp =
+    "usage: skinlab info MODEL\n"
+    "  Prints scenes, nodes, meshes and primitives (vertex and triangle counts), skins (joint\n"
+    "  counts, maximum influences per vertex), animations (names, channels, durations) and the\n"
+    "  warnings the importer raised. Exit 0 on success, 1 when the model cannot be loaded.\n";
+
+const char* kBakeHelp =
+    "usage: skinlab bake MODEL [--method lbs|dqs] [--animation INDEX|NAME] [--time SECONDS]\n"
+    "                   [--reference] [--threads N] -o OUT.obj\n"
+    "  Writes the skinned mesh in world space as Wavefront OBJ: one 'o node<N>_prim<P>' per\n"
+    "  skinned (node, primitive) of the default scene, ascending; 'v' per vertex in accessor\n"
+    "  order (9 significant digits), 'vn' unit normals where the primitive has normals, 'f'\n"
+    "  triangles with 1-based indices over all 'v' lines.\n"
+    "  --method      lbs (default) or dqs (dual quaternion skinning, two-phase for scale)\n"
+    "  --animation   animation index or name; without it the pose is the rest pose\n"
+    "  --time        seconds on the animation's timeline (default: its start); clamps to its keys\n"
+    "  --reference   use the reference kernels instead of the fast ones\n"
+    "  --threads     worker threads for the fast kernels (default 1, 0 = all cores)\n";
+
+const char* kMakeRigsHelp =
+    "usage: skinlab make-rigs [--output-dir DIR]\n"
+    "  Writes the project's own rigs into DIR (default: assets): candy_wrapper.glb (two-joint\n"
+    "  cylinder; animation 0 'twist' 0-180 degrees, 1 'bend' 0-150 degrees) and\n"
+    "  eight_influences.glb (8 influences per vertex over JOINTS_0 and JOINTS_1).\n";
+
+bool wantsHelp(int argc, char** argv) {
+  for (int i = 2; i < argc; ++i)
+    if (std::string(argv[i]) == "--help" || std::string(argv[i]) == "-h") return true;
+  return false;
+}
+
+int usageError(const std::string& command, const std::string& message, const char* help) {
+  std::cerr << "skinlab " << command << ": " << message << "\n" << help;
+  return 2;
+}
+
+void printWarnings(const Warnings& w) {
+  for (const auto& line : w.items) std::cerr << "warning: " << line << "\n";
+}
+
+// Finds an animation by index or exact name.
+int findAnimation(const Model& m, const std::string& key, std::string& error) {
+  int index = -1;
+  if (parseIndex(key, index)) {
+    if (index < static_cast<int>(m.animations.size())) return index;
+    error = "--animation " + key + ": the model has " + std::to_string(m.animations.size()) + " animations";
+    return -1;
+  }
+  for (size_t i = 0; i < m.animations.size(); ++i)
+    if (m.animations[i].name == key) return static_cast<int>(i);
+  error = "--animation '" + key + "': no animation of that name; the model has:";
+  for (size_t i = 0; i < m.animations.size(); ++i)
+    error += " " + std::to_string(i) + (m.animations[i].name.empty() ? "" : " '" + m.animations[i].name + "'");
+  if (m.animations.empty()) error += " none";
+  return -1;
+}
+
+}  // namespace
+
+void printUsage() {
+  std::cout << "skinlab: linear blend and dual quaternion skinning of rigged glTF 2.0 models\n\n"
+               "usage: skinlab COMMAND [ARGS]   (skinlab COMMAND --help for details)\n"
+               "  info MODEL                 what the model holds, and the importer's warnings\n"
+               "  bake MODEL -o OUT.obj      the skinned mesh at a pose, as OBJ (see bake --help)\n"
+               "  make-rigs [--output-dir D] write the project's own test rigs\n";
+}
+
+int runInfo(int argc, char** argv) {
+  if (wantsHelp(argc, argv)) return std::cout << kInfoHelp, 0;
+  std::string error;
+  auto args = parseArgs(argc, argv, 2, {}, error);
+  if (!args) return usageError("info", error, kInfoHelp);
+  if (args->positional.size() != 1) return usageError("info", "expected one MODEL (.gltf or .glb)", kInfoHelp);
+  Warnings warnings;
+  ImportOptions opt;
+  opt.keepImages = false;
+  auto model = importGltf(args->positional[0], warnings, opt);
+  if (!model) {
+    printWarnings(warnings);
+    std::cerr << "error: " << model.error().message << "\n";
+    return 1;
+  }
+  std::cout << describeModel(*model, warnings);
+  return 0;
+}
+
+int runBake(int argc, char** argv) {
+  if (wantsHelp(argc, argv)) return std::cout << kBakeHelp, 0;
+  std::string error;
+  auto args = parseArgs(argc, argv, 2,
+                        {{"--method", true, "lbs|dqs"},
+                         {"--animation", true, "INDEX|NAME"},
+                         {"--time", true, "SECONDS"},
+                         {"--output", true, "OUT.obj"},
+                         {"--reference", false, ""},
+                         {"--threads", true, "N"}},
+                        error);
+  if (!args) return usageError("bake", error, kBakeHelp);
+  if (args->positional.size() != 1) return usageError("bake", "expected one MODEL (.gltf or .glb)", kBakeHelp);
+  if (!args->has("--output")) return usageError("bake", "missing -o OUT.obj", kBakeHelp);
+  DeformOptions opt;
+  std::string method = args->get("--method").value_or("lbs");
+  if (method == "lbs") opt.method = Method::Lbs;
+  else if (method == "dqs") opt.method = Method::Dqs;
+  else return usageError("bake", "--method '" + method + "': expected lbs or dqs", kBakeHelp);
+  if (args->has("--reference")) opt.kernel = Kernel::Reference;
+  if (auto t = args->get("--threads")) {
+    if (!parseIndex(*t, opt.threads) || opt.threads > 256)
+      return usageError("bake", "--threads '" + *t + "': expected a whole number from 0 to 256", kBakeHelp);
+  }
+  double time = 0;
+  bool hasTime = false;
+  if (auto t = args->get("--time")) {
+    char* end = nullptr;
+    time = std::strtod(t->c_str(), &end);
+    if (t->empty() || *end || !std::isfinite(time))
+      return usageError("bake", "--time '" + *t + "': expected a number of seconds", kBakeHelp);
+    if (!args->has("--animation")) return usageError("bake", "--time needs --animation", kBakeHelp);
+    hasTime = true;
+  }
+  Warnings warnings;
+  ImportOptions io;
+  io.keepImages = false;
+  auto model = importGltf(args->positional[0], warnings, io);
+  printWarnings(warnings);
+  if (!model) return std::cerr << "error: " << model.error().message << "\n", 1;
+  Pose pose = restPose(*model);
+  if (auto a = args->get("--animation")) {
+    int index = findAnimation(*model, *a, error);
+    if (index < 0) return usageError("bake", error, kBakeHelp);
+    const Animation& anim = model->animations[index];
+    applyAnimation(*model, anim, hasTime ? static_cast<float>(time) : anim.start, pose);
+  }
+  auto draws = skinnedDraws(*model);
+  if (draws.empty()) std::cerr << "warning: " << fileNameOf(model->path) << ": the default scene has no skinned mesh\n";
+  auto deformed = deformDraws(*model, draws, pose, opt);
+  std::string out = *args->get("--output");
+  Status s = writeFileAtomic(out, formatObj(*model, draws, deformed));
+  if (!s) return std::cerr << "error: " << s.error().message << "\n", 1;
+  size_t verts = 0;
+  for (const auto& d : deformed) verts += d.positions.size();
+  std::cout << "wrote " << out << ": " << draws.size() << " skinned primitive" << (draws.size() == 1 ? "" : "s") << ", "
+            << verts << " vertices (" << methodName(opt.method) << ")\n";
+  return 0;
+}
+
+int runMakeRigs(int argc, char** argv) {
+  if (wantsHelp(argc, argv)) return std::cout << kMakeRigsHelp, 0;
+  std::string error;
+  auto args = parseArgs(argc, argv, 2, {{"--output-dir", true, "DIR"}}, error);
+  if (!args) return usageError("make-rigs", error, kMakeRigsHelp);
+  if (!args->positional.empty()) return usageError("make-rigs", "takes no positional arguments", kMakeRigsHelp);
+  std::string dir = args->get("--output-dir").value_or("assets");
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  for (auto& [name, model] : {std::pair{"candy_wrapper.glb", makeCandyWrapperRig()},
+                              std::pair{"eight_influences.glb", makeEightInfluenceRig()}}) {
+    std::string path = dir + "/" + name;
+    Status s = exportGltf(model, path);
+    if (!s) return std::cerr << "error: " << s.error().message << "\n", 1;
+    std::cout << "wrote " << path << "\n";
+  }
+  return 0;
+}
+
+}  // namespace skin::cli

@@ -1,0 +1,73 @@
+#include "core/model_info.h"
+
+#include <algorithm>
+#include <set>
+#include <sstream>
+
+#include "core/util/text.h"
+
+namespace skin {
+
+int maxInfluencesUsed(const Primitive& p) {
+  int best = 0;
+  for (size_t v = 0; v < p.vertexCount(); ++v) {
+    int n = 0;
+    for (int k = 0; k < p.influences; ++k) n += p.weights[v * p.influences + k] > 0.0f;
+    best = std::max(best, n);
+  }
+  return best;
+}
+
+std::string describeModel(const Model& m, const Warnings& warnings) {
+  std::ostringstream o;
+  o << fileNameOf(m.path) << "\n";
+  o << "scenes: " << m.scenes.size();
+  if (m.defaultScene >= 0) o << " (default " << m.defaultScene << (m.scenes[m.defaultScene].name.empty() ? "" : " '" + m.scenes[m.defaultScene].name + "'") << ")";
+  o << "\n";
+  size_t matrixNodes = 0;
+  for (const auto& n : m.nodes) matrixNodes += n.hadMatrix;
+  o << "nodes: " << m.nodes.size() << " (" << m.sceneNodes().size() << " in the default scene, " << matrixNodes
+    << " with matrix)\n";
+  size_t verts = 0, tris = 0;
+  for (const auto& mesh : m.meshes)
+    for (const auto& p : mesh.primitives) verts += p.vertexCount(), tris += p.triangleCount();
+  o << "meshes: " << m.meshes.size() << ", " << verts << " vertices, " << tris << " triangles\n";
+  for (size_t i = 0; i < m.meshes.size(); ++i) {
+    const Mesh& mesh = m.meshes[i];
+    o << "  mesh " << i << (mesh.name.empty() ? "" : " '" + mesh.name + "'") << ": " << mesh.primitives.size()
+      << " primitive" << (mesh.primitives.size() == 1 ? "" : "s") << "\n";
+    for (size_t p = 0; p < mesh.primitives.size(); ++p) {
+      const Primitive& pr = mesh.primitives[p];
+      o << "    primitive " << p << ": " << pr.vertexCount() << " vertices, " << pr.triangleCount() << " triangles";
+      if (pr.influences) o << ", " << pr.influences / 4 << " joint set" << (pr.influences > 4 ? "s" : "") << ", max "
+                           << maxInfluencesUsed(pr) << " influences";
+      if (!pr.targets.empty()) o << ", " << pr.targets.size() << " morph targets";
+      if (pr.normals.empty()) o << ", no normals";
+      o << "\n";
+    }
+  }
+  o << "skins: " << m.skins.size() << "\n";
+  for (size_t i = 0; i < m.skins.size(); ++i) {
+    const Skin& s = m.skins[i];
+    std::set<int> users;
+    for (size_t n = 0; n < m.nodes.size(); ++n)
+      if (m.nodes[n].skin == static_cast<int>(i)) users.insert(static_cast<int>(n));
+    int maxInf = 0;
+    for (int n : users)
+      for (const auto& p : m.meshes[m.nodes[n].mesh].primitives) maxInf = std::max(maxInf, maxInfluencesUsed(p));
+    o << "  skin " << i << (s.name.empty() ? "" : " '" + s.name + "'") << ": " << s.joints.size() << " joints, root '"
+      << m.nodes[s.joints[s.root]].name << "', max " << maxInf << " influences per vertex, used by " << users.size()
+      << " node" << (users.size() == 1 ? "" : "s") << "\n";
+  }
+  o << "animations: " << m.animations.size() << "\n";
+  for (size_t i = 0; i < m.animations.size(); ++i) {
+    const Animation& a = m.animations[i];
+    o << "  " << i << " '" << (a.name.empty() ? "<unnamed>" : a.name) << "': " << a.channels.size() << " channels, "
+      << formatG9(a.duration()) << " s (" << formatG9(a.start) << " to " << formatG9(a.end) << ")\n";
+  }
+  o << "warnings: " << warnings.items.size() << "\n";
+  for (const auto& w : warnings.items) o << "  " << w << "\n";
+  return o.str();
+}
+
+}  // namespace skin

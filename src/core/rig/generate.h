@@ -1,0 +1,25 @@
+#pragma once
+// Rigs the project makes itself (written to assets/ by `skinlab make-rigs`): small, exact,
+// and built to show the textbook artifacts of LBS.
+#include "core/model.h"
+
+namespace skin {
+
+// A closed cylinder along +x, length 2 and radius 0.25, with a two-joint chain: `Base` at
+// x = 0 and `Tip` at x = 1 (the joint). Weights blend smoothly (smoothstep) over x in [0.6, 1.4].
+// Animation 0 `twist` turns Tip about +x from 0 to 180 degrees over 2 s (candy wrapper),
+// animation 1 `bend` turns it about +z from 0 to 150 degrees over 2 s (joint collapse).
+struct CandyWrapperShape {
+  static constexpr float kLength = 2.0f;
+  static constexpr float kRadius = 0.25f;
+  static constexpr float kJointX = 1.0f;
+  static constexpr float kBlendHalfWidth = 0.4f;
+  static constexpr float kDuration = 2.0f;
+};
+Model makeCandyWrapperRig();
+
+// A tube along +y with a chain of 8 joints; every vertex has 8 non-zero influences (JOINTS_0 and
+// JOINTS_1), Gaussian in the distance to each joint. Animation 0 `wave` bends the chain.
+Model makeEightInfluenceRig();
+
+}  // namespace skin

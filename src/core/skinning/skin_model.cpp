@@ -1,0 +1,90 @@
+#include "core/skinning/skin_model.h"
+
+#include <algorithm>
+#include <map>
+#include <set>
+
+#include "core/mesh/morph.h"
+#include "core/skinning/fast.h"
+#include "core/skinning/palette.h"
+#include "core/skinning/reference.h"
+
+namespace skin {
+
+const char* methodName(Method m) { return m == Method::Lbs ? "lbs" : "dqs"; }
+
+const uint16_t* SkinnedDraw::joints(const Model& m) const {
+  if (!resolvedJoints.empty()) return resolvedJoints.data();
+  return m.meshes[m.nodes[node].mesh].primitives[primitive].joints.data();
+}
+
+std::vector<SkinnedDraw> skinnedDraws(const Model& model) {
+  std::vector<SkinnedDraw> draws;
+  for (int n : model.sceneNodes()) {
+    const Node& node = model.nodes[n];
+    if (node.mesh < 0 || node.skin < 0) continue;
+    const Mesh& mesh = model.meshes[node.mesh];
+    const uint16_t rootSlot = static_cast<uint16_t>(model.skins[node.skin].joints.size());
+    for (size_t p = 0; p < mesh.primitives.size(); ++p) {
+      const Primitive& prim = mesh.primitives[p];
+      if (!prim.influences) continue;
+      SkinnedDraw d;
+      d.node = n;
+      d.primitive = static_cast<int>(p);
+      d.skin = node.skin;
+      if (std::find(prim.joints.begin(), prim.joints.end(), kFollowRoot) != prim.joints.end()) {
+        d.resolvedJoints = prim.joints;
+        for (auto& j : d.resolvedJoints)
+          if (j == kFollowRoot) j = rootSlot;
+      }
+      draws.push_back(std::move(d));
+    }
+  }
+  return draws;
+}
+
+std::vector<DeformedPrimitive> deformDraws(const Model& model, const std::vector<SkinnedDraw>& draws, const Pose& pose,
+                                           const DeformOptions& opt) {
+  const std::vector<glm::mat4> world = worldTransforms(model, pose);
+  // Joint data once per skin per frame, shared by every draw of that skin.
+  std::map<int, std::vector<glm::mat4>> matrices;
+  std::map<int, DqsPalette> dqs;
+  for (const auto& d : draws) {
+    if (matrices.count(d.skin)) continue;
+    matrices[d.skin] = jointMatrices(model, d.skin, world);
+    if (opt.method == Method::Dqs) dqs[d.skin] = makeDqsPalette(matrices[d.skin]);
+  }
+  std::vector<DeformedPrimitive> out(draws.size());
+  MorphedAttributes morphed;
+  for (size_t i = 0; i < draws.size(); ++i) {
+    const SkinnedDraw& d = draws[i];
+    const Primitive& prim = model.meshes[model.nodes[d.node].mesh].primitives[d.primitive];
+    const bool hasMorph = applyMorphTargets(prim, pose.morphWeights[d.node], morphed);
+    SkinningJob job;
+    job.vertexCount = prim.vertexCount();
+    job.influences = prim.influences;
+    job.positions = hasMorph ? morphed.positions.data() : prim.positions.data();
+    job.normals = prim.normals.empty() ? nullptr : hasMorph ? morphed.normals.data() : prim.normals.data();
+    job.tangents = prim.tangents.empty() ? nullptr : hasMorph ? morphed.tangents.data() : prim.tangents.data();
+    job.joints = d.joints(model);
+    job.weights = prim.weights.data();
+    DeformedPrimitive& o = out[i];
+    o.positions.resize(job.vertexCount);
+    o.normals.resize(job.normals ? job.vertexCount : 0);
+    o.tangents.resize(job.tangents ? job.vertexCount : 0);
+    job.outPositions = o.positions.data();
+    job.outNormals = job.normals ? o.normals.data() : nullptr;
+    job.outTangents = job.tangents ? o.tangents.data() : nullptr;
+    const auto& m = matrices[d.skin];
+    if (opt.method == Method::Lbs) {
+      if (opt.kernel == Kernel::Reference) skinLbsReference(job, m);
+      else skinLbs(job, m, opt.threads);
+    } else {
+      if (opt.kernel == Kernel::Reference) skinDqsReference(job, dqs[d.skin]);
+      else skinDqs(job, dqs[d.skin], opt.threads);
+    }
+  }
+  return out;
+}
+
+}  // namespace skin

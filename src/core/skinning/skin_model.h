@@ -1,0 +1,46 @@
+#pragma once
+// Skinning a whole model: every skinned (node, primitive) of the default scene, posed, in
+// world space. This is what `skinlab bake` writes and what the GPU path must reproduce.
+#include <vector>
+
+#include "core/model.h"
+#include "core/rig/pose.h"
+
+namespace skin {
+
+enum class Method { Lbs, Dqs };
+const char* methodName(Method m);
+
+// One skinned (node, primitive) pair and its joint indices resolved for its skin.
+struct SkinnedDraw {
+  int node = -1;
+  int primitive = -1;
+  int skin = -1;
+  // The primitive's joints with kFollowRoot replaced by the skin's root slot (palette index
+  // joints.size()); empty when the primitive has no such vertex and its own array serves.
+  std::vector<uint16_t> resolvedJoints;
+  const uint16_t* joints(const Model& m) const;
+};
+
+// Skinned draws of the default scene, ascending by node then primitive (the OBJ contract's order).
+std::vector<SkinnedDraw> skinnedDraws(const Model& model);
+
+struct DeformedPrimitive {
+  std::vector<glm::vec3> positions;
+  std::vector<glm::vec3> normals;   // empty when the primitive has none
+  std::vector<glm::vec4> tangents;  // empty when the primitive has none
+};
+
+enum class Kernel { Reference, Fast };
+
+struct DeformOptions {
+  Method method = Method::Lbs;
+  Kernel kernel = Kernel::Fast;
+  int threads = 1;
+};
+
+// Deforms every draw for `pose` (morph targets first, then skinning). out[i] matches draws[i].
+std::vector<DeformedPrimitive> deformDraws(const Model& model, const std::vector<SkinnedDraw>& draws, const Pose& pose,
+                                           const DeformOptions& options);
+
+}  // namespace skin
