@@ -92,9 +92,7 @@ int runInfo(int argc, char** argv) {
   if (!args) return usageError("info", error, kInfoHelp);
   if (args->positional.size() != 1) return usageError("info", "expected one MODEL (.gltf or .glb)", kInfoHelp);
   Warnings warnings;
-  ImportOptions opt;
-  opt.keepImages = false;
-  auto model = importGltf(args->positional[0], warnings, opt);
+  auto model = importGltf(args->positional[0], warnings);
   if (!model) {
     printWarnings(warnings);
     std::cerr << "error: " << model.error().message << "\n";
@@ -139,9 +137,7 @@ int runBake(int argc, char** argv) {
     hasTime = true;
   }
   Warnings warnings;
-  ImportOptions io;
-  io.keepImages = false;
-  auto model = importGltf(args->positional[0], warnings, io);
+  auto model = importGltf(args->positional[0], warnings);
   printWarnings(warnings);
   if (!model) return std::cerr << "error: " << model.error().message << "\n", 1;
   Pose pose = restPose(*model);

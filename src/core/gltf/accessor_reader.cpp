@@ -154,6 +154,15 @@ uint64_t elementBytes(int t, int ct) {
   }
 }
 
+uint64_t lastElementBytes(int t, int ct) {
+  uint64_t cb = componentBytes(ct);
+  switch (t) {
+    case TINYGLTF_TYPE_MAT2: return ((2 * cb + 3) & ~uint64_t(3)) + 2 * cb;
+    case TINYGLTF_TYPE_MAT3: return 2 * ((3 * cb + 3) & ~uint64_t(3)) + 3 * cb;
+    default: return elementBytes(t, ct);
+  }
+}
+
 std::string checkAccessor(const tinygltf::Model& m, int index) {
   if (index < 0 || index >= static_cast<int>(m.accessors.size()))
     return "accessor " + std::to_string(index) + " does not exist (the file has " + std::to_string(m.accessors.size()) +
@@ -174,7 +183,8 @@ std::string checkAccessor(const tinygltf::Model& m, int index) {
     if (stride < eb)
       return w + ": bufferViews[" + std::to_string(a.bufferView) + "].byteStride " + std::to_string(bv.byteStride) +
              " is smaller than one " + typeName(a.type) + " element (" + std::to_string(eb) + " bytes)";
-    uint64_t need = (uint64_t(a.count) - 1) * stride + eb;
+    // The last element needs no padding after its last column (the validator agrees).
+    uint64_t need = (uint64_t(a.count) - 1) * stride + lastElementBytes(a.type, a.componentType);
     if (!fits(a.byteOffset, need, bv.byteLength))
       return w + ": " + std::to_string(a.count) + " elements at byteOffset " + std::to_string(a.byteOffset) +
              " need " + std::to_string(uint64_t(a.byteOffset) + need) + " bytes, bufferViews[" +
@@ -207,15 +217,11 @@ std::string checkAccessor(const tinygltf::Model& m, int index) {
       return sw + ".values: " + std::to_string(s.count) + " elements run past bufferViews[" +
              std::to_string(s.values.bufferView) + "]";
     const unsigned char* p = m.buffers[ibv.buffer].data.data() + ibv.byteOffset + s.indices.byteOffset;
-    uint64_t prev = 0;
     for (int k = 0; k < s.count; ++k) {
       uint64_t v = static_cast<uint64_t>(readComponent(p + uint64_t(k) * ib, s.indices.componentType, false));
       if (v >= a.count)
         return sw + ".indices[" + std::to_string(k) + "]: " + std::to_string(v) + " is not below the accessor's count " +
                std::to_string(a.count);
-      if (k > 0 && v <= prev)
-        return sw + ".indices[" + std::to_string(k) + "]: indices must increase strictly";
-      prev = v;
     }
   }
   return {};

@@ -17,6 +17,7 @@ int componentBytes(int componentType);   // 1, 2, 4; 0 if unknown
 const char* typeName(int tinygltfType);
 const char* componentTypeName(int componentType);
 uint64_t elementBytes(int tinygltfType, int componentType);  // with matrix column padding
+uint64_t lastElementBytes(int tinygltfType, int componentType);  // without the trailing padding
 
 // Empty when accessors[index] can be read safely; otherwise the reason, prefixed "accessors[i]".
 std::string checkAccessor(const tinygltf::Model& m, int index);

@@ -8,6 +8,7 @@
 #include <tiny_gltf.h>
 
 #include "core/gltf/accessor_reader.h"
+#include "core/gltf/document_check.h"
 #include "core/gltf/safe_fs.h"
 #include "core/gltf/validate.h"
 #include "core/rig/pose.h"
@@ -45,9 +46,8 @@ bool fsWrite(std::string* err, const std::string&, const std::vector<unsigned ch
 // Keep images encoded. Images in a bufferView are copied after validation (tinygltf hands this
 // callback an unchecked range for them).
 bool keepEncodedImage(tinygltf::Image* image, const int, std::string*, std::string*, int, int,
-                      const unsigned char* bytes, int size, void* user) {
-  const bool keep = *static_cast<const bool*>(user);
-  if (keep && image->bufferView < 0 && bytes && size > 0) image->image.assign(bytes, bytes + size);
+                      const unsigned char* bytes, int size, void*) {
+  if (image->bufferView < 0 && bytes && size > 0) image->image.assign(bytes, bytes + size);
   image->as_is = true;
   return true;
 }
@@ -77,7 +77,6 @@ struct Converter {
   const tinygltf::Model& g;
   const std::string file;  // prefix for messages
   Warnings& warnings;
-  const ImportOptions& options;
   Model out;
   std::string error;
 
@@ -87,29 +86,12 @@ struct Converter {
     return false;
   }
 
-  // Reads floats and warns when the data breaks the accessor's declared min/max or holds NaN/inf,
-  // replacing non-finite values by 0 so that nothing downstream sees them.
+  // Reads floats; non-finite values (warned about by validation) become 0 so that nothing
+  // downstream sees them.
   bool floats(const std::string& w, int acc, std::vector<float>& v) {
     if (auto e = readFloats(g, acc, v); !e.empty()) return fail(w + ": " + e);
-    const auto& a = g.accessors[acc];
-    const size_t comps = gltf::componentsOf(a.type);
-    size_t bad = 0, outside = 0;
-    for (size_t i = 0; i < v.size(); ++i) {
-      if (!std::isfinite(v[i])) {
-        v[i] = 0.0f;
-        ++bad;
-        continue;
-      }
-      size_t c = i % comps;
-      // min/max are stated in the stored component type; compare with a relative tolerance.
-      auto tol = [](double x) { return 1e-5 * std::max(1.0, std::abs(x)); };
-      if (a.minValues.size() == comps && !a.normalized && v[i] < a.minValues[c] - tol(a.minValues[c])) ++outside;
-      if (a.maxValues.size() == comps && !a.normalized && v[i] > a.maxValues[c] + tol(a.maxValues[c])) ++outside;
-    }
-    if (bad) warn(w + ": accessor " + std::to_string(acc) + " has " + std::to_string(bad) + " NaN or infinite values (set to 0)");
-    if (outside)
-      warn(w + ": accessor " + std::to_string(acc) + " has " + std::to_string(outside) +
-           " values outside its declared min/max");
+    for (float& x : v)
+      if (!std::isfinite(x)) x = 0.0f;
     return true;
   }
 
@@ -173,6 +155,7 @@ struct Converter {
   bool primitive(const std::string& pw, const tinygltf::Primitive& p, Primitive& q) {
     q.mode = static_cast<PrimitiveMode>(p.mode < 0 ? 4 : p.mode);
     q.material = p.material;
+    if (!p.attributes.count("POSITION")) return true;  // warned by validation; stays empty
     std::vector<float> v;
     auto vec3s = [&](const char* name, std::vector<glm::vec3>& dst) {
       auto it = p.attributes.find(name);
@@ -485,15 +468,12 @@ struct Converter {
       Image im;
       im.name = gi.name;
       im.mimeType = gi.mimeType;
-      if (options.keepImages) {
-        if (gi.bufferView >= 0) {
-          const auto& bv = g.bufferViews[gi.bufferView];
-          const auto& data = g.buffers[bv.buffer].data;
-          im.encoded.assign(data.begin() + bv.byteOffset, data.begin() + bv.byteOffset + bv.byteLength);
-        } else {
-          im.encoded = gi.image;
-        }
-        if (im.encoded.empty()) warn(where("images", i) + ": no image data (" + (gi.uri.empty() ? "" : gi.uri) + ")");
+      if (gi.bufferView >= 0) {
+        const auto& bv = g.bufferViews[gi.bufferView];
+        const auto& data = g.buffers[bv.buffer].data;
+        im.encoded.assign(data.begin() + bv.byteOffset, data.begin() + bv.byteOffset + bv.byteLength);
+      } else {
+        im.encoded = gi.image;
       }
       out.images.push_back(std::move(im));
     }
@@ -525,7 +505,7 @@ struct Converter {
 
 }  // namespace
 
-Result<Model> importGltf(const std::string& path, Warnings& warnings, const ImportOptions& options) {
+Result<Model> importGltf(const std::string& path, Warnings& warnings) {
   const std::string file = fileNameOf(path);
   std::vector<unsigned char> bytes;
   if (auto e = readWholeFile(path, bytes); !e.empty()) return Error{file + ": " + e};
@@ -534,18 +514,27 @@ Result<Model> importGltf(const std::string& path, Warnings& warnings, const Impo
   std::error_code ec;
   fs::path folder = fs::weakly_canonical(fs::absolute(fs::path(path), ec).parent_path(), ec);
   ResourceRoot root{folder.string()};
-  bool keep = options.keepImages;
 
+  const bool binary = bytes.size() >= 4 && std::memcmp(bytes.data(), "glTF", 4) == 0;
+  {
+    Warnings found;
+    std::string problem = gltf::checkDocument(bytes, binary, root, found);
+    for (auto& w : found.items) warnings.add(file + ": " + w);
+    if (!problem.empty()) return Error{file + ": " + problem};
+  }
   tinygltf::TinyGLTF loader;
   loader.SetFsCallbacks(tinygltf::FsCallbacks{fsExists, fsExpand, fsRead, fsWrite, &root});
-  loader.SetImageLoader(keepEncodedImage, &keep);
+  loader.SetImageLoader(keepEncodedImage, nullptr);
   tinygltf::Model g;
   std::string err, warn;
-  const bool binary = bytes.size() >= 4 && std::memcmp(bytes.data(), "glTF", 4) == 0;
   bool ok;
   if (bytes.size() > 0xFFFFFFF0ull) return Error{file + ": the file is larger than 4 GiB"};
-  if (binary)
-    ok = loader.LoadBinaryFromMemory(&g, &err, &warn, bytes.data(), static_cast<unsigned>(bytes.size()), root.folder);
+  if (binary) {
+    // Trailing bytes past the header's length were warned about; tinygltf sees the GLB proper.
+    uint32_t glbLength;
+    std::memcpy(&glbLength, bytes.data() + 8, 4);
+    ok = loader.LoadBinaryFromMemory(&g, &err, &warn, bytes.data(), glbLength, root.folder);
+  }
   else
     ok = loader.LoadASCIIFromString(&g, &err, &warn, reinterpret_cast<const char*>(bytes.data()),
                                     static_cast<unsigned>(bytes.size()), root.folder);
@@ -562,7 +551,7 @@ Result<Model> importGltf(const std::string& path, Warnings& warnings, const Impo
   for (auto& w : structural.items) warnings.add(file + ": " + w);
   if (!problem.empty()) return Error{file + ": " + problem};
 
-  Converter c{g, file, warnings, options, {}, {}};
+  Converter c{g, file, warnings, {}, {}};
   c.out.path = path;
   if (!c.run()) return Error{c.error};
   Model model = std::move(c.out);

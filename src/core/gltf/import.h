@@ -9,12 +9,8 @@
 
 namespace skin {
 
-struct ImportOptions {
-  bool keepImages = true;  // false skips copying encoded image bytes (CLI commands that never draw)
-};
-
 // Warnings (renormalised weights, dropped animations, ...) are appended to `warnings`, each
 // prefixed with the file name like the error is.
-Result<Model> importGltf(const std::string& path, Warnings& warnings, const ImportOptions& options = {});
+Result<Model> importGltf(const std::string& path, Warnings& warnings);
 
 }  // namespace skin

@@ -29,6 +29,9 @@ std::string readWholeFile(const std::string& path, std::vector<unsigned char>& o
 
 std::string readResource(const ResourceRoot& root, const std::string& path, std::vector<unsigned char>& out) {
   std::error_code ec;
+  if (path.find("://") != std::string::npos)
+    return "refusing '" + (path.rfind(root.folder + "/", 0) == 0 ? path.substr(root.folder.size() + 1) : path) +
+           "': skinlab reads only files beside the model, not URLs";
   fs::path resolved = fs::weakly_canonical(fs::path(path), ec);
   if (ec) return "cannot resolve '" + path + "': " + ec.message();
   std::string r = resolved.string();

@@ -1,0 +1,20 @@
+# Installs the Debian 12 packages skinlab needs, only those missing; sourced by scripts/run and
+# scripts/test. Uses sudo only when not root.
+skinlab_packages=(
+  build-essential cmake pkg-config
+  libglm-dev libtinygltf-dev nlohmann-json3-dev libstb-dev
+  libgtest-dev libbenchmark-dev
+)
+
+skinlab_install_deps() {
+  local missing=()
+  for p in "${skinlab_packages[@]}"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+  done
+  [ ${#missing[@]} -eq 0 ] && return 0
+  local sudo=""
+  [ "$(id -u)" -ne 0 ] && sudo="sudo"
+  echo "skinlab: installing ${missing[*]}" >&2
+  $sudo env DEBIAN_FRONTEND=noninteractive apt-get update -q >&2 || return 1
+  $sudo env DEBIAN_FRONTEND=noninteractive apt-get install -y -q --no-install-recommends "${missing[@]}" >&2
+}
