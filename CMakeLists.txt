@@ -36,6 +36,7 @@ add_library(skin_core STATIC
   src/core/gltf/safe_fs.cpp
   src/core/gltf/accessor_reader.cpp
   src/core/gltf/validate.cpp
+  src/core/gltf/document_check.cpp
   src/core/gltf/import.cpp
   src/core/gltf/export.cpp
   src/core/rig/pose.cpp
