@@ -67,7 +67,7 @@ struct Skin {
   std::vector<int> joints;                  // node indices
   std::vector<glm::mat4> inverseBind;       // one per joint (identity when absent)
   int skeleton = -1;                        // the file's `skeleton`, or -1
-  int root = -1;                            // the common root used for all-zero weight rows
+  int root = 0;                             // index into joints of the root (rig/pose.h findRootJoint)
 };
 
 enum class AnimPath { Translation, Rotation, Scale, Weights };

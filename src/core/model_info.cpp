@@ -19,6 +19,7 @@ int maxInfluencesUsed(const Primitive& p) {
 }
 
 std::string describeModel(const Model& m, const Warnings& warnings) {
+  constexpr size_t kListed = 6;  // long lists (BrainStem's 59 primitives, 84 skins) are cut here
   std::ostringstream o;
   o << fileNameOf(m.path) << "\n";
   o << "scenes: " << m.scenes.size();
@@ -37,10 +38,17 @@ std::string describeModel(const Model& m, const Warnings& warnings) {
     o << "  mesh " << i << (mesh.name.empty() ? "" : " '" + mesh.name + "'") << ": " << mesh.primitives.size()
       << " primitive" << (mesh.primitives.size() == 1 ? "" : "s") << "\n";
     for (size_t p = 0; p < mesh.primitives.size(); ++p) {
+      if (p == kListed && mesh.primitives.size() > kListed + 2) {
+        o << "    ... " << mesh.primitives.size() - kListed << " more primitives\n";
+        break;
+      }
       const Primitive& pr = mesh.primitives[p];
       o << "    primitive " << p << ": " << pr.vertexCount() << " vertices, " << pr.triangleCount() << " triangles";
-      if (pr.influences) o << ", " << pr.influences / 4 << " joint set" << (pr.influences > 4 ? "s" : "") << ", max "
-                           << maxInfluencesUsed(pr) << " influences";
+      if (pr.influences) {
+        int used = maxInfluencesUsed(pr);
+        o << ", " << pr.influences / 4 << " joint set" << (pr.influences > 4 ? "s" : "") << ", max " << used
+          << " influence" << (used == 1 ? "" : "s");
+      }
       if (!pr.targets.empty()) o << ", " << pr.targets.size() << " morph targets";
       if (pr.normals.empty()) o << ", no normals";
       o << "\n";
@@ -48,6 +56,10 @@ std::string describeModel(const Model& m, const Warnings& warnings) {
   }
   o << "skins: " << m.skins.size() << "\n";
   for (size_t i = 0; i < m.skins.size(); ++i) {
+    if (i == kListed && m.skins.size() > kListed + 2) {
+      o << "  ... " << m.skins.size() - kListed << " more skins\n";
+      break;
+    }
     const Skin& s = m.skins[i];
     std::set<int> users;
     for (size_t n = 0; n < m.nodes.size(); ++n)
@@ -55,9 +67,12 @@ std::string describeModel(const Model& m, const Warnings& warnings) {
     int maxInf = 0;
     for (int n : users)
       for (const auto& p : m.meshes[m.nodes[n].mesh].primitives) maxInf = std::max(maxInf, maxInfluencesUsed(p));
-    o << "  skin " << i << (s.name.empty() ? "" : " '" + s.name + "'") << ": " << s.joints.size() << " joints, root '"
-      << m.nodes[s.joints[s.root]].name << "', max " << maxInf << " influences per vertex, used by " << users.size()
-      << " node" << (users.size() == 1 ? "" : "s") << "\n";
+    const int rootNode = s.joints[s.root];
+    const std::string rootName = m.nodes[rootNode].name.empty() ? "node " + std::to_string(rootNode)
+                                                                : "'" + m.nodes[rootNode].name + "'";
+    o << "  skin " << i << (s.name.empty() ? "" : " '" + s.name + "'") << ": " << s.joints.size() << " joints, root "
+      << rootName << ", max " << maxInf << " influence" << (maxInf == 1 ? "" : "s") << " per vertex, used by "
+      << users.size() << " node" << (users.size() == 1 ? "" : "s") << "\n";
   }
   o << "animations: " << m.animations.size() << "\n";
   for (size_t i = 0; i < m.animations.size(); ++i) {

@@ -313,15 +313,8 @@ struct Converter {
           warn(w + ".inverseBindMatrices: " + std::to_string(bad) +
                " matrices are not affine (last row not 0 0 0 1); used as they are");
       }
-      // The skeleton root: the joint none of whose ancestors is a joint of this skin.
-      std::set<int> joints(s.joints.begin(), s.joints.end());
       std::vector<int> roots;
-      for (size_t j = 0; j < s.joints.size(); ++j) {
-        int p = out.nodes[s.joints[j]].parent;
-        while (p >= 0 && !joints.count(p)) p = out.nodes[p].parent;
-        if (p < 0) roots.push_back(static_cast<int>(j));
-      }
-      s.root = roots.empty() ? 0 : roots[0];
+      s.root = findRootJoint(out, s, &roots);
       if (roots.size() > 1)
         warn(w + ": joints have " + std::to_string(roots.size()) + " separate roots (no common root joint)");
       if (s.skeleton >= 0) {

@@ -6,6 +6,8 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "core/rig/pose.h"
+
 namespace skin {
 namespace {
 
@@ -120,6 +122,7 @@ Model makeCandyWrapperRig() {
   skin.joints = {0, 1};
   skin.skeleton = 0;
   skin.inverseBind = {glm::mat4(1.0f), glm::translate(glm::mat4(1.0f), glm::vec3(-S::kJointX, 0, 0))};
+  skin.root = findRootJoint(m, skin);
   m.skins = {skin};
   Animation twist, bend;
   twist.name = "twist";
@@ -181,6 +184,7 @@ Model makeEightInfluenceRig() {
     skin.joints.push_back(j);
     skin.inverseBind.push_back(glm::translate(glm::mat4(1.0f), glm::vec3(0, -j * kSpacing, 0)));
   }
+  skin.root = findRootJoint(m, skin);
   m.skins = {skin};
   Animation wave;
   wave.name = "wave";

@@ -71,6 +71,20 @@ Pose bindPose(const Model& model, int skinIndex) {
   return pose;
 }
 
+int findRootJoint(const Model& model, const Skin& s, std::vector<int>* roots) {
+  std::vector<char> isJoint(model.nodes.size(), 0);
+  for (int j : s.joints) isJoint[j] = 1;
+  int first = -1;
+  for (size_t j = 0; j < s.joints.size(); ++j) {
+    int p = model.nodes[s.joints[j]].parent;
+    while (p >= 0 && !isJoint[p]) p = model.nodes[p].parent;
+    if (p >= 0) continue;
+    if (first < 0) first = static_cast<int>(j);
+    if (roots) roots->push_back(static_cast<int>(j));
+  }
+  return first < 0 ? 0 : first;
+}
+
 void setLocal(Pose& pose, int node, const Trs& trs) {
   pose.local[node] = trs;
   pose.local[node].rotation = safeNormalize(trs.rotation);

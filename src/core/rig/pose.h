@@ -34,6 +34,10 @@ void updateSubtree(const Model& model, const Pose& pose, int node, std::vector<g
 // which vertices marked kFollowRoot use.
 std::vector<glm::mat4> jointMatrices(const Model& model, int skinIndex, const std::vector<glm::mat4>& world);
 
+// The skin's root joint (index into skin.joints): the first joint none of whose ancestors is a
+// joint of the skin. `roots` receives every such joint (more than one: no common root).
+int findRootJoint(const Model& model, const Skin& skin, std::vector<int>* roots = nullptr);
+
 // Setters the viewer's joint drag goes through; rotations are kept unit length.
 void setLocal(Pose& pose, int node, const Trs& trs);
 void setRotation(Pose& pose, int node, const glm::quat& rotation);
