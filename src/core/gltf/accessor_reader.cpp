@@ -6,7 +6,7 @@
 namespace skin::gltf {
 
 namespace {
-constexpr uint64_t kMaxComponents = 1ull << 28;  // 1 GiB of floats: no real mesh comes close
+constexpr uint64_t kMaxComponents = 1ull << 26;  // 256 MiB of floats: no real mesh comes close
 
 std::string where(int index) { return "accessors[" + std::to_string(index) + "]"; }
 

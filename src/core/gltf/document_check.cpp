@@ -25,6 +25,29 @@ void put32(std::vector<unsigned char>& out, uint32_t v) {
   out.insert(out.end(), b, b + 4);
 }
 
+constexpr size_t kMaxNesting = 128;
+
+// The deepest nesting of arrays and objects, skipping strings; stops counting past the limit.
+size_t nestingDepth(const unsigned char* p, size_t n) {
+  size_t depth = 0, deepest = 0;
+  bool inString = false;
+  for (size_t i = 0; i < n; ++i) {
+    const unsigned char c = p[i];
+    if (inString) {
+      if (c == '\\') ++i;
+      else if (c == '"') inString = false;
+    } else if (c == '"') {
+      inString = true;
+    } else if (c == '[' || c == '{') {
+      deepest = std::max(deepest, ++depth);
+      if (deepest > kMaxNesting) break;
+    } else if ((c == ']' || c == '}') && depth) {
+      --depth;
+    }
+  }
+  return deepest;
+}
+
 struct Glb {
   size_t jsonOffset = 0, jsonLength = 0;
   bool hasBin = false;
@@ -226,6 +249,7 @@ struct Checker {
     if (colon != std::string::npos && (slash == std::string::npos || colon < slash) && colon > 1)
       return problem("'" + u + "' is not a relative file path (skinlab reads only files in the model's folder)");
     if (u.empty()) return problem("empty");
+    if (u[0] == '/') return problem("'" + u + "' is an absolute path; uris must be relative to the model's folder");
     // Percent-decoding as tinygltf does, then the folder rule.
     std::string path;
     for (size_t i = 0; i < u.size(); ++i) {
@@ -241,8 +265,10 @@ struct Checker {
     std::error_code ec;
     fs::path full = fs::weakly_canonical(fs::path(root.folder) / path, ec);
     std::string f = full.string();
-    if (ec || f.size() <= root.folder.size() || f.compare(0, root.folder.size(), root.folder) != 0 ||
-        f[root.folder.size()] != '/')
+    const bool inside = f == root.folder || (f.size() > root.folder.size() &&
+                                             f.compare(0, root.folder.size(), root.folder) == 0 &&
+                                             f[root.folder.size()] == '/');
+    if (ec || !inside)
       return problem("'" + u + "' lies outside the model's folder " + root.folder);
     auto st = fs::status(full, ec);
     if (ec || !fs::exists(st)) return problem("'" + u + "': no such file beside the model");
@@ -482,6 +508,11 @@ std::string checkDocument(std::vector<unsigned char>& bytes, bool binary, const 
     if (auto e = parseGlb(bytes, glb, warnings); !e.empty()) return e;
   const unsigned char* text = binary ? bytes.data() + glb.jsonOffset : bytes.data();
   const size_t length = binary ? glb.jsonLength : bytes.size();
+  // nlohmann and tinygltf both recurse over nesting (tinygltf copies `extras` recursively), so
+  // a file of a million '[' would overflow the stack: bound the depth before parsing.
+  if (size_t depth = nestingDepth(text, length); depth > kMaxNesting)
+    return "invalid JSON: nested " + std::to_string(depth) + " levels deep (at most " + std::to_string(kMaxNesting) +
+           " allowed)";
   json doc;
   try {
     doc = json::parse(text, text + length);

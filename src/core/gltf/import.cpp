@@ -205,6 +205,10 @@ struct Converter {
           return false;
         for (size_t i = 0; i < n; ++i)
           for (int k = 0; k < 4; ++k) {
+            // 0xFFFF is kFollowRoot inside skinlab; no skin can have that many joints anyway.
+            if (j[i * 4 + k] >= kFollowRoot && v[i * 4 + k] != 0.0f)
+              return fail(pw + ".attributes." + js + ": vertex " + std::to_string(i) + " uses joint " +
+                          std::to_string(j[i * 4 + k]) + ", more than any skin has");
             q.joints[i * q.influences + s * 4 + k] = static_cast<uint16_t>(std::min<uint32_t>(j[i * 4 + k], 0xFFFEu));
             q.weights[i * q.influences + s * 4 + k] = v[i * 4 + k];
           }
@@ -283,14 +287,40 @@ struct Converter {
       if (n.mesh < 0) continue;
       const Mesh& m = out.meshes[n.mesh];
       n.morphWeights = m.defaultWeights;
-      for (size_t k = 0; k < g.nodes[i].weights.size() && k < n.morphWeights.size(); ++k)
-        n.morphWeights[k] = static_cast<float>(g.nodes[i].weights[k]);
+      // node.weights replaces the mesh's defaults as a whole; entries it lacks are 0 (warned).
+      if (!g.nodes[i].weights.empty())
+        for (size_t k = 0; k < n.morphWeights.size(); ++k)
+          n.morphWeights[k] = k < g.nodes[i].weights.size() ? static_cast<float>(g.nodes[i].weights[k]) : 0.0f;
     }
     return true;
   }
 
+  // Depth-first entry/exit numbers over the forest: ancestry in O(1), however deep the file.
+  std::vector<int> enter, leave;
+  void numberNodes() {
+    enter.assign(out.nodes.size(), 0);
+    leave.assign(out.nodes.size(), 0);
+    int clock = 0;
+    std::vector<std::pair<int, bool>> stack;
+    for (size_t i = out.nodes.size(); i-- > 0;)
+      if (out.nodes[i].parent < 0) stack.push_back({static_cast<int>(i), false});
+    while (!stack.empty()) {
+      auto [n, done] = stack.back();
+      stack.pop_back();
+      if (done) {
+        leave[n] = clock++;
+        continue;
+      }
+      enter[n] = clock++;
+      stack.push_back({n, true});
+      for (int c : out.nodes[n].children) stack.push_back({c, false});
+    }
+  }
+  bool isAncestorOrSelf(int a, int n) const { return enter[a] <= enter[n] && leave[n] <= leave[a]; }
+
   // ---- skins
   bool skins() {
+    numberNodes();
     out.skins.resize(g.skins.size());
     for (size_t si = 0; si < g.skins.size(); ++si) {
       const auto& gs = g.skins[si];
@@ -317,12 +347,8 @@ struct Converter {
       s.root = findRootJoint(out, s, &roots);
       if (roots.size() > 1)
         warn(w + ": joints have " + std::to_string(roots.size()) + " separate roots (no common root joint)");
-      if (s.skeleton >= 0) {
-        int r = s.joints[s.root];
-        bool ancestor = false;
-        for (int p = r; p >= 0; p = out.nodes[p].parent) ancestor |= p == s.skeleton;
-        if (!ancestor) warn(w + ".skeleton: node " + std::to_string(s.skeleton) + " is not an ancestor of the root joint");
-      }
+      if (s.skeleton >= 0 && !isAncestorOrSelf(s.skeleton, s.joints[s.root]))
+        warn(w + ".skeleton: node " + std::to_string(s.skeleton) + " is not an ancestor of the root joint");
     }
     // JOINTS values must address the skin of every node that draws the mesh.
     for (size_t i = 0; i < out.nodes.size(); ++i) {

@@ -7,6 +7,7 @@
 #include <tiny_gltf.h>
 
 #include "core/gltf/accessor_reader.h"
+#include "core/model.h"
 
 namespace skin::gltf {
 namespace {
@@ -139,12 +140,21 @@ struct Checker {
                " morph targets (extra ignored, missing are 0)");
       }
     }
-    // Cycles: with one parent per node, a cycle is a loop of parent links with no root.
+    // Cycles: with one parent per node, a cycle is a loop of parent links. Each node is walked
+    // once (0 unseen, 1 on the current walk, 2 known to reach a root), so a deep chain stays linear.
+    std::vector<char> state(n, 0);
+    std::vector<int> walk;
     for (size_t i = 0; i < n; ++i) {
-      size_t steps = 0;
-      for (int p = parent[i]; p != -1; p = parent[p])
-        if (++steps > n || static_cast<size_t>(p) == i)
-          return fail(at("nodes", i) + ": the node hierarchy has a cycle through this node");
+      walk.clear();
+      int p = static_cast<int>(i);
+      while (p != -1 && state[p] == 0) {
+        state[p] = 1;
+        walk.push_back(p);
+        p = parent[p];
+      }
+      if (p != -1 && state[p] == 1)
+        return fail(at("nodes", p) + ": the node hierarchy has a cycle through this node");
+      for (int q : walk) state[q] = 2;
     }
     if (!index("scene", m.defaultScene, m.scenes.size(), "scene")) return false;
     for (size_t s = 0; s < m.scenes.size(); ++s) {
@@ -311,6 +321,9 @@ struct Checker {
       const auto& s = m.skins[si];
       std::string w = at("skins", si);
       if (s.joints.empty()) return fail(w + ".joints: empty");
+      if (s.joints.size() >= kFollowRoot)
+        return fail(w + ".joints: " + std::to_string(s.joints.size()) + " joints, skinlab supports at most " +
+                    std::to_string(kFollowRoot - 1));
       std::set<int> seen;
       for (size_t j = 0; j < s.joints.size(); ++j) {
         if (!index(w + ".joints[" + std::to_string(j) + "]", s.joints[j], m.nodes.size(), "node", false)) return false;

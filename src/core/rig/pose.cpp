@@ -74,11 +74,15 @@ Pose bindPose(const Model& model, int skinIndex) {
 int findRootJoint(const Model& model, const Skin& s, std::vector<int>* roots) {
   std::vector<char> isJoint(model.nodes.size(), 0);
   for (int j : s.joints) isJoint[j] = 1;
+  // Whether any ancestor is a joint, filled parents first: linear even for a deep hierarchy.
+  std::vector<char> underJoint(model.nodes.size(), 0);
+  for (int n : model.nodeOrder) {
+    int p = model.nodes[n].parent;
+    underJoint[n] = p >= 0 && (isJoint[p] || underJoint[p]);
+  }
   int first = -1;
   for (size_t j = 0; j < s.joints.size(); ++j) {
-    int p = model.nodes[s.joints[j]].parent;
-    while (p >= 0 && !isJoint[p]) p = model.nodes[p].parent;
-    if (p >= 0) continue;
+    if (underJoint[s.joints[j]]) continue;
     if (first < 0) first = static_cast<int>(j);
     if (roots) roots->push_back(static_cast<int>(j));
   }
