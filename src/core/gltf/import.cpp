@@ -382,15 +382,9 @@ struct Converter {
     }
     // Zero-weight joint slots may name any joint; make them name joint 0 so kernels need no check.
     for (auto& mesh : out.meshes)
-      for (auto& p : mesh.primitives) {
-        size_t clamped = 0;
+      for (auto& p : mesh.primitives)
         for (size_t i = 0; i < p.joints.size(); ++i)
-          if (p.weights[i] == 0.0f && p.joints[i] != kUnweighted && p.joints[i] != 0) {
-            p.joints[i] = 0;
-            ++clamped;
-          }
-        (void)clamped;
-      }
+          if (p.weights[i] == 0.0f) p.joints[i] = 0;
     return true;
   }
 

@@ -567,19 +567,18 @@ struct Checker {
         }
       }
     // tinygltf marks index views itself, so a view used both ways shows only here.
+    auto shared = [&](const std::string& where, int acc) {
+      if (int v = m.accessors[acc].bufferView; v >= 0 && viewUse[v] == 3)
+        warn(where + ": bufferViews[" + std::to_string(v) + "] holds both vertex and index data");
+    };
     for (size_t mi = 0; mi < m.meshes.size(); ++mi)
-      for (size_t pi = 0; pi < m.meshes[mi].primitives.size(); ++pi)
-        for (const auto& [name, acc] : m.meshes[mi].primitives[pi].attributes)
-          if (int v = m.accessors[acc].bufferView; v >= 0 && viewUse[v] == 3)
-            warn(at("meshes", mi) + ".primitives[" + std::to_string(pi) + "].attributes." + name + ": bufferViews[" +
-                 std::to_string(v) + "] holds both vertex and index data");
-      for (size_t mi = 0; mi < m.meshes.size(); ++mi)
-        for (size_t pi = 0; pi < m.meshes[mi].primitives.size(); ++pi)
-          for (size_t t = 0; t < m.meshes[mi].primitives[pi].targets.size(); ++t)
-            for (const auto& [name, acc] : m.meshes[mi].primitives[pi].targets[t])
-              if (int v = m.accessors[acc].bufferView; v >= 0 && viewUse[v] == 3)
-                warn(at("meshes", mi) + ".primitives[" + std::to_string(pi) + "].targets[" + std::to_string(t) + "]." +
-                     name + ": bufferViews[" + std::to_string(v) + "] holds both vertex and index data");
+      for (size_t pi = 0; pi < m.meshes[mi].primitives.size(); ++pi) {
+        const auto& p = m.meshes[mi].primitives[pi];
+        std::string pw = at("meshes", mi) + ".primitives[" + std::to_string(pi) + "]";
+        for (const auto& [name, acc] : p.attributes) shared(pw + ".attributes." + name, acc);
+        for (size_t t = 0; t < p.targets.size(); ++t)
+          for (const auto& [name, acc] : p.targets[t]) shared(pw + ".targets[" + std::to_string(t) + "]." + name, acc);
+      }
   }
 
   void animationData() {

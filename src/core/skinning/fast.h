@@ -1,7 +1,8 @@
 #pragma once
-// The fast CPU kernels: same results as reference.h (to float rounding), vectorised across the
-// joint data with GCC vector extensions (AVX2+FMA picked at run time, SSE2 otherwise) and split
-// over threads. Joint data comes in the palettes computed once per frame.
+// The fast CPU kernels: same results as reference.h (to float rounding), eight vertices at a time
+// in GCC vector extensions with AVX2+FMA, picked at run time; a CPU without AVX2+FMA (or a
+// non-x86 build) runs the reference per vertex, which GCC's emulation of 8-wide vectors would
+// only slow down. Split over threads. Joint data comes in the palettes computed once per frame.
 #include <vector>
 
 #include "core/skinning/job.h"
