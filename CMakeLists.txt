@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(skinlab LANGUAGES CXX)
+project(skinlab LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -45,9 +45,11 @@ add_library(skin_core STATIC
   src/core/skinning/fast.cpp
   src/core/skinning/palette.cpp
   src/core/skinning/skin_model.cpp
+  src/core/skinning/influence_packing.cpp
   src/core/mesh/morph.cpp
   src/core/mesh/obj_writer.cpp
   src/core/mesh/measure.cpp
+  src/core/mesh/bounds.cpp
   src/core/rig/generate.cpp
   src/core/model_info.cpp
 )
@@ -60,8 +62,10 @@ target_link_libraries(skin_core PUBLIC glm::glm Threads::Threads PRIVATE nlohman
 # The SIMD kernels pick AVX2+FMA at run time; the rest stays baseline x86-64.
 set_source_files_properties(src/core/skinning/fast.cpp PROPERTIES COMPILE_OPTIONS "-O3;-fno-math-errno")
 
-add_executable(skinlab src/main.cpp src/cli/commands.cpp src/cli/args.cpp)
-target_link_libraries(skinlab PRIVATE skin_core)
+add_subdirectory(src/render)
+
+add_executable(skinlab src/main.cpp src/cli/commands.cpp src/cli/render_command.cpp src/cli/args.cpp)
+target_link_libraries(skinlab PRIVATE skin_core skin_render)
 
 if(SKINLAB_TESTS)
   enable_testing()

@@ -4,6 +4,7 @@ skinlab_packages=(
   build-essential cmake pkg-config
   libglm-dev libtinygltf-dev nlohmann-json3-dev libstb-dev
   libgtest-dev libbenchmark-dev
+  libosmesa6-dev libegl-dev libegl-mesa0 libglfw3-dev python3-glad
 )
 
 skinlab_install_deps() {

@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   if (command == "info") return skin::cli::runInfo(argc, argv);
   if (command == "bake") return skin::cli::runBake(argc, argv);
   if (command == "make-rigs") return skin::cli::runMakeRigs(argc, argv);
+  if (command == "render") return skin::cli::runRender(argc, argv);
   if (command == "--help" || command == "-h" || command == "help") {
     skin::cli::printUsage();
     return 0;

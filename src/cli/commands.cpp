@@ -82,6 +82,7 @@ void printUsage() {
                "usage: skinlab COMMAND [ARGS]   (skinlab COMMAND --help for details)\n"
                "  info MODEL                 what the model holds, and the importer's warnings\n"
                "  bake MODEL -o OUT.obj      the skinned mesh at a pose, as OBJ (see bake --help)\n"
+               "  render MODEL -o OUT.png    a GPU-skinned picture, headless (see render --help)\n"
                "  make-rigs [--output-dir D] write the project's own test rigs\n";
 }
 

@@ -6,6 +6,7 @@ namespace skin::cli {
 int runInfo(int argc, char** argv);
 int runBake(int argc, char** argv);
 int runMakeRigs(int argc, char** argv);
+int runRender(int argc, char** argv);
 void printUsage();
 
 }  // namespace skin::cli

@@ -1,0 +1,87 @@
+#pragma once
+// Move-only owners of GL object names: no copies, deleted when the owner goes. They assume the
+// context that made them is current when they die (the renderer outlives none of them).
+#include <string>
+#include <utility>
+
+#include "render/gl/gl.h"
+
+namespace skin::render::gl {
+
+template <void (*Delete)(GLuint)>
+class Name {
+ public:
+  Name() = default;
+  explicit Name(GLuint id) : id_(id) {}
+  Name(Name&& o) noexcept : id_(std::exchange(o.id_, 0)) {}
+  Name& operator=(Name&& o) noexcept {
+    if (this != &o) {
+      reset();
+      id_ = std::exchange(o.id_, 0);
+    }
+    return *this;
+  }
+  Name(const Name&) = delete;
+  Name& operator=(const Name&) = delete;
+  ~Name() { reset(); }
+  GLuint id() const { return id_; }
+  explicit operator bool() const { return id_ != 0; }
+  void reset() {
+    if (id_) Delete(id_);
+    id_ = 0;
+  }
+
+ private:
+  GLuint id_ = 0;
+};
+
+namespace detail {
+inline void deleteBuffer(GLuint id) { glDeleteBuffers(1, &id); }
+inline void deleteVertexArray(GLuint id) { glDeleteVertexArrays(1, &id); }
+inline void deleteTexture(GLuint id) { glDeleteTextures(1, &id); }
+inline void deleteFramebuffer(GLuint id) { glDeleteFramebuffers(1, &id); }
+inline void deleteRenderbuffer(GLuint id) { glDeleteRenderbuffers(1, &id); }
+inline void deleteProgram(GLuint id) { glDeleteProgram(id); }
+inline void deleteShader(GLuint id) { glDeleteShader(id); }
+inline void deleteQuery(GLuint id) { glDeleteQueries(1, &id); }
+}  // namespace detail
+
+using Buffer = Name<detail::deleteBuffer>;
+using VertexArray = Name<detail::deleteVertexArray>;
+using Texture = Name<detail::deleteTexture>;
+using Framebuffer = Name<detail::deleteFramebuffer>;
+using Renderbuffer = Name<detail::deleteRenderbuffer>;
+using Program = Name<detail::deleteProgram>;
+using Shader = Name<detail::deleteShader>;
+using Query = Name<detail::deleteQuery>;
+
+inline Buffer makeBuffer() {
+  GLuint id = 0;
+  glGenBuffers(1, &id);
+  return Buffer(id);
+}
+inline VertexArray makeVertexArray() {
+  GLuint id = 0;
+  glGenVertexArrays(1, &id);
+  return VertexArray(id);
+}
+inline Texture makeTexture() {
+  GLuint id = 0;
+  glGenTextures(1, &id);
+  return Texture(id);
+}
+inline Framebuffer makeFramebuffer() {
+  GLuint id = 0;
+  glGenFramebuffers(1, &id);
+  return Framebuffer(id);
+}
+inline Renderbuffer makeRenderbuffer() {
+  GLuint id = 0;
+  glGenRenderbuffers(1, &id);
+  return Renderbuffer(id);
+}
+
+// The first GL error since the last call, as text ("GL_INVALID_OPERATION"), or empty.
+std::string errorString();
+
+}  // namespace skin::render::gl

@@ -1,0 +1,91 @@
+#include "render/gl/program.h"
+
+#include <sstream>
+
+namespace skin::render::gl {
+
+std::string errorString() {
+  switch (glGetError()) {
+    case GL_NO_ERROR: return {};
+    case GL_INVALID_ENUM: return "GL_INVALID_ENUM";
+    case GL_INVALID_VALUE: return "GL_INVALID_VALUE";
+    case GL_INVALID_OPERATION: return "GL_INVALID_OPERATION";
+    case GL_INVALID_FRAMEBUFFER_OPERATION: return "GL_INVALID_FRAMEBUFFER_OPERATION";
+    case GL_OUT_OF_MEMORY: return "GL_OUT_OF_MEMORY";
+    default: return "GL error";
+  }
+}
+
+Result<std::string> expandIncludes(const std::string& name) {
+  const char* src = shaderSource(name);
+  if (!src) return Error{"shaders/" + name + ": no such shader in the binary"};
+  std::istringstream in(src);
+  std::string out, line;
+  int lineNo = 0;
+  while (std::getline(in, line)) {
+    ++lineNo;
+    if (line.rfind("#include \"", 0) == 0) {
+      std::string inc = line.substr(10, line.find('"', 10) - 10);
+      auto body = expandIncludes(inc);
+      if (!body) return Error{"shaders/" + name + ":" + std::to_string(lineNo) + ": " + body.error().message};
+      out += *body;
+      // Keep the driver's line numbers meaningful for the including file.
+      out += "#line " + std::to_string(lineNo + 1) + "\n";
+    } else {
+      out += line + "\n";
+    }
+  }
+  return out;
+}
+
+namespace {
+Result<Shader> compile(GLenum type, const std::string& file) {
+  auto src = expandIncludes(file);
+  if (!src) return src.error();
+  Shader s(glCreateShader(type));
+  const char* text = src->c_str();
+  glShaderSource(s.id(), 1, &text, nullptr);
+  glCompileShader(s.id());
+  GLint ok = 0;
+  glGetShaderiv(s.id(), GL_COMPILE_STATUS, &ok);
+  if (!ok) {
+    GLint len = 0;
+    glGetShaderiv(s.id(), GL_INFO_LOG_LENGTH, &len);
+    std::string log(static_cast<size_t>(std::max(len, 1)), '\0');
+    glGetShaderInfoLog(s.id(), len, nullptr, log.data());
+    return Error{"shaders/" + file + ": compile failed:\n" + log};
+  }
+  return s;
+}
+}  // namespace
+
+Result<Program> buildProgram(const ProgramSpec& spec) {
+  auto vs = compile(GL_VERTEX_SHADER, spec.vertex);
+  if (!vs) return vs.error();
+  Result<Shader> fs = Shader();
+  if (!spec.fragment.empty()) {
+    fs = compile(GL_FRAGMENT_SHADER, spec.fragment);
+    if (!fs) return fs.error();
+  }
+  Program p(glCreateProgram());
+  glAttachShader(p.id(), vs->id());
+  if (*fs) glAttachShader(p.id(), fs->id());
+  if (!spec.feedbackVaryings.empty()) {
+    std::vector<const char*> names;
+    for (const auto& v : spec.feedbackVaryings) names.push_back(v.c_str());
+    glTransformFeedbackVaryings(p.id(), static_cast<GLsizei>(names.size()), names.data(), GL_INTERLEAVED_ATTRIBS);
+  }
+  glLinkProgram(p.id());
+  GLint ok = 0;
+  glGetProgramiv(p.id(), GL_LINK_STATUS, &ok);
+  if (!ok) {
+    GLint len = 0;
+    glGetProgramiv(p.id(), GL_INFO_LOG_LENGTH, &len);
+    std::string log(static_cast<size_t>(std::max(len, 1)), '\0');
+    glGetProgramInfoLog(p.id(), len, nullptr, log.data());
+    return Error{"shaders/" + spec.vertex + (spec.fragment.empty() ? "" : " + " + spec.fragment) + ": link failed:\n" + log};
+  }
+  return p;
+}
+
+}  // namespace skin::render::gl

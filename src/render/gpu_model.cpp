@@ -1,0 +1,180 @@
+#include "render/gpu_model.h"
+
+#include <stb_image.h>
+
+#include "core/mesh/morph.h"
+#include "core/skinning/influence_packing.h"
+#include "core/skinning/palette.h"
+#include "core/util/text.h"
+#include "render/gl/attributes.h"
+
+namespace skin::render {
+namespace {
+
+template <class T>
+void arrayBuffer(gl::Buffer& b, const std::vector<T>& data, GLenum usage = GL_STATIC_DRAW) {
+  b = gl::makeBuffer();
+  glBindBuffer(GL_ARRAY_BUFFER, b.id());
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(data.size() * sizeof(T)), data.data(), usage);
+}
+
+void floatAttribute(GLuint location, const gl::Buffer& b, int components, int stride, size_t offset) {
+  glBindBuffer(GL_ARRAY_BUFFER, b.id());
+  glEnableVertexAttribArray(location);
+  glVertexAttribPointer(location, components, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<const void*>(offset));
+}
+
+GLenum glMode(PrimitiveMode m) {
+  switch (m) {
+    case PrimitiveMode::Points: return GL_POINTS;
+    case PrimitiveMode::Lines: return GL_LINES;
+    case PrimitiveMode::LineLoop: return GL_LINE_LOOP;
+    case PrimitiveMode::LineStrip: return GL_LINE_STRIP;
+    case PrimitiveMode::TriangleStrip: return GL_TRIANGLE_STRIP;
+    case PrimitiveMode::TriangleFan: return GL_TRIANGLE_FAN;
+    default: return GL_TRIANGLES;
+  }
+}
+
+// sRGB colour textures with mipmaps, decoded from the file's PNG/JPEG bytes.
+gl::Texture decodeImage(const Image& im, std::string& error) {
+  int w = 0, h = 0, comp = 0;
+  stbi_uc* pixels = stbi_load_from_memory(im.encoded.data(), static_cast<int>(im.encoded.size()), &w, &h, &comp, 4);
+  if (!pixels) {
+    error = stbi_failure_reason() ? stbi_failure_reason() : "undecodable";
+    return {};
+  }
+  gl::Texture t = gl::makeTexture();
+  glBindTexture(GL_TEXTURE_2D, t.id());
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_SRGB8_ALPHA8, w, h, 0, GL_RGBA, GL_UNSIGNED_BYTE, pixels);
+  glGenerateMipmap(GL_TEXTURE_2D);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
+  stbi_image_free(pixels);
+  return t;
+}
+
+}  // namespace
+
+Result<std::unique_ptr<GpuModel>> GpuModel::upload(const Model& model, Warnings& warnings) {
+  auto gpu = std::make_unique<GpuModel>();
+  const std::string file = fileNameOf(model.path);
+  for (size_t i = 0; i < model.images.size(); ++i) {
+    std::string error;
+    gpu->images_.push_back(model.images[i].encoded.empty() ? gl::Texture() : decodeImage(model.images[i], error));
+    if (!error.empty()) warnings.add(file + ": images[" + std::to_string(i) + "]: cannot decode (" + error + "); drawn untextured");
+  }
+  for (const auto& t : model.textures) gpu->textureImage_.push_back(t.image);
+
+  auto add = [&](int node, int p, int skinIndex, const uint16_t* joints) {
+    const Primitive& prim = model.meshes[model.nodes[node].mesh].primitives[p];
+    if (prim.positions.empty()) return;
+    GpuDraw d;
+    d.node = node;
+    d.primitive = p;
+    d.skin = skinIndex;
+    d.material = prim.material;
+    d.vertexCount = prim.vertexCount();
+    d.mode = glMode(prim.mode);
+    d.morphed = !prim.targets.empty();
+    d.hasNormals = !prim.normals.empty();
+    d.vao = gl::makeVertexArray();
+    glBindVertexArray(d.vao.id());
+    const GLenum dynamic = d.morphed ? GL_DYNAMIC_DRAW : GL_STATIC_DRAW;
+    arrayBuffer(d.positions, prim.positions, dynamic);
+    floatAttribute(attr::kPosition, d.positions, 3, 0, 0);
+    // Missing normals: a placeholder keeps one vertex layout; the fragment shader shades flat.
+    arrayBuffer(d.normals, prim.normals.empty() ? std::vector<glm::vec3>(d.vertexCount, glm::vec3(0, 1, 0)) : prim.normals,
+                dynamic);
+    floatAttribute(attr::kNormal, d.normals, 3, 0, 0);
+    if (!prim.texcoords.empty()) {
+      arrayBuffer(d.texcoords, prim.texcoords);
+      floatAttribute(attr::kTexcoord, d.texcoords, 2, 0, 0);
+    } else {
+      glVertexAttrib2f(attr::kTexcoord, 0, 0);
+    }
+    if (skinIndex >= 0) {
+      PackedInfluences packed = packInfluences(joints, prim.weights.data(), d.vertexCount, prim.influences);
+      if (packed.reducedVertices)
+        warnings.add(file + ": meshes[" + std::to_string(model.nodes[node].mesh) + "].primitives[" + std::to_string(p) +
+                     "]: " + std::to_string(packed.reducedVertices) +
+                     " vertices have more than 8 influences; the GPU uses their 8 largest, renormalized");
+      arrayBuffer(d.joints, packed.joints);
+      glBindBuffer(GL_ARRAY_BUFFER, d.joints.id());
+      for (GLuint set = 0; set < 2; ++set) {
+        glEnableVertexAttribArray(attr::kJoints0 + set);
+        // Integer attributes: the shader reads uvec4, never floats.
+        glVertexAttribIPointer(attr::kJoints0 + set, 4, GL_UNSIGNED_SHORT, 16, reinterpret_cast<const void*>(8 * size_t(set)));
+      }
+      arrayBuffer(d.weights, packed.weights);
+      for (GLuint set = 0; set < 2; ++set) floatAttribute(attr::kWeights0 + set, d.weights, 4, 32, 16 * size_t(set));
+    } else {
+      glVertexAttribI4ui(attr::kJoints0, 0, 0, 0, 0);
+      glVertexAttribI4ui(attr::kJoints1, 0, 0, 0, 0);
+      glVertexAttrib4f(attr::kWeights0, 0, 0, 0, 0);
+      glVertexAttrib4f(attr::kWeights1, 0, 0, 0, 0);
+    }
+    if (!prim.indices.empty()) {
+      d.indices = gl::makeBuffer();
+      glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, d.indices.id());
+      glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(prim.indices.size() * 4), prim.indices.data(),
+                   GL_STATIC_DRAW);
+      d.indexed = true;
+      d.elementCount = static_cast<GLsizei>(prim.indices.size());
+    } else {
+      d.elementCount = static_cast<GLsizei>(d.vertexCount);
+    }
+    glBindVertexArray(0);
+    gpu->draws_.push_back(std::move(d));
+  };
+
+  for (const SkinnedDraw& s : skinnedDraws(model)) add(s.node, s.primitive, s.skin, s.joints(model));
+  // Everything else the default scene holds is drawn rigidly with its node (RobotExpressive's
+  // body parts hang under joints this way).
+  for (int n : model.sceneNodes()) {
+    const Node& node = model.nodes[n];
+    if (node.mesh < 0) continue;
+    const auto& prims = model.meshes[node.mesh].primitives;
+    for (size_t p = 0; p < prims.size(); ++p)
+      if (node.skin < 0 || !prims[p].influences) add(n, static_cast<int>(p), -1, nullptr);
+  }
+  for (const auto& d : gpu->draws_)
+    if (d.skin >= 0 && !gpu->jointTextures_.count(d.skin)) gpu->jointTextures_[d.skin] = std::make_unique<JointTexture>();
+  if (std::string e = gl::errorString(); !e.empty()) return Error{file + ": uploading to the GPU failed (" + e + ")"};
+  return gpu;
+}
+
+void GpuModel::update(const Model& model, const Pose& pose) {
+  const std::vector<glm::mat4> world = worldTransforms(model, pose);
+  for (auto& [skin, texture] : jointTextures_) {
+    std::vector<glm::mat4> m = jointMatrices(model, skin, world);
+    texture->upload(m, makeDqsPalette(m));
+  }
+  MorphedAttributes morphed;
+  for (auto& d : draws_) {
+    d.world = world[d.node];
+    if (!d.morphed) continue;
+    const Primitive& prim = model.meshes[model.nodes[d.node].mesh].primitives[d.primitive];
+    const bool any = applyMorphTargets(prim, pose.morphWeights[d.node], morphed);
+    const auto& p = any ? morphed.positions : prim.positions;
+    glBindBuffer(GL_ARRAY_BUFFER, d.positions.id());
+    glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(p.size() * sizeof(glm::vec3)), p.data());
+    if (!prim.normals.empty()) {
+      const auto& n = any ? morphed.normals : prim.normals;
+      glBindBuffer(GL_ARRAY_BUFFER, d.normals.id());
+      glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(n.size() * sizeof(glm::vec3)), n.data());
+    }
+  }
+  glBindBuffer(GL_ARRAY_BUFFER, 0);
+}
+
+GLuint GpuModel::texture(int t) const {
+  if (t < 0 || t >= static_cast<int>(textureImage_.size())) return 0;
+  int im = textureImage_[t];
+  return im >= 0 && im < static_cast<int>(images_.size()) ? images_[im].id() : 0;
+}
+
+}  // namespace skin::render

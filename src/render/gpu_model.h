@@ -1,0 +1,54 @@
+#pragma once
+// A model's meshes on the GPU: one vertex array per drawn (node, primitive), with the fixed
+// attribute layout, material textures decoded with stb_image, and per-skin joint textures that
+// update() refreshes for a pose. The CPU model stays the truth; this mirrors it.
+#include <map>
+#include <memory>
+#include <vector>
+
+#include "core/model.h"
+#include "core/rig/pose.h"
+#include "core/skinning/skin_model.h"
+#include "core/util/result.h"
+#include "render/gl/objects.h"
+#include "render/joint_texture.h"
+
+namespace skin::render {
+
+struct GpuDraw {
+  int node = -1;
+  int primitive = -1;
+  int skin = -1;  // -1: rigid, placed by the node's world transform
+  int material = -1;
+  size_t vertexCount = 0;
+  gl::VertexArray vao;
+  gl::Buffer positions, normals, texcoords, joints, weights, indices;
+  GLenum mode = GL_TRIANGLES;
+  GLsizei elementCount = 0;  // indices, or vertices when not indexed
+  bool indexed = false;
+  bool morphed = false;  // positions/normals re-uploaded per pose
+  bool hasNormals = true;  // false: the fragment shader derives flat normals
+  glm::mat4 world{1.0f};  // rigid draws: world from mesh, refreshed by update()
+};
+
+class GpuModel {
+ public:
+  // Uploads everything the default scene draws. Vertices with more than 8 influences are
+  // reduced to their 8 largest (renormalised), with a warning.
+  static Result<std::unique_ptr<GpuModel>> upload(const Model& model, Warnings& warnings);
+
+  // Joint textures and morphed vertices for `pose`; rigid draws get their node's world matrix.
+  void update(const Model& model, const Pose& pose);
+
+  std::vector<GpuDraw>& draws() { return draws_; }
+  const JointTexture& joints(int skin) const { return *jointTextures_.at(skin); }
+  GLuint texture(int textureIndex) const;  // 0 when the texture has no decodable image
+
+ private:
+  std::vector<GpuDraw> draws_;
+  std::map<int, std::unique_ptr<JointTexture>> jointTextures_;
+  std::vector<gl::Texture> images_;  // per model image; 0-name when undecodable
+  std::vector<int> textureImage_;    // model texture -> image
+};
+
+}  // namespace skin::render

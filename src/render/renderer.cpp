@@ -1,0 +1,177 @@
+#include "render/renderer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <set>
+
+#include "render/gl/attributes.h"
+#include "render/gl/program.h"
+
+namespace skin::render {
+
+Result<std::unique_ptr<Renderer>> Renderer::create() {
+  auto r = std::make_unique<Renderer>();
+  auto shaded = gl::buildProgram({"draw.vert", "shade.frag", {}});
+  if (!shaded) return shaded.error();
+  auto overlay = gl::buildProgram({"overlay.vert", "overlay.frag", {}});
+  if (!overlay) return overlay.error();
+  r->shaded_ = std::move(*shaded);
+  r->overlay_ = std::move(*overlay);
+  r->overlayVao_ = gl::makeVertexArray();
+  r->overlayVbo_ = gl::makeBuffer();
+  glBindVertexArray(r->overlayVao_.id());
+  glBindBuffer(GL_ARRAY_BUFFER, r->overlayVbo_.id());
+  glEnableVertexAttribArray(attr::kPosition);
+  glVertexAttribPointer(attr::kPosition, 3, GL_FLOAT, GL_FALSE, 28, nullptr);
+  glEnableVertexAttribArray(attr::kColor);
+  glVertexAttribPointer(attr::kColor, 4, GL_FLOAT, GL_FALSE, 28, reinterpret_cast<const void*>(12));
+  glBindVertexArray(0);
+  return r;
+}
+
+Status Renderer::ensureTarget(int w, int h) {
+  if (w == targetW_ && h == targetH_ && msaaFbo_) return Ok{};
+  GLint maxSamples = 0;
+  glGetIntegerv(GL_MAX_SAMPLES, &maxSamples);
+  const GLsizei samples = std::min<GLint>(4, maxSamples);
+  msaaFbo_ = gl::makeFramebuffer();
+  msaaColor_ = gl::makeRenderbuffer();
+  msaaDepth_ = gl::makeRenderbuffer();
+  glBindRenderbuffer(GL_RENDERBUFFER, msaaColor_.id());
+  glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_RGBA8, w, h);
+  glBindRenderbuffer(GL_RENDERBUFFER, msaaDepth_.id());
+  glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_DEPTH_COMPONENT24, w, h);
+  glBindFramebuffer(GL_FRAMEBUFFER, msaaFbo_.id());
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, msaaColor_.id());
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, msaaDepth_.id());
+  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+    return Error{"render: the " + std::to_string(w) + "x" + std::to_string(h) + " multisampled framebuffer is incomplete"};
+  resolveFbo_ = gl::makeFramebuffer();
+  resolveColor_ = gl::makeRenderbuffer();
+  glBindRenderbuffer(GL_RENDERBUFFER, resolveColor_.id());
+  glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, w, h);
+  glBindFramebuffer(GL_FRAMEBUFFER, resolveFbo_.id());
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, resolveColor_.id());
+  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+    return Error{"render: the resolve framebuffer is incomplete"};
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  targetW_ = w;
+  targetH_ = h;
+  return Ok{};
+}
+
+void Renderer::draw(const Model& model, GpuModel& gpu, const Pose& pose, const Camera& camera, const DrawSettings& s,
+                    int w, int h) {
+  glViewport(0, 0, w, h);
+  // The background is given in display values; the framebuffer holds encoded values already.
+  glClearColor(s.background.x, s.background.y, s.background.z, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
+  glDisable(GL_BLEND);
+  const float aspect = static_cast<float>(w) / static_cast<float>(std::max(h, 1));
+  const glm::mat4 viewProj = camera.projection(aspect) * camera.view();
+  glUseProgram(shaded_.id());
+  gl::Uniforms u(shaded_.id());
+  u.set("u_viewProj", viewProj);
+  u.set("u_eye", camera.eye());
+  u.set("u_exposure", s.exposure);
+  u.set("u_tonemap", static_cast<int>(s.tonemap));
+  u.set("u_weightView", s.weightView ? 1 : 0);
+  u.set("u_baseColorTexture", 1);
+  for (GpuDraw& d : gpu.draws()) {
+    const bool skinned = d.skin >= 0 && s.skinning;
+    if (skinned) gpu.joints(d.skin).bind(shaded_.id(), 0);
+    u.set("u_method", skinned ? (s.method == Method::Dqs ? 2 : 1) : 0);
+    u.set("u_model", d.world);
+    // Skins number their joints themselves; find the chosen node's slot in this draw's skin.
+    int slot = -1;
+    if (s.weightView && skinned) {
+      const auto& joints = model.skins[d.skin].joints;
+      auto it = std::find(joints.begin(), joints.end(), s.weightNode);
+      slot = it == joints.end() ? static_cast<int>(joints.size()) + 1 : static_cast<int>(it - joints.begin());
+    }
+    u.set("u_weightJoint", slot);
+    const Material* mat = d.material >= 0 && d.material < static_cast<int>(model.materials.size())
+                              ? &model.materials[d.material]
+                              : nullptr;
+    glm::vec4 base = mat ? mat->baseColorFactor : glm::vec4(0.8f, 0.8f, 0.8f, 1.0f);
+    GLuint tex = mat && d.texcoords ? gpu.texture(mat->baseColorTexture) : 0;
+    u.set("u_baseColor", base);
+    u.set("u_hasTexture", tex ? 1 : 0);
+    u.set("u_flatNormals", d.hasNormals ? 0 : 1);
+    u.set("u_alphaCutoff", mat && mat->alphaMode == 1 ? mat->alphaCutoff : -1.0f);
+    glActiveTexture(GL_TEXTURE1);
+    glBindTexture(GL_TEXTURE_2D, tex);
+    // Culling would hide the insides of open meshes; the shader lights back faces like front ones.
+    glDisable(GL_CULL_FACE);
+    glBindVertexArray(d.vao.id());
+    if (!d.texcoords) glVertexAttrib2f(attr::kTexcoord, 0.0f, 0.0f);
+    if (d.indexed)
+      glDrawElements(d.mode, d.elementCount, GL_UNSIGNED_INT, nullptr);
+    else
+      glDrawArrays(d.mode, 0, d.elementCount);
+  }
+  glBindVertexArray(0);
+  if (s.skeleton) drawSkeleton(model, pose, viewProj);
+}
+
+void Renderer::drawSkeleton(const Model& model, const Pose& pose, const glm::mat4& viewProj) {
+  const auto world = worldTransforms(model, pose);
+  std::set<int> joints;
+  for (const auto& skin : model.skins) joints.insert(skin.joints.begin(), skin.joints.end());
+  std::vector<float> lines, points;
+  auto push = [](std::vector<float>& v, glm::vec3 p, glm::vec4 c) { v.insert(v.end(), {p.x, p.y, p.z, c.x, c.y, c.z, c.w}); };
+  const glm::vec4 bone(1.0f, 0.62f, 0.15f, 1.0f), joint(1.0f, 0.95f, 0.6f, 1.0f);
+  for (int j : joints) {
+    glm::vec3 p(world[j][3]);
+    push(points, p, joint);
+    int parent = model.nodes[j].parent;
+    if (parent >= 0 && joints.count(parent)) {
+      push(lines, glm::vec3(world[parent][3]), bone);
+      push(lines, p, bone);
+    }
+  }
+  glDisable(GL_DEPTH_TEST);  // on top of the mesh
+  glUseProgram(overlay_.id());
+  gl::Uniforms(overlay_.id()).set("u_viewProj", viewProj);
+  glEnable(GL_PROGRAM_POINT_SIZE);
+  glBindVertexArray(overlayVao_.id());
+  glBindBuffer(GL_ARRAY_BUFFER, overlayVbo_.id());
+  gl::Uniforms(overlay_.id()).set("u_pointSize", 7.0f);
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(lines.size() * 4), lines.data(), GL_STREAM_DRAW);
+  glDrawArrays(GL_LINES, 0, static_cast<GLsizei>(lines.size() / 7));
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(points.size() * 4), points.data(), GL_STREAM_DRAW);
+  glDrawArrays(GL_POINTS, 0, static_cast<GLsizei>(points.size() / 7));
+  glBindVertexArray(0);
+  glEnable(GL_DEPTH_TEST);
+}
+
+Result<RgbaImage> Renderer::renderImage(const Model& model, GpuModel& gpu, const Pose& pose, const Camera& camera,
+                                        const DrawSettings& s, int w, int h) {
+  if (Status t = ensureTarget(w, h); !t) return t.error();
+  glBindFramebuffer(GL_FRAMEBUFFER, msaaFbo_.id());
+  draw(model, gpu, pose, camera, s, w, h);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, msaaFbo_.id());
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolveFbo_.id());
+  glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, resolveFbo_.id());
+  RgbaImage im(w, h);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, im.pixels.data());
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  // GL's rows run bottom to top.
+  std::vector<uint8_t> row(size_t(w) * 4);
+  for (int y = 0; y < h / 2; ++y) {
+    uint8_t* a = &im.pixels[size_t(y) * w * 4];
+    uint8_t* b = &im.pixels[size_t(h - 1 - y) * w * 4];
+    std::memcpy(row.data(), a, row.size());
+    std::memcpy(a, b, row.size());
+    std::memcpy(b, row.data(), row.size());
+  }
+  if (std::string e = gl::errorString(); !e.empty()) return Error{"render: " + e};
+  return im;
+}
+
+}  // namespace skin::render

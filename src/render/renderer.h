@@ -1,0 +1,53 @@
+#pragma once
+// Draws a posed model with GPU skinning into an offscreen framebuffer (4x multisampled) and
+// reads it back; the same draw path serves the viewer's window later.
+#include <memory>
+
+#include "core/model.h"
+#include "core/rig/pose.h"
+#include "core/skinning/skin_model.h"
+#include "render/camera.h"
+#include "render/gl/objects.h"
+#include "render/gpu_model.h"
+#include "render/image.h"
+
+namespace skin::render {
+
+enum class Tonemap { None = 0, Reinhard = 1, Aces = 2 };
+
+struct DrawSettings {
+  Method method = Method::Lbs;
+  bool skinning = true;      // false draws every mesh rigidly with its node (the benchmark's baseline)
+  bool weightView = false;   // colour by the weight of the joint node `weightNode`
+  int weightNode = -1;
+  bool skeleton = false;     // joints as points, bones as lines, on top
+  float exposure = 1.0f;
+  Tonemap tonemap = Tonemap::Reinhard;
+  glm::vec3 background{0.32f, 0.34f, 0.37f};  // neutral grey, display values
+};
+
+class Renderer {
+ public:
+  static Result<std::unique_ptr<Renderer>> create();
+
+  // Draws into the currently bound framebuffer (size w x h); `gpu` must be update()d for `pose`.
+  void draw(const Model& model, GpuModel& gpu, const Pose& pose, const Camera& camera, const DrawSettings& settings,
+            int width, int height);
+
+  // Renders offscreen and reads back.
+  Result<RgbaImage> renderImage(const Model& model, GpuModel& gpu, const Pose& pose, const Camera& camera,
+                                const DrawSettings& settings, int width, int height);
+
+ private:
+  void drawSkeleton(const Model& model, const Pose& pose, const glm::mat4& viewProj);
+  Status ensureTarget(int width, int height);
+
+  gl::Program shaded_, overlay_;
+  gl::Framebuffer msaaFbo_, resolveFbo_;
+  gl::Renderbuffer msaaColor_, msaaDepth_, resolveColor_;
+  gl::VertexArray overlayVao_;
+  gl::Buffer overlayVbo_;
+  int targetW_ = 0, targetH_ = 0;
+};
+
+}  // namespace skin::render
