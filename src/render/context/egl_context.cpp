@@ -57,12 +57,15 @@ Result<std::unique_ptr<Context>> createEglContext(const ContextRequest&) {
   EGLDisplay d = openDisplay();
   if (d == EGL_NO_DISPLAY) return Error{"egl: no surfaceless or device display"};
   if (!eglBindAPI(EGL_OPENGL_API)) return Error{eglError("eglBindAPI(OpenGL)")};
-  const EGLint configAttribs[] = {EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_NONE};
+  // No surface is ever made (skinlab draws into framebuffers), but configs must name a surface
+  // type: pbuffer is what the surfaceless and device platforms offer.
+  const EGLint configAttribs[] = {EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_NONE};
   EGLConfig config;
   EGLint n = 0;
   if (!eglChooseConfig(d, configAttribs, &config, 1, &n) || n == 0) {
+    std::string e = n == 0 ? "egl: no config offers desktop OpenGL" : eglError("eglChooseConfig");
     eglTerminate(d);
-    return Error{eglError("eglChooseConfig")};
+    return Error{e};
   }
   const EGLint ctxAttribs[] = {EGL_CONTEXT_MAJOR_VERSION, 3, EGL_CONTEXT_MINOR_VERSION, 3,
                                EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE};

@@ -39,11 +39,9 @@ Result<std::string> expandIncludes(const std::string& name) {
 }
 
 namespace {
-Result<Shader> compile(GLenum type, const std::string& file) {
-  auto src = expandIncludes(file);
-  if (!src) return src.error();
+Result<Shader> compile(GLenum type, const std::string& source, const std::string& label) {
   Shader s(glCreateShader(type));
-  const char* text = src->c_str();
+  const char* text = source.c_str();
   glShaderSource(s.id(), 1, &text, nullptr);
   glCompileShader(s.id());
   GLint ok = 0;
@@ -53,26 +51,27 @@ Result<Shader> compile(GLenum type, const std::string& file) {
     glGetShaderiv(s.id(), GL_INFO_LOG_LENGTH, &len);
     std::string log(static_cast<size_t>(std::max(len, 1)), '\0');
     glGetShaderInfoLog(s.id(), len, nullptr, log.data());
-    return Error{"shaders/" + file + ": compile failed:\n" + log};
+    return Error{label + ": compile failed:\n" + log};
   }
   return s;
 }
 }  // namespace
 
-Result<Program> buildProgram(const ProgramSpec& spec) {
-  auto vs = compile(GL_VERTEX_SHADER, spec.vertex);
+Result<Program> buildProgramFromSource(const std::string& vertex, const std::string& fragment,
+                                       const std::vector<std::string>& feedbackVaryings, const std::string& label) {
+  auto vs = compile(GL_VERTEX_SHADER, vertex, label);
   if (!vs) return vs.error();
   Result<Shader> fs = Shader();
-  if (!spec.fragment.empty()) {
-    fs = compile(GL_FRAGMENT_SHADER, spec.fragment);
+  if (!fragment.empty()) {
+    fs = compile(GL_FRAGMENT_SHADER, fragment, label);
     if (!fs) return fs.error();
   }
   Program p(glCreateProgram());
   glAttachShader(p.id(), vs->id());
   if (*fs) glAttachShader(p.id(), fs->id());
-  if (!spec.feedbackVaryings.empty()) {
+  if (!feedbackVaryings.empty()) {
     std::vector<const char*> names;
-    for (const auto& v : spec.feedbackVaryings) names.push_back(v.c_str());
+    for (const auto& v : feedbackVaryings) names.push_back(v.c_str());
     glTransformFeedbackVaryings(p.id(), static_cast<GLsizei>(names.size()), names.data(), GL_INTERLEAVED_ATTRIBS);
   }
   glLinkProgram(p.id());
@@ -83,9 +82,22 @@ Result<Program> buildProgram(const ProgramSpec& spec) {
     glGetProgramiv(p.id(), GL_INFO_LOG_LENGTH, &len);
     std::string log(static_cast<size_t>(std::max(len, 1)), '\0');
     glGetProgramInfoLog(p.id(), len, nullptr, log.data());
-    return Error{"shaders/" + spec.vertex + (spec.fragment.empty() ? "" : " + " + spec.fragment) + ": link failed:\n" + log};
+    return Error{label + ": link failed:\n" + log};
   }
   return p;
+}
+
+Result<Program> buildProgram(const ProgramSpec& spec) {
+  auto vs = expandIncludes(spec.vertex);
+  if (!vs) return vs.error();
+  std::string fs;
+  if (!spec.fragment.empty()) {
+    auto f = expandIncludes(spec.fragment);
+    if (!f) return f.error();
+    fs = std::move(*f);
+  }
+  return buildProgramFromSource(*vs, fs, spec.feedbackVaryings,
+                                "shaders/" + spec.vertex + (spec.fragment.empty() ? "" : " + " + spec.fragment));
 }
 
 }  // namespace skin::render::gl

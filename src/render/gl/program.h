@@ -26,6 +26,10 @@ struct ProgramSpec {
 // Compiles and links; the error carries the driver's log and the file it came from.
 Result<Program> buildProgram(const ProgramSpec& spec);
 
+// The same from source text; `label` names the sources in errors.
+Result<Program> buildProgramFromSource(const std::string& vertex, const std::string& fragment,
+                                       const std::vector<std::string>& feedbackVaryings, const std::string& label);
+
 class Uniforms {
  public:
   explicit Uniforms(GLuint program) : program_(program) {}

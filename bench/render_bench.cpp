@@ -1,0 +1,88 @@
+// Frames per second on the headless path (OSMesa/llvmpipe unless a GPU context is given) for
+// each shared model with LBS, DQS and no skinning, at 640x480 with read-back. The unskinned
+// draw of the same model in the same run is the reference to compare the skinned rows with.
+#include <benchmark/benchmark.h>
+
+#include <filesystem>
+
+#include "core/anim/sample.h"
+#include "core/gltf/import.h"
+#include "core/mesh/bounds.h"
+#include "render/context/context.h"
+#include "render/gpu_model.h"
+#include "render/renderer.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace skin;
+
+constexpr int kWidth = 640, kHeight = 480;
+render::Context& context() {
+  static auto c = [] {
+    render::ContextRequest r;
+    r.backend = std::getenv("SKINLAB_BENCH_BACKEND") ? std::getenv("SKINLAB_BENCH_BACKEND") : "auto";
+    auto made = render::createContext(r);
+    if (!made) {
+      std::fprintf(stderr, "%s\n", made.error().message.c_str());
+      std::exit(1);
+    }
+    return std::move(*made);
+  }();
+  return *c;
+}
+
+void renderFrames(benchmark::State& state, const std::string& path, int mode) {
+  context();
+  Warnings w;
+  auto model = importGltf(path, w);
+  if (!model) return state.SkipWithError(model.error().message.c_str());
+  auto gpu = render::GpuModel::upload(*model, w);
+  auto renderer = render::Renderer::create();
+  if (!gpu || !renderer) return state.SkipWithError("GPU upload or shaders failed");
+  Pose pose = restPose(*model);
+  const Animation* anim = model->animations.empty() ? nullptr : &model->animations[0];
+  render::DrawSettings s;
+  s.skinning = mode != 0;
+  s.method = mode == 2 ? Method::Dqs : Method::Lbs;
+  render::Camera cam = render::frame(posedBounds(*model, pose, Method::Lbs), 30, 15, float(kWidth) / kHeight);
+  int frame = 0;
+  for (auto _ : state) {
+    // A new pose every frame: joint upload and skinning are part of the cost.
+    if (anim) applyAnimation(*model, *anim, anim->start + 0.01f * (frame++ % 100) * anim->duration(), pose);
+    (*gpu)->update(*model, pose);
+    auto im = (*renderer)->renderImage(*model, **gpu, pose, cam, s, kWidth, kHeight);
+    benchmark::DoNotOptimize(im);
+  }
+  state.counters["fps"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+
+void registerAll() {
+  const fs::path shared = fs::path(SKINLAB_SHARED_DIR) / "assets";
+  std::vector<std::string> files;
+  if (fs::exists(shared))
+    for (const auto& e : fs::recursive_directory_iterator(shared))
+      if (e.path().extension() == ".glb") files.push_back(e.path().string());
+  files.push_back(std::string(SKINLAB_ASSETS_DIR) + "/candy_wrapper.glb");
+  std::sort(files.begin(), files.end());
+  for (const auto& f : files) {
+    const std::string name = fs::path(f).stem().string();
+    for (int mode : {0, 1, 2}) {
+      const char* m = mode == 0 ? "unskinned" : mode == 1 ? "lbs" : "dqs";
+      benchmark::RegisterBenchmark(("BM_Render/" + name + "/" + m).c_str(),
+                                   [f, mode](benchmark::State& st) { renderFrames(st, f, mode); })
+          ->Unit(benchmark::kMillisecond)
+          ->UseRealTime();
+    }
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  registerAll();
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
