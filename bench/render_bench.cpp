@@ -1,11 +1,10 @@
-// Frames per second on the headless path (OSMesa/llvmpipe unless a GPU context is given) for
-// each shared model with LBS, DQS and no skinning, at 640x480 with read-back. The unskinned
-// draw of the same model in the same run is the reference to compare the skinned rows with.
+// Frames per second on the headless path (EGL or OSMesa; llvmpipe without a GPU) for each shared
+// model with LBS, DQS and no skinning, at 640x480 with read-back. The unskinned draw of the same
+// model in the same run is the reference to compare the skinned rows with.
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
 
-#include "core/anim/sample.h"
 #include "core/gltf/import.h"
 #include "core/mesh/bounds.h"
 #include "render/context/context.h"
@@ -40,16 +39,16 @@ void renderFrames(benchmark::State& state, const std::string& path, int mode) {
   auto gpu = render::GpuModel::upload(*model, w);
   auto renderer = render::Renderer::create();
   if (!gpu || !renderer) return state.SkipWithError("GPU upload or shaders failed");
-  Pose pose = restPose(*model);
-  const Animation* anim = model->animations.empty() ? nullptr : &model->animations[0];
+  // At the bind pose all three modes draw the same picture (for a single-skin model), so the
+  // rows differ by the vertex work of skinning and not by how many pixels the pose covers,
+  // which dominates on a software rasterizer.
+  Pose pose = model->skins.empty() ? restPose(*model) : bindPose(*model, 0);
   render::DrawSettings s;
   s.skinning = mode != 0;
   s.method = mode == 2 ? Method::Dqs : Method::Lbs;
   render::Camera cam = render::frame(posedBounds(*model, pose, Method::Lbs), 30, 15, float(kWidth) / kHeight);
-  int frame = 0;
   for (auto _ : state) {
-    // A new pose every frame: joint upload and skinning are part of the cost.
-    if (anim) applyAnimation(*model, *anim, anim->start + 0.01f * (frame++ % 100) * anim->duration(), pose);
+    // The joint upload is part of every frame's cost, as when animating.
     (*gpu)->update(*model, pose);
     auto im = (*renderer)->renderImage(*model, **gpu, pose, cam, s, kWidth, kHeight);
     benchmark::DoNotOptimize(im);

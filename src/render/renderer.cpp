@@ -84,7 +84,8 @@ void Renderer::draw(const Model& model, GpuModel& gpu, const Pose& pose, const C
     const bool skinned = d.skin >= 0 && s.skinning;
     if (skinned) gpu.joints(d.skin).bind(shaded_.id(), 0);
     u.set("u_method", skinned ? (s.method == Method::Dqs ? 2 : 1) : 0);
-    u.set("u_model", d.world);
+    // Unskinned, a skinned mesh stays in its bind space: where skinning at the bind pose puts it.
+    u.set("u_model", d.skin >= 0 ? glm::mat4(1.0f) : d.world);
     // Skins number their joints themselves; find the chosen node's slot in this draw's skin.
     int slot = -1;
     if (s.weightView && skinned) {

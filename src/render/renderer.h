@@ -17,7 +17,7 @@ enum class Tonemap { None = 0, Reinhard = 1, Aces = 2 };
 
 struct DrawSettings {
   Method method = Method::Lbs;
-  bool skinning = true;      // false draws every mesh rigidly with its node (the benchmark's baseline)
+  bool skinning = true;      // false leaves skinned meshes in bind space (the benchmark's baseline)
   bool weightView = false;   // colour by the weight of the joint node `weightNode`
   int weightNode = -1;
   bool skeleton = false;     // joints as points, bones as lines, on top
