@@ -3,36 +3,27 @@ find_package(GTest REQUIRED)
 # Real models and the validator corpus live beside the checkout (../shared), never copied in.
 get_filename_component(SKINLAB_SHARED "${CMAKE_SOURCE_DIR}/../shared" ABSOLUTE)
 
-# Each tests/core/*_test.cpp is its own executable, registered test by test with ctest.
-file(GLOB CORE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*_test.cpp)
+# Each tests/<dir>/*_test.cpp is its own executable, registered test by test with ctest.
+# Core tests link the core alone; render tests get a headless OSMesa context, as CI has.
 include(GoogleTest)
-foreach(src ${CORE_TESTS})
-  get_filename_component(name ${src} NAME_WE)
-  add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE skin_core GTest::gtest_main)
-  target_compile_definitions(${name} PRIVATE
-    SKINLAB_SHARED_DIR="${SKINLAB_SHARED}"
-    SKINLAB_ASSETS_DIR="${CMAKE_SOURCE_DIR}/assets"
-    SKINLAB_BINARY="$<TARGET_FILE:skinlab>")
-  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  # A hang is a failure: no test of the core needs more than a few seconds.
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
-endforeach()
-
-# Render tests: a headless OSMesa context, as CI has.
-file(GLOB RENDER_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/render/*_test.cpp)
-foreach(src ${RENDER_TESTS})
-  get_filename_component(name ${src} NAME_WE)
-  add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE skin_render GTest::gtest_main)
-  target_compile_definitions(${name} PRIVATE
-    SKINLAB_SHARED_DIR="${SKINLAB_SHARED}"
-    SKINLAB_ASSETS_DIR="${CMAKE_SOURCE_DIR}/assets"
-    SKINLAB_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/render/golden"
-    SKINLAB_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/render-output")
-  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
-endforeach()
+function(skinlab_add_tests dir library timeout)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*_test.cpp)
+  foreach(src ${sources})
+    get_filename_component(name ${src} NAME_WE)
+    add_executable(${name} ${src})
+    target_link_libraries(${name} PRIVATE ${library} GTest::gtest_main)
+    target_compile_definitions(${name} PRIVATE
+      SKINLAB_SHARED_DIR="${SKINLAB_SHARED}"
+      SKINLAB_ASSETS_DIR="${CMAKE_SOURCE_DIR}/assets"
+      SKINLAB_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/render/golden"
+      SKINLAB_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/render-output")
+    target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+    # A hang is a failure: the timeout is ample for the slowest case under the sanitizers.
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${timeout})
+  endforeach()
+endfunction()
+skinlab_add_tests(core skin_core 120)
+skinlab_add_tests(render skin_render 300)
 
 # The command line as a user runs it.
 add_test(NAME cli_bake_every_shared_model

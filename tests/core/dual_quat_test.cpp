@@ -4,18 +4,14 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "core/math/dual_quat.h"
+#include "test_math.h"
 #include "core/math/polar.h"
 #include "core/math/transform.h"
 
 namespace skin {
 namespace {
 
-float maxDiff(const glm::mat4& a, const glm::mat4& b) {
-  float d = 0;
-  for (int c = 0; c < 4; ++c)
-    for (int r = 0; r < 4; ++r) d = std::max(d, std::abs(a[c][r] - b[c][r]));
-  return d;
-}
+using test::maxDiff;
 
 glm::mat4 rigid(float angleDeg, glm::vec3 axis, glm::vec3 t) {
   return glm::translate(glm::mat4(1), t) * glm::rotate(glm::mat4(1), glm::radians(angleDeg), glm::normalize(axis));

@@ -4,17 +4,13 @@
 #include "core/gltf/import.h"
 #include "core/rig/generate.h"
 #include "core/rig/pose.h"
+#include "test_math.h"
 #include "test_paths.h"
 
 namespace skin {
 namespace {
 
-float maxDiff(const glm::mat4& a, const glm::mat4& b) {
-  float d = 0;
-  for (int c = 0; c < 4; ++c)
-    for (int r = 0; r < 4; ++r) d = std::max(d, std::abs(a[c][r] - b[c][r]));
-  return d;
-}
+using test::maxDiff;
 
 TEST(Pose, RestPoseWorldTransformsComposeParents) {
   Model m = makeCandyWrapperRig();

@@ -139,11 +139,12 @@ TEST_P(SharedModel, EveryAnimationSkinsWithoutNaN) {
         }
         results[method == Method::Dqs] = std::move(out);
       }
-      if (rigid == 1)
-        for (size_t i = 0; i < draws.size(); ++i)
-          for (size_t v = 0; v < results[0][i].positions.size(); ++v)
-            ASSERT_LT(glm::length(results[0][i].positions[v] - results[1][i].positions[v]),
-                      1e-4f * std::max(1.0f, glm::length(results[0][i].positions[v])));
+      if (rigid != 1) continue;
+      for (size_t i = 0; i < draws.size(); ++i)
+        for (size_t v = 0; v < results[0][i].positions.size(); ++v) {
+          ASSERT_LT(glm::length(results[0][i].positions[v] - results[1][i].positions[v]),
+                    1e-4f * std::max(1.0f, glm::length(results[0][i].positions[v])));
+        }
     }
   }
 }

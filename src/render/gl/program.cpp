@@ -39,6 +39,15 @@ Result<std::string> expandIncludes(const std::string& name) {
 }
 
 namespace {
+// The driver's log of a shader or a program.
+std::string infoLog(GLuint id, PFNGLGETSHADERIVPROC getIv, PFNGLGETSHADERINFOLOGPROC getLog) {
+  GLint len = 0;
+  getIv(id, GL_INFO_LOG_LENGTH, &len);
+  std::string log(static_cast<size_t>(std::max(len, 1)), '\0');
+  getLog(id, len, nullptr, log.data());
+  return log;
+}
+
 Result<Shader> compile(GLenum type, const std::string& source, const std::string& label) {
   Shader s(glCreateShader(type));
   const char* text = source.c_str();
@@ -46,13 +55,7 @@ Result<Shader> compile(GLenum type, const std::string& source, const std::string
   glCompileShader(s.id());
   GLint ok = 0;
   glGetShaderiv(s.id(), GL_COMPILE_STATUS, &ok);
-  if (!ok) {
-    GLint len = 0;
-    glGetShaderiv(s.id(), GL_INFO_LOG_LENGTH, &len);
-    std::string log(static_cast<size_t>(std::max(len, 1)), '\0');
-    glGetShaderInfoLog(s.id(), len, nullptr, log.data());
-    return Error{label + ": compile failed:\n" + log};
-  }
+  if (!ok) return Error{label + ": compile failed:\n" + infoLog(s.id(), glGetShaderiv, glGetShaderInfoLog)};
   return s;
 }
 }  // namespace
@@ -77,13 +80,7 @@ Result<Program> buildProgramFromSource(const std::string& vertex, const std::str
   glLinkProgram(p.id());
   GLint ok = 0;
   glGetProgramiv(p.id(), GL_LINK_STATUS, &ok);
-  if (!ok) {
-    GLint len = 0;
-    glGetProgramiv(p.id(), GL_INFO_LOG_LENGTH, &len);
-    std::string log(static_cast<size_t>(std::max(len, 1)), '\0');
-    glGetProgramInfoLog(p.id(), len, nullptr, log.data());
-    return Error{label + ": link failed:\n" + log};
-  }
+  if (!ok) return Error{label + ": link failed:\n" + infoLog(p.id(), glGetProgramiv, glGetProgramInfoLog)};
   return p;
 }
 
