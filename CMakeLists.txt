@@ -40,6 +40,8 @@ add_library(skin_core STATIC
   src/core/gltf/import.cpp
   src/core/gltf/export.cpp
   src/core/rig/pose.cpp
+  src/core/rig/ik.cpp
+  src/core/rig/pose_file.cpp
   src/core/anim/sample.cpp
   src/core/skinning/reference.cpp
   src/core/skinning/fast.cpp
