@@ -42,6 +42,7 @@ add_library(skin_core STATIC
   src/core/rig/pose.cpp
   src/core/rig/ik.cpp
   src/core/rig/pose_file.cpp
+  src/core/doc/document.cpp
   src/core/anim/sample.cpp
   src/core/skinning/reference.cpp
   src/core/skinning/fast.cpp

@@ -1,0 +1,74 @@
+#pragma once
+// The open document: the model, the pose the user is editing, and the history of edits. The
+// viewer changes the pose only through edits, so every change can be undone.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/model.h"
+#include "core/rig/pose.h"
+
+namespace skin {
+
+struct Document {
+  Model model;
+  Pose pose;
+};
+
+// One undoable change. Edits keep what they need to go both ways (before and after values),
+// so undo and redo never recompute anything.
+class Edit {
+ public:
+  virtual ~Edit() = default;
+  virtual const std::string& label() const = 0;
+  virtual void redo(Document& doc) const = 0;
+  virtual void undo(Document& doc) const = 0;
+};
+
+// Local transforms of some nodes, before and after: a joint rotation, an IK drag over a chain,
+// a reset to rest or to bind pose.
+class PoseEdit final : public Edit {
+ public:
+  PoseEdit(std::string label, std::vector<int> nodes, std::vector<Trs> before, std::vector<Trs> after);
+  // The edit that takes `doc.pose` to `target` on the nodes where they differ; null when none.
+  static std::unique_ptr<PoseEdit> between(std::string label, const Pose& current, const Pose& target);
+  const std::string& label() const override { return label_; }
+  void redo(Document& doc) const override;
+  void undo(Document& doc) const override;
+  size_t size() const { return nodes_.size(); }
+
+ private:
+  std::string label_;
+  std::vector<int> nodes_;
+  std::vector<Trs> before_, after_;
+};
+
+// Undo and redo over edits. A drag gesture is one step: begin it, let the tool change the pose
+// freely while dragging, and commit once at release.
+class History {
+ public:
+  explicit History(size_t limit = 500) : limit_(limit) {}
+
+  // Applies `edit` and records it; a new edit drops whatever could have been redone.
+  void perform(Document& doc, std::unique_ptr<Edit> edit);
+  // Records an edit whose effect is already in the document (the end of a drag).
+  void record(std::unique_ptr<Edit> edit);
+
+  bool undo(Document& doc);
+  bool redo(Document& doc);
+  bool canUndo() const { return next_ > 0; }
+  bool canRedo() const { return next_ < edits_.size(); }
+  std::string undoLabel() const { return canUndo() ? edits_[next_ - 1]->label() : ""; }
+  std::string redoLabel() const { return canRedo() ? edits_[next_]->label() : ""; }
+  // True when edits were made since the last markSaved() (an undo back to it counts as clean).
+  bool modified() const { return next_ != saved_; }
+  void markSaved() { saved_ = next_; }
+
+ private:
+  std::vector<std::unique_ptr<Edit>> edits_;
+  size_t next_ = 0;    // edits_[0, next_) are applied
+  size_t saved_ = 0;   // next_ when last saved; SIZE_MAX once that state can no longer be reached
+  size_t limit_;
+};
+
+}  // namespace skin
