@@ -66,6 +66,7 @@ target_link_libraries(skin_core PUBLIC glm::glm Threads::Threads PRIVATE nlohman
 set_source_files_properties(src/core/skinning/fast.cpp PROPERTIES COMPILE_OPTIONS "-O3;-fno-math-errno")
 
 add_subdirectory(src/render)
+add_subdirectory(src/app)
 
 add_executable(skinlab src/main.cpp src/cli/commands.cpp src/cli/render_command.cpp src/cli/args.cpp)
 target_link_libraries(skinlab PRIVATE skin_core skin_render)

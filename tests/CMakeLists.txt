@@ -24,6 +24,7 @@ function(skinlab_add_tests dir library timeout)
 endfunction()
 skinlab_add_tests(core skin_core 120)
 skinlab_add_tests(render skin_render 300)
+skinlab_add_tests(app skin_app 120)
 
 # The command line as a user runs it.
 add_test(NAME cli_bake_every_shared_model

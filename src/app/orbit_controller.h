@@ -1,0 +1,30 @@
+#pragma once
+// The viewport camera as a technical artist expects it (Blender / the Khronos sample viewer):
+// left drag orbits, middle drag or shift+left drag pans, the wheel zooms toward the target,
+// F frames the model or a point. Input in pixels; the camera is the render layer's.
+#include <glm/glm.hpp>
+
+#include "core/mesh/bounds.h"
+#include "render/camera.h"
+
+namespace skin::app {
+
+class OrbitController {
+ public:
+  render::Camera& camera() { return camera_; }
+  const render::Camera& camera() const { return camera_; }
+
+  // Degrees per pixel of drag; pitch stays within +-89 so the view never flips.
+  void orbit(glm::vec2 pixels);
+  // Moves the target in the view plane so the point under the cursor follows it.
+  void pan(glm::vec2 pixels, glm::vec2 viewport);
+  // Wheel steps: each step moves 12% closer (positive) or farther (negative).
+  void zoom(float steps);
+  // Frames a box at the current angles (F), for the viewport's aspect.
+  void frame(const Bounds& bounds, float aspect);
+
+ private:
+  render::Camera camera_;
+};
+
+}  // namespace skin::app

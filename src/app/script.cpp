@@ -1,0 +1,118 @@
+#include "app/script.h"
+
+#include <cmath>
+#include <set>
+#include <sstream>
+
+namespace skin::app {
+namespace {
+
+bool toNumber(const std::string& s, float& out) {
+  char* end = nullptr;
+  out = std::strtof(s.c_str(), &end);
+  return !s.empty() && *end == 0 && std::isfinite(out);
+}
+
+bool toButton(const std::string& s, Button& b) {
+  if (s == "left") b = Button::Left;
+  else if (s == "middle") b = Button::Middle;
+  else if (s == "right") b = Button::Right;
+  else return false;
+  return true;
+}
+
+bool knownKey(const std::string& k) {
+  static const std::set<std::string> named = {"space", "enter", "escape", "delete", "tab", "backspace",
+                                              "left", "right", "up", "down", "home", "end"};
+  if (k.size() == 1 && (std::isalnum(static_cast<unsigned char>(k[0])))) return true;
+  if (k.size() >= 2 && k[0] == 'f' && std::isdigit(static_cast<unsigned char>(k[1]))) {
+    int n = std::atoi(k.c_str() + 1);
+    return n >= 1 && n <= 12;
+  }
+  return named.count(k) > 0;
+}
+
+}  // namespace
+
+Result<std::vector<ScriptStep>> parseScript(const std::string& text, const std::string& file) {
+  std::vector<ScriptStep> steps;
+  std::istringstream in(text);
+  std::string line;
+  for (int lineNo = 1; std::getline(in, line); ++lineNo) {
+    if (auto hash = line.find('#'); hash != std::string::npos) line.resize(hash);
+    std::istringstream words(line);
+    std::vector<std::string> w;
+    for (std::string s; words >> s;) w.push_back(s);
+    if (w.empty()) continue;
+    const std::string where = file + ":" + std::to_string(lineNo) + ": ";
+    ScriptStep st;
+    st.line = lineNo;
+    auto numbers = [&](size_t from, size_t n, float* out) {
+      if (w.size() < from + n) return false;
+      for (size_t i = 0; i < n; ++i)
+        if (!toNumber(w[from + i], out[i])) return false;
+      return true;
+    };
+    const std::string& cmd = w[0];
+    float f[5];
+    if (cmd == "move") {
+      if (w.size() != 3 || !numbers(1, 2, f)) return Error{where + "move needs X Y"};
+      st.kind = ScriptStep::Kind::Move;
+      st.x = f[0];
+      st.y = f[1];
+    } else if (cmd == "press" || cmd == "release") {
+      st.kind = cmd == "press" ? ScriptStep::Kind::Press : ScriptStep::Kind::Release;
+      if (w.size() > 2 || (w.size() == 2 && !toButton(w[1], st.button)))
+        return Error{where + cmd + " takes left, middle or right"};
+    } else if (cmd == "drag") {
+      if ((w.size() != 6 && w.size() != 7) || !toButton(w[1], st.button) || !numbers(2, w.size() - 2, f))
+        return Error{where + "drag needs BUTTON X0 Y0 X1 Y1 [STEPS]"};
+      st.kind = ScriptStep::Kind::Drag;
+      st.x = f[0];
+      st.y = f[1];
+      st.x1 = f[2];
+      st.y1 = f[3];
+      st.count = w.size() == 7 ? static_cast<int>(f[4]) : 10;
+      if (st.count < 1) return Error{where + "drag needs at least 1 step"};
+    } else if (cmd == "scroll") {
+      if (w.size() != 2 || !numbers(1, 1, f)) return Error{where + "scroll needs STEPS"};
+      st.kind = ScriptStep::Kind::Scroll;
+      st.count = static_cast<int>(f[0]);
+    } else if (cmd == "key") {
+      if (w.size() < 2 || !knownKey(w[1])) return Error{where + "key needs a key name (a-z, 0-9, f1-f12, space, ...)"};
+      st.kind = ScriptStep::Kind::Key;
+      st.name = w[1];
+      for (size_t i = 2; i < w.size(); ++i) {
+        if (w[i] == "ctrl") st.ctrl = true;
+        else if (w[i] == "shift") st.shift = true;
+        else return Error{where + "unknown modifier '" + w[i] + "' (ctrl, shift)"};
+      }
+    } else if (cmd == "wait") {
+      if (w.size() != 2 || !numbers(1, 1, f) || f[0] < 0) return Error{where + "wait needs FRAMES"};
+      st.kind = ScriptStep::Kind::Wait;
+      st.count = static_cast<int>(f[0]);
+    } else if (cmd == "command") {
+      if (w.size() < 2 || w.size() > 3) return Error{where + "command needs NAME [ARG]"};
+      st.kind = ScriptStep::Kind::Command;
+      st.name = w[1];
+      if (w.size() == 3) st.argument = w[2];
+    } else if (cmd == "screenshot") {
+      if (w.size() != 2) return Error{where + "screenshot needs PATH"};
+      st.kind = ScriptStep::Kind::Screenshot;
+      st.name = w[1];
+    } else if (cmd == "expect") {
+      if (w.size() != 3) return Error{where + "expect needs NAME VALUE"};
+      st.kind = ScriptStep::Kind::Expect;
+      st.name = w[1];
+      st.argument = w[2];
+    } else if (cmd == "quit") {
+      st.kind = ScriptStep::Kind::Quit;
+    } else {
+      return Error{where + "unknown command '" + cmd + "'"};
+    }
+    steps.push_back(st);
+  }
+  return steps;
+}
+
+}  // namespace skin::app
