@@ -49,6 +49,7 @@ add_library(skin_core STATIC
   src/core/skinning/palette.cpp
   src/core/skinning/skin_model.cpp
   src/core/skinning/influence_packing.cpp
+  src/core/skinning/compare.cpp
   src/core/mesh/morph.cpp
   src/core/mesh/obj_writer.cpp
   src/core/mesh/measure.cpp
