@@ -2,5 +2,6 @@
 add_library(skin_app STATIC
   orbit_controller.cpp
   script.cpp
+  joint_picking.cpp
 )
 target_link_libraries(skin_app PUBLIC skin_render)
