@@ -44,6 +44,7 @@ add_library(skin_core STATIC
   src/core/rig/pose_file.cpp
   src/core/doc/document.cpp
   src/core/anim/sample.cpp
+  src/core/anim/record.cpp
   src/core/skinning/reference.cpp
   src/core/skinning/fast.cpp
   src/core/skinning/palette.cpp

@@ -3,5 +3,6 @@ add_library(skin_app STATIC
   orbit_controller.cpp
   script.cpp
   joint_picking.cpp
+  animation_player.cpp
 )
 target_link_libraries(skin_app PUBLIC skin_render)
