@@ -55,31 +55,19 @@ using Program = Name<detail::deleteProgram>;
 using Shader = Name<detail::deleteShader>;
 using Query = Name<detail::deleteQuery>;
 
-inline Buffer makeBuffer() {
+namespace detail {
+inline GLuint generated(PFNGLGENBUFFERSPROC generate) {  // every glGen* has this signature
   GLuint id = 0;
-  glGenBuffers(1, &id);
-  return Buffer(id);
+  generate(1, &id);
+  return id;
 }
-inline VertexArray makeVertexArray() {
-  GLuint id = 0;
-  glGenVertexArrays(1, &id);
-  return VertexArray(id);
-}
-inline Texture makeTexture() {
-  GLuint id = 0;
-  glGenTextures(1, &id);
-  return Texture(id);
-}
-inline Framebuffer makeFramebuffer() {
-  GLuint id = 0;
-  glGenFramebuffers(1, &id);
-  return Framebuffer(id);
-}
-inline Renderbuffer makeRenderbuffer() {
-  GLuint id = 0;
-  glGenRenderbuffers(1, &id);
-  return Renderbuffer(id);
-}
+}  // namespace detail
+
+inline Buffer makeBuffer() { return Buffer(detail::generated(glGenBuffers)); }
+inline VertexArray makeVertexArray() { return VertexArray(detail::generated(glGenVertexArrays)); }
+inline Texture makeTexture() { return Texture(detail::generated(glGenTextures)); }
+inline Framebuffer makeFramebuffer() { return Framebuffer(detail::generated(glGenFramebuffers)); }
+inline Renderbuffer makeRenderbuffer() { return Renderbuffer(detail::generated(glGenRenderbuffers)); }
 
 // The first GL error since the last call, as text ("GL_INVALID_OPERATION"), or empty.
 std::string errorString();
