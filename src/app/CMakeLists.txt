@@ -4,5 +4,6 @@ add_library(skin_app STATIC
   script.cpp
   joint_picking.cpp
   animation_player.cpp
+  settings.cpp
 )
-target_link_libraries(skin_app PUBLIC skin_render)
+target_link_libraries(skin_app PUBLIC skin_render PRIVATE nlohmann_json::nlohmann_json)
