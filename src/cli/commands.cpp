@@ -58,7 +58,8 @@ void printWarnings(const Warnings& w) {
   for (const auto& line : w.items) std::cerr << "warning: " << line << "\n";
 }
 
-// Finds an animation by index or exact name.
+}  // namespace
+
 int findAnimation(const Model& m, const std::string& key, std::string& error) {
   int index = -1;
   if (parseIndex(key, index)) {
@@ -75,7 +76,6 @@ int findAnimation(const Model& m, const std::string& key, std::string& error) {
   return -1;
 }
 
-}  // namespace
 
 void printUsage() {
   std::cout << "skinlab: linear blend and dual quaternion skinning of rigged glTF 2.0 models\n\n"

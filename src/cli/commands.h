@@ -1,7 +1,15 @@
 #pragma once
 // The headless commands of `skinlab`. Each returns the process exit code: 0 success,
 // 1 a file or model problem (message on stderr), 2 a usage error.
+#include <string>
+
+#include "core/model.h"
+
 namespace skin::cli {
+
+// An animation by index or exact name; -1 with `error` saying what the model has.
+int findAnimation(const Model& model, const std::string& key, std::string& error);
+
 
 int runInfo(int argc, char** argv);
 int runBake(int argc, char** argv);

@@ -130,13 +130,8 @@ int runRender(int argc, char** argv) {
   if (!model) return std::cerr << "error: " << model.error().message << "\n", 1;
   const Animation* anim = nullptr;
   if (auto a = args->get("--animation")) {
-    int index = -1;
-    if (!parseIndex(*a, index)) {
-      for (size_t i = 0; i < model->animations.size(); ++i)
-        if (model->animations[i].name == *a) index = static_cast<int>(i);
-    }
-    if (index < 0 || index >= static_cast<int>(model->animations.size()))
-      return usage("--animation '" + *a + "': the model has " + std::to_string(model->animations.size()) + " animations");
+    int index = findAnimation(*model, *a, error);
+    if (index < 0) return usage(error);
     anim = &model->animations[index];
     if (!args->has("--time")) time = anim->start;
   }
@@ -185,7 +180,7 @@ int runRender(int argc, char** argv) {
     if (anim) applyAnimation(*model, *anim, t, pose);
     (*gpu)->update(*model, pose);
     // Frame the union of both methods' shapes so that side-by-side panels share one camera.
-    Bounds b = posedBounds(*model, pose, Method::Lbs);
+    Bounds b;
     for (Method m : methods) {
       Bounds mb = posedBounds(*model, pose, m);
       b.add(mb.min);

@@ -2,7 +2,13 @@
 
 namespace skin::render {
 
-JointTexture::JointTexture() : buffer_(gl::makeBuffer()), texture_(gl::makeTexture()) {}
+JointTexture::JointTexture() : buffer_(gl::makeBuffer()), texture_(gl::makeTexture()) {
+  // The texture names the buffer once; refilling the buffer each frame keeps the association.
+  glBindBuffer(GL_TEXTURE_BUFFER, buffer_.id());
+  glBindTexture(GL_TEXTURE_BUFFER, texture_.id());
+  glTexBuffer(GL_TEXTURE_BUFFER, GL_RGBA32F, buffer_.id());
+  glBindBuffer(GL_TEXTURE_BUFFER, 0);
+}
 
 void JointTexture::upload(const std::vector<glm::mat4>& m, const DqsPalette& dqs) {
   staging_.resize(m.size() * kTexelsPerJoint);
@@ -22,8 +28,6 @@ void JointTexture::upload(const std::vector<glm::mat4>& m, const DqsPalette& dqs
   // Orphan and refill: the driver need not wait for last frame's draws.
   glBufferData(GL_TEXTURE_BUFFER, static_cast<GLsizeiptr>(staging_.size() * sizeof(glm::vec4)), staging_.data(),
                GL_STREAM_DRAW);
-  glBindTexture(GL_TEXTURE_BUFFER, texture_.id());
-  glTexBuffer(GL_TEXTURE_BUFFER, GL_RGBA32F, buffer_.id());
   glBindBuffer(GL_TEXTURE_BUFFER, 0);
 }
 

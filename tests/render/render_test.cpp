@@ -49,7 +49,7 @@ Shot shoot(const std::string& path, int animation, float time, const render::Dra
 }
 
 // Share of pixels that differ from the background.
-double coverage(const render::RgbaImage& im, const render::DrawSettings& s) {
+double coverage(const render::RgbaImage& im) {
   const glm::u8vec4 bg = im.at(0, 0);
   size_t covered = 0;
   for (int y = 0; y < im.height; ++y)
@@ -57,7 +57,6 @@ double coverage(const render::RgbaImage& im, const render::DrawSettings& s) {
       glm::u8vec4 c = im.at(x, y);
       covered += std::abs(c.x - bg.x) + std::abs(c.y - bg.y) + std::abs(c.z - bg.z) > 6;
     }
-  (void)s;
   return double(covered) / (double(im.width) * im.height);
 }
 
@@ -176,7 +175,7 @@ TEST_P(EveryModel, RendersAndCoversTheFrame) {
     s.method = m;
     Shot shot = shoot(GetParam(), 0, 0.3f, s);
     ASSERT_GT(shot.image.width, 0);
-    double cov = coverage(shot.image, s);
+    double cov = coverage(shot.image);
     std::printf("[ coverage ] %-24s %s %.1f%% of the frame\n", fs::path(GetParam()).filename().c_str(), methodName(m),
                 100 * cov);
     EXPECT_GT(cov, 0.03);

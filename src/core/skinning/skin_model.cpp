@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <map>
-#include <set>
 
 #include "core/mesh/morph.h"
 #include "core/skinning/fast.h"
