@@ -32,6 +32,7 @@ add_library(skin_core STATIC
   src/core/math/transform.cpp
   src/core/math/dual_quat.cpp
   src/core/math/polar.cpp
+  src/core/math/euler.cpp
   src/core/gltf/tinygltf_impl.cpp
   src/core/gltf/safe_fs.cpp
   src/core/gltf/accessor_reader.cpp
@@ -70,8 +71,8 @@ set_source_files_properties(src/core/skinning/fast.cpp PROPERTIES COMPILE_OPTION
 add_subdirectory(src/render)
 add_subdirectory(src/app)
 
-add_executable(skinlab src/main.cpp src/cli/commands.cpp src/cli/render_command.cpp src/cli/args.cpp)
-target_link_libraries(skinlab PRIVATE skin_core skin_render)
+add_executable(skinlab src/main.cpp src/cli/commands.cpp src/cli/render_command.cpp src/cli/view_command.cpp src/cli/args.cpp)
+target_link_libraries(skinlab PRIVATE skin_core skin_render skin_viewer)
 
 if(SKINLAB_TESTS)
   enable_testing()

@@ -15,6 +15,8 @@ uniform int u_method;      // 0 rigid (u_model), 1 LBS, 2 DQS
 uniform mat4 u_model;      // world from mesh, for rigid meshes only (skinning ignores the node)
 uniform mat4 u_viewProj;
 uniform int u_weightJoint; // the joint whose weight the weight view shows, -1 for none
+uniform bool u_difference; // colour by the distance between the LBS and DQS positions
+uniform float u_differenceScale;  // the distance that maps to the top of the ramp
 
 out vec3 v_world;
 out vec3 v_normal;
@@ -44,5 +46,12 @@ void main() {
   v_normal = s.normal;
   v_texcoord = a_texcoord;
   v_weight = u_weightJoint >= 0 && u_method != 0 ? weightOf(uint(u_weightJoint)) : -1.0;
+  if (u_difference) {
+    // Skinned both ways from the same inputs: exactly what the CPU comparison measures.
+    Skinned other = u_method == 1 ? dqs(a_position, a_normal, a_joints0, a_joints1, a_weights0, a_weights1)
+                  : u_method == 2 ? lbs(a_position, a_normal, a_joints0, a_joints1, a_weights0, a_weights1)
+                                  : s;
+    v_weight = u_method != 0 ? length(s.position - other.position) / u_differenceScale : -1.0;
+  }
   gl_Position = u_viewProj * vec4(s.position, 1.0);
 }

@@ -1,9 +1,40 @@
-# App layer: the viewer's tools, camera and scripting; depends on render (and so on core).
+# App layer: the viewer's panels, tools, camera and scripting; depends on render (and so on core).
+# Dear ImGui 1.86 comes from Debian's libimgui-dev; its GLFW and OpenGL3 backends ship as sources
+# among the package's documentation files and are compiled here.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui stb)
+find_path(IMGUI_BACKEND_SOURCES imgui_impl_glfw.cpp
+  PATHS /usr/share/doc/libimgui-dev/examples/backends NO_DEFAULT_PATH REQUIRED)
+find_package(glfw3 REQUIRED)
+
+add_library(skin_imgui_backends STATIC
+  ${IMGUI_BACKEND_SOURCES}/imgui_impl_glfw.cpp
+  ${IMGUI_BACKEND_SOURCES}/imgui_impl_opengl3.cpp)
+target_include_directories(skin_imgui_backends PUBLIC /usr/include/imgui/backends)
+target_link_libraries(skin_imgui_backends PUBLIC PkgConfig::IMGUI glfw ${CMAKE_DL_LIBS})
+target_compile_options(skin_imgui_backends PRIVATE -w)  # not our code
+
 add_library(skin_app STATIC
   orbit_controller.cpp
   script.cpp
+  script_runner.cpp
   joint_picking.cpp
+  joint_drag.cpp
   animation_player.cpp
   settings.cpp
+  file_listing.cpp
+  viewer_state.cpp
+  viewport_input.cpp
+  panels/layout.cpp
+  panels/menu_bar.cpp
+  panels/joint_tree.cpp
+  panels/inspector.cpp
+  panels/status_bar.cpp
+  panels/file_browser.cpp
+  panels/overlays.cpp
 )
-target_link_libraries(skin_app PUBLIC skin_render PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(skin_app PUBLIC skin_render PkgConfig::IMGUI PRIVATE nlohmann_json::nlohmann_json)
+
+# The window and its frame loop: GLFW and ImGui's backends.
+add_library(skin_viewer STATIC viewer.cpp)
+target_link_libraries(skin_viewer PUBLIC skin_app PRIVATE skin_imgui_backends glfw)

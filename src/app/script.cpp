@@ -55,24 +55,51 @@ Result<std::vector<ScriptStep>> parseScript(const std::string& text, const std::
     };
     const std::string& cmd = w[0];
     float f[5];
+    // A position at w[i]: `@JOINT` (one word) or `X Y` (two); returns the words used, 0 if none.
+    auto position = [&](size_t i, float& x, float& y, std::string& joint) -> size_t {
+      if (i < w.size() && w[i].size() > 1 && w[i][0] == '@') {
+        joint = w[i].substr(1);
+        return 1;
+      }
+      float xy[2];
+      if (!numbers(i, 2, xy)) return 0;
+      x = xy[0];
+      y = xy[1];
+      return 2;
+    };
     if (cmd == "move") {
-      if (w.size() != 3 || !numbers(1, 2, f)) return Error{where + "move needs X Y"};
       st.kind = ScriptStep::Kind::Move;
-      st.x = f[0];
-      st.y = f[1];
+      if (position(1, st.x, st.y, st.joint) != w.size() - 1 || w.size() < 2) return Error{where + "move needs X Y or @JOINT"};
     } else if (cmd == "press" || cmd == "release") {
       st.kind = cmd == "press" ? ScriptStep::Kind::Press : ScriptStep::Kind::Release;
       if (w.size() > 2 || (w.size() == 2 && !toButton(w[1], st.button)))
         return Error{where + cmd + " takes left, middle or right"};
     } else if (cmd == "drag") {
-      if ((w.size() != 6 && w.size() != 7) || !toButton(w[1], st.button) || !numbers(2, w.size() - 2, f))
-        return Error{where + "drag needs BUTTON X0 Y0 X1 Y1 [STEPS]"};
+      const Error usage{where + "drag needs BUTTON FROM TO [STEPS] (positions X Y or @JOINT; TO may be `by DX DY`)"};
       st.kind = ScriptStep::Kind::Drag;
-      st.x = f[0];
-      st.y = f[1];
-      st.x1 = f[2];
-      st.y1 = f[3];
-      st.count = w.size() == 7 ? static_cast<int>(f[4]) : 10;
+      if (w.size() < 2 || !toButton(w[1], st.button)) return usage;
+      size_t i = 2, used = position(i, st.x, st.y, st.joint);
+      if (!used) return usage;
+      i += used;
+      if (i < w.size() && w[i] == "by") {
+        float d[2];
+        if (!numbers(i + 1, 2, d)) return usage;
+        st.relative = true;
+        st.x1 = d[0];
+        st.y1 = d[1];
+        i += 3;
+      } else {
+        used = position(i, st.x1, st.y1, st.jointTo);
+        if (!used) return usage;
+        i += used;
+      }
+      st.count = 10;
+      if (i + 1 == w.size()) {
+        if (!numbers(i, 1, f)) return usage;
+        st.count = static_cast<int>(f[0]);
+      } else if (i != w.size()) {
+        return usage;
+      }
       if (st.count < 1) return Error{where + "drag needs at least 1 step"};
     } else if (cmd == "scroll") {
       if (w.size() != 2 || !numbers(1, 1, f)) return Error{where + "scroll needs STEPS"};
@@ -85,8 +112,20 @@ Result<std::vector<ScriptStep>> parseScript(const std::string& text, const std::
       for (size_t i = 2; i < w.size(); ++i) {
         if (w[i] == "ctrl") st.ctrl = true;
         else if (w[i] == "shift") st.shift = true;
-        else return Error{where + "unknown modifier '" + w[i] + "' (ctrl, shift)"};
+        else if (w[i] == "alt") st.alt = true;
+        else return Error{where + "unknown modifier '" + w[i] + "' (ctrl, shift, alt)"};
       }
+    } else if (cmd == "keydown" || cmd == "keyup") {
+      if (w.size() != 2 || !knownKey(w[1])) return Error{where + cmd + " needs a key name"};
+      st.kind = cmd == "keydown" ? ScriptStep::Kind::KeyDown : ScriptStep::Kind::KeyUp;
+      st.name = w[1];
+    } else if (cmd == "compare") {
+      if (w.size() != 4 || (w[3] != "differ" && w[3] != "same"))
+        return Error{where + "compare needs PATH PATH differ|same"};
+      st.kind = ScriptStep::Kind::Compare;
+      st.name = w[1];
+      st.argument = w[2];
+      st.differ = w[3] == "differ";
     } else if (cmd == "wait") {
       if (w.size() != 2 || !numbers(1, 1, f) || f[0] < 0) return Error{where + "wait needs FRAMES"};
       st.kind = ScriptStep::Kind::Wait;

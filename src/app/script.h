@@ -2,15 +2,21 @@
 // A deterministic script of input events and commands for the viewer, so the real window can be
 // tested under Xvfb: `skinlab MODEL --script FILE`. One command per line; '#' starts a comment.
 //
-//   move X Y              pointer to window pixel (X, Y)
+// A position POS is either `X Y` (window pixels from the top left) or `@JOINT`, the joint's
+// place on screen in the (first) viewport when the step runs, so scripts survive layout changes.
+//
+//   move POS              pointer to POS
 //   press [left|middle|right] / release [...]
-//   drag BUTTON X0 Y0 X1 Y1 [STEPS]   press at (X0, Y0), move in STEPS, release at (X1, Y1)
+//   drag BUTTON POS POS [STEPS]      press at the first, move in STEPS frames, release at the second
+//   drag BUTTON POS by DX DY [STEPS] the same, ending DX, DY pixels from the start
 //   scroll STEPS          wheel steps (positive: toward the scene)
-//   key NAME [ctrl] [shift]   a key press and release: a-z, 0-9, f1-f12, space, enter, escape, delete
+//   key NAME [ctrl] [shift] [alt]    a key press and release: a-z, 0-9, f1-f12, space, enter, escape, ...
+//   keydown NAME / keyup NAME        hold a key (X, Y, Z pick an axis during a rotate drag)
 //   wait FRAMES           let the viewer run that many frames
 //   command NAME [ARG]    a viewer command by name (e.g. `command select Tip`, `command method dqs`)
 //   screenshot PATH       the window's pixels as PNG
 //   expect NAME VALUE     fail the script unless the viewer's state NAME equals VALUE
+//   compare PATH PATH differ|same    fail unless two screenshots differ (or match)
 //   quit
 #include <string>
 #include <vector>
@@ -22,15 +28,19 @@ namespace skin::app {
 enum class Button { Left, Middle, Right };
 
 struct ScriptStep {
-  enum class Kind { Move, Press, Release, Drag, Scroll, Key, Wait, Command, Screenshot, Expect, Quit };
+  enum class Kind { Move, Press, Release, Drag, Scroll, Key, KeyDown, KeyUp, Wait, Command, Screenshot, Expect,
+                    Compare, Quit };
   Kind kind = Kind::Wait;
   int line = 0;
   Button button = Button::Left;
   float x = 0, y = 0, x1 = 0, y1 = 0;
   int count = 1;          // drag steps, wait frames, scroll steps
-  bool ctrl = false, shift = false;
-  std::string name;       // key, command, expected state or screenshot path
-  std::string argument;   // command argument or expected value
+  bool ctrl = false, shift = false, alt = false;
+  std::string joint, jointTo;  // `@JOINT` positions (empty: use x, y / x1, y1)
+  bool relative = false;       // drag ... by DX DY: (x1, y1) is an offset from the start
+  std::string name;       // key, command, expected state, screenshot path, first compared image
+  std::string argument;   // command argument, expected value, second compared image
+  bool differ = true;     // compare: differ (true) or same
 };
 
 // Parses the whole script; an error names the line ("script.txt:4: drag needs 4 numbers").

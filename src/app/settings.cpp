@@ -27,6 +27,7 @@ Status saveSettings(const Settings& s, const std::string& path) {
   std::error_code ec;
   std::filesystem::create_directories(std::filesystem::path(path).parent_path(), ec);
   nlohmann::ordered_json doc = {{"window", {{"width", s.windowWidth}, {"height", s.windowHeight}}},
+                                {"panels", {{"left", s.leftPanelWidth}, {"right", s.rightPanelWidth}}},
                                 {"recentFiles", s.recentFiles}};
   return writeFileAtomic(path, doc.dump(2) + "\n");
 }
@@ -50,6 +51,16 @@ Settings loadSettings(const std::string& path, Warnings& warnings) {
     } else {
       warnings.add(path + ": window size " + std::to_string(width) + "x" + std::to_string(height) + " ignored");
     }
+  }
+  if (auto p = doc.find("panels"); p != doc.end() && p->is_object()) {
+    auto width = [&](const char* key, float& out) {
+      auto it = p->find(key);
+      if (it == p->end()) return;
+      if (it->is_number() && it->get<double>() >= 100 && it->get<double>() <= 2000) out = it->get<float>();
+      else warnings.add(path + ": panels." + key + " ignored (a width of 100 to 2000 pixels)");
+    };
+    width("left", s.leftPanelWidth);
+    width("right", s.rightPanelWidth);
   }
   if (auto r = doc.find("recentFiles"); r != doc.end() && r->is_array())
     for (const auto& f : *r)

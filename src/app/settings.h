@@ -12,6 +12,7 @@ namespace skin::app {
 struct Settings {
   int windowWidth = 1280, windowHeight = 800;
   std::vector<std::string> recentFiles;  // most recent first, at most kMaxRecent
+  float leftPanelWidth = 250, rightPanelWidth = 330;  // the viewer's side panels, before UI scale
 
   static constexpr size_t kMaxRecent = 10;
   // Moves `path` to the front (adding it when new) and trims the list.

@@ -79,7 +79,9 @@ int findAnimation(const Model& m, const std::string& key, std::string& error) {
 
 void printUsage() {
   std::cout << "skinlab: linear blend and dual quaternion skinning of rigged glTF 2.0 models\n\n"
-               "usage: skinlab COMMAND [ARGS]   (skinlab COMMAND --help for details)\n"
+               "usage: skinlab [MODEL] [--script FILE]   the viewer (the candy-wrapper rig without MODEL)\n"
+               "       skinlab COMMAND [ARGS]           (skinlab COMMAND --help for details)\n"
+               "  view [MODEL]               the viewer (see view --help)\n"
                "  info MODEL                 what the model holds, and the importer's warnings\n"
                "  bake MODEL -o OUT.obj      the skinned mesh at a pose, as OBJ (see bake --help)\n"
                "  render MODEL -o OUT.png    a GPU-skinned picture, headless (see render --help)\n"

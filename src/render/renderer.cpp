@@ -63,10 +63,18 @@ Status Renderer::ensureTarget(int w, int h) {
 
 void Renderer::draw(const Model& model, GpuModel& gpu, const Pose& pose, const Camera& camera, const DrawSettings& s,
                     int w, int h) {
-  glViewport(0, 0, w, h);
+  drawRect(model, gpu, pose, camera, s, 0, 0, w, h);
+}
+
+void Renderer::drawRect(const Model& model, GpuModel& gpu, const Pose& pose, const Camera& camera,
+                        const DrawSettings& s, int x, int y, int w, int h) {
+  glViewport(x, y, w, h);
+  glScissor(x, y, w, h);
+  glEnable(GL_SCISSOR_TEST);
   // The background is given in display values; the framebuffer holds encoded values already.
   glClearColor(s.background.x, s.background.y, s.background.z, 1.0f);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glDisable(GL_SCISSOR_TEST);
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
   glDisable(GL_BLEND);
@@ -78,7 +86,9 @@ void Renderer::draw(const Model& model, GpuModel& gpu, const Pose& pose, const C
   u.set("u_eye", camera.eye());
   u.set("u_exposure", s.exposure);
   u.set("u_tonemap", static_cast<int>(s.tonemap));
-  u.set("u_weightView", s.weightView ? 1 : 0);
+  u.set("u_weightView", s.weightView || s.differenceView ? 1 : 0);
+  u.set("u_difference", s.differenceView ? 1 : 0);
+  u.set("u_differenceScale", std::max(s.differenceScale, 1e-12f));
   u.set("u_baseColorTexture", 1);
   for (GpuDraw& d : gpu.draws()) {
     const bool skinned = d.skin >= 0 && s.skinning;
@@ -115,38 +125,88 @@ void Renderer::draw(const Model& model, GpuModel& gpu, const Pose& pose, const C
       glDrawArrays(d.mode, 0, d.elementCount);
   }
   glBindVertexArray(0);
-  if (s.skeleton) drawSkeleton(model, pose, viewProj);
+  if (s.grid) drawGrid(s, viewProj);
+  if (s.skeleton) drawSkeleton(model, pose, viewProj, s.selectedNode);
 }
 
-void Renderer::drawSkeleton(const Model& model, const Pose& pose, const glm::mat4& viewProj) {
+void Renderer::drawLines(const std::vector<float>& v, GLenum mode, float pointSize) {
+  glUseProgram(overlay_.id());
+  gl::Uniforms(overlay_.id()).set("u_pointSize", pointSize);
+  glBindVertexArray(overlayVao_.id());
+  glBindBuffer(GL_ARRAY_BUFFER, overlayVbo_.id());
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(v.size() * 4), v.data(), GL_STREAM_DRAW);
+  glDrawArrays(mode, 0, static_cast<GLsizei>(v.size() / 7));
+  glBindVertexArray(0);
+}
+
+void Renderer::drawGrid(const DrawSettings& s, const glm::mat4& viewProj) {
+  // Lines snap to multiples of the spacing so the grid stays put while the centre moves.
+  const float step = std::max(s.gridSpacing, 1e-6f);
+  const int n = std::max(s.gridLines, 1);
+  const float cx = std::round(s.gridCenter.x / step) * step, cz = std::round(s.gridCenter.z / step) * step;
+  const float extent = n * step;
+  std::vector<float> v;
+  auto push = [&](glm::vec3 p, glm::vec4 c) { v.insert(v.end(), {p.x, p.y, p.z, c.x, c.y, c.z, c.w}); };
+  const glm::vec4 minor(0.42f, 0.44f, 0.47f, 1.0f), major(0.55f, 0.57f, 0.6f, 1.0f);
+  const glm::vec4 xAxis(0.75f, 0.35f, 0.35f, 1.0f), zAxis(0.35f, 0.45f, 0.75f, 1.0f);
+  for (int i = -n; i <= n; ++i) {
+    const float x = cx + i * step, z = cz + i * step;
+    const long long ix = std::llround(x / step), iz = std::llround(z / step);
+    glm::vec4 cX = ix == 0 ? zAxis : ix % 10 == 0 ? major : minor;  // the line x = 0 runs along z
+    glm::vec4 cZ = iz == 0 ? xAxis : iz % 10 == 0 ? major : minor;
+    push({x, s.gridHeight, cz - extent}, cX);
+    push({x, s.gridHeight, cz + extent}, cX);
+    push({cx - extent, s.gridHeight, z}, cZ);
+    push({cx + extent, s.gridHeight, z}, cZ);
+  }
+  glUseProgram(overlay_.id());
+  gl::Uniforms(overlay_.id()).set("u_viewProj", viewProj);
+  drawLines(v, GL_LINES, 1.0f);
+}
+
+void Renderer::drawSkeleton(const Model& model, const Pose& pose, const glm::mat4& viewProj, int selectedNode) {
   const auto world = worldTransforms(model, pose);
   std::set<int> joints;
   for (const auto& skin : model.skins) joints.insert(skin.joints.begin(), skin.joints.end());
-  std::vector<float> lines, points;
+  std::vector<float> lines, points, selected;
   auto push = [](std::vector<float>& v, glm::vec3 p, glm::vec4 c) { v.insert(v.end(), {p.x, p.y, p.z, c.x, c.y, c.z, c.w}); };
   const glm::vec4 bone(1.0f, 0.62f, 0.15f, 1.0f), joint(1.0f, 0.95f, 0.6f, 1.0f);
+  const glm::vec4 selectedColor(0.25f, 0.85f, 1.0f, 1.0f);
   for (int j : joints) {
     glm::vec3 p(world[j][3]);
-    push(points, p, joint);
+    push(j == selectedNode ? selected : points, p, j == selectedNode ? selectedColor : joint);
     int parent = model.nodes[j].parent;
     if (parent >= 0 && joints.count(parent)) {
-      push(lines, glm::vec3(world[parent][3]), bone);
-      push(lines, p, bone);
+      const glm::vec4 c = j == selectedNode ? selectedColor : bone;
+      push(lines, glm::vec3(world[parent][3]), c);
+      push(lines, p, c);
     }
   }
   glDisable(GL_DEPTH_TEST);  // on top of the mesh
   glUseProgram(overlay_.id());
   gl::Uniforms(overlay_.id()).set("u_viewProj", viewProj);
   glEnable(GL_PROGRAM_POINT_SIZE);
-  glBindVertexArray(overlayVao_.id());
-  glBindBuffer(GL_ARRAY_BUFFER, overlayVbo_.id());
-  gl::Uniforms(overlay_.id()).set("u_pointSize", 7.0f);
-  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(lines.size() * 4), lines.data(), GL_STREAM_DRAW);
-  glDrawArrays(GL_LINES, 0, static_cast<GLsizei>(lines.size() / 7));
-  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(points.size() * 4), points.data(), GL_STREAM_DRAW);
-  glDrawArrays(GL_POINTS, 0, static_cast<GLsizei>(points.size() / 7));
-  glBindVertexArray(0);
+  drawLines(lines, GL_LINES, 7.0f);
+  drawLines(points, GL_POINTS, 7.0f);
+  if (!selected.empty()) drawLines(selected, GL_POINTS, 12.0f);
   glEnable(GL_DEPTH_TEST);
+}
+
+Status Renderer::drawToWindow(const Model& model, GpuModel& gpu, const Pose& pose, const Camera& camera,
+                              const DrawSettings& s, int x, int y, int w, int h) {
+  if (w <= 0 || h <= 0) return Ok{};
+  if (Status t = ensureTarget(w, h); !t) return t;
+  glBindFramebuffer(GL_FRAMEBUFFER, msaaFbo_.id());
+  draw(model, gpu, pose, camera, s, w, h);
+  // Resolve first (a multisampled blit must keep its rectangle), then place it in the window.
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, msaaFbo_.id());
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolveFbo_.id());
+  glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, resolveFbo_.id());
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+  glBlitFramebuffer(0, 0, w, h, x, y, x + w, y + h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  return Ok{};
 }
 
 Result<RgbaImage> Renderer::renderImage(const Model& model, GpuModel& gpu, const Pose& pose, const Camera& camera,

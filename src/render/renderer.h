@@ -21,6 +21,16 @@ struct DrawSettings {
   bool weightView = false;   // colour by the weight of the joint node `weightNode`
   int weightNode = -1;
   bool skeleton = false;     // joints as points, bones as lines, on top
+  int selectedNode = -1;     // drawn larger and highlighted in the skeleton overlay
+  // Difference view: colour by |p_lbs - p_dqs| / differenceScale on the weight ramp (the
+  // surface itself is placed by `method`).
+  bool differenceView = false;
+  float differenceScale = 1.0f;
+  // A ground grid in the plane y = gridHeight, lines every gridSpacing (every tenth brighter).
+  bool grid = false;
+  float gridHeight = 0.0f, gridSpacing = 1.0f;
+  int gridLines = 20;        // lines each side of the centre
+  glm::vec3 gridCenter{0.0f};
   float exposure = 1.0f;
   Tonemap tonemap = Tonemap::Reinhard;
   glm::vec3 background{0.32f, 0.34f, 0.37f};  // neutral grey, display values
@@ -33,13 +43,24 @@ class Renderer {
   // Draws into the currently bound framebuffer (size w x h); `gpu` must be update()d for `pose`.
   void draw(const Model& model, GpuModel& gpu, const Pose& pose, const Camera& camera, const DrawSettings& settings,
             int width, int height);
+  // The same into the rectangle (x, y, w, h) of the bound framebuffer (GL convention: y from
+  // the bottom); only that rectangle is cleared. The viewer's split view draws two of these.
+  void drawRect(const Model& model, GpuModel& gpu, const Pose& pose, const Camera& camera, const DrawSettings& settings,
+                int x, int y, int width, int height);
+
+  // Renders offscreen (multisampled) and copies the result into the rectangle (x, y, w, h) of
+  // the default framebuffer (y from the bottom): how the viewer draws its viewports.
+  Status drawToWindow(const Model& model, GpuModel& gpu, const Pose& pose, const Camera& camera,
+                      const DrawSettings& settings, int x, int y, int width, int height);
 
   // Renders offscreen and reads back.
   Result<RgbaImage> renderImage(const Model& model, GpuModel& gpu, const Pose& pose, const Camera& camera,
                                 const DrawSettings& settings, int width, int height);
 
  private:
-  void drawSkeleton(const Model& model, const Pose& pose, const glm::mat4& viewProj);
+  void drawSkeleton(const Model& model, const Pose& pose, const glm::mat4& viewProj, int selectedNode);
+  void drawGrid(const DrawSettings& settings, const glm::mat4& viewProj);
+  void drawLines(const std::vector<float>& vertices, GLenum mode, float pointSize);
   Status ensureTarget(int width, int height);
 
   gl::Program shaded_, overlay_;

@@ -58,6 +58,8 @@ class History {
   bool redo(Document& doc);
   bool canUndo() const { return next_ > 0; }
   bool canRedo() const { return next_ < edits_.size(); }
+  size_t undoCount() const { return next_; }
+  size_t redoCount() const { return edits_.size() - next_; }
   std::string undoLabel() const { return canUndo() ? edits_[next_ - 1]->label() : ""; }
   std::string redoLabel() const { return canRedo() ? edits_[next_]->label() : ""; }
   // True when edits were made since the last markSaved() (an undo back to it counts as clean).

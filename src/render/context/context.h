@@ -23,6 +23,9 @@ class Context {
   virtual bool makeCurrent() = 0;
   // Window backends present their back buffer; headless ones draw into framebuffers only.
   virtual void swapBuffers() {}
+  // The window behind a window backend (a GLFWwindow* for glfw), for the viewer's input and UI;
+  // null for headless backends.
+  virtual void* nativeWindow() const { return nullptr; }
 };
 
 struct ContextRequest {
@@ -30,6 +33,7 @@ struct ContextRequest {
   int width = 64, height = 64;   // the window (glfw) or the default surface; offscreen targets are separate
   std::string title = "skinlab";
   bool visible = true;           // glfw only
+  int samples = 0;               // glfw only: multisampling of the window's own framebuffer
 };
 
 // Creates the context, makes it current, loads the GL entry points and checks for 3.3 core.

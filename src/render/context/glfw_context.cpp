@@ -23,6 +23,7 @@ class GlfwContext final : public Context {
     return true;
   }
   void swapBuffers() override { glfwSwapBuffers(window_); }
+  void* nativeWindow() const override { return window_; }
 
  private:
   GLFWwindow* window_;
@@ -42,6 +43,7 @@ Result<std::unique_ptr<Context>> createGlfwContext(const ContextRequest& request
   glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);  // macOS needs it; harmless elsewhere
   glfwWindowHint(GLFW_VISIBLE, request.visible ? GLFW_TRUE : GLFW_FALSE);
   glfwWindowHint(GLFW_SCALE_TO_MONITOR, GLFW_TRUE);
+  glfwWindowHint(GLFW_SAMPLES, request.samples);
   GLFWwindow* w = glfwCreateWindow(request.width, request.height, request.title.c_str(), nullptr, nullptr);
   if (!w) {
     const char* why = nullptr;

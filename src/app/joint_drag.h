@@ -1,0 +1,79 @@
+#pragma once
+// The mathematics of dragging a joint in the viewport, free of GL and UI: rays under the cursor,
+// the angle the cursor sweeps around a joint, and the gestures that turn cursor motion into a
+// pose. A gesture always works from the pose at its start, so the same cursor path gives the
+// same pose (scripted tests rely on it) and Escape can restore the start exactly.
+#include <glm/glm.hpp>
+#include <glm/gtc/quaternion.hpp>
+
+#include "core/model.h"
+#include "core/rig/ik.h"
+#include "core/rig/pose.h"
+#include "render/camera.h"
+
+namespace skin::app {
+
+struct Ray {
+  glm::vec3 origin{0.0f}, direction{0.0f, 0.0f, -1.0f};
+};
+
+// The ray through `cursor` (viewport pixels, y down) of a viewport `size` pixels big.
+Ray cursorRay(const render::Camera& camera, glm::vec2 size, glm::vec2 cursor);
+// Where the cursor's ray meets the plane through `point` that faces the camera.
+glm::vec3 cursorOnViewPlane(const render::Camera& camera, glm::vec2 size, glm::vec2 cursor, const glm::vec3& point);
+// The viewport pixel (y down) of a world point.
+glm::vec2 projectToPixel(const render::Camera& camera, glm::vec2 size, const glm::vec3& point);
+
+// Signed angle (radians) swept from `from` to `to` around `center`, all in pixels with y down;
+// counter-clockwise on screen is positive.
+float sweptAngle(glm::vec2 center, glm::vec2 from, glm::vec2 to);
+
+// How a rotate drag turns the joint: about the view axis by the angle the cursor sweeps around
+// the joint (Blender's R), about one of the joint's own axes the same way, or as a trackball.
+enum class RotateMode { View, AxisX, AxisY, AxisZ, Trackball };
+const char* rotateModeName(RotateMode m);
+
+class RotateGesture {
+ public:
+  RotateGesture(const Model& model, const Pose& pose, int node, const render::Camera& camera, glm::vec2 size,
+                glm::vec2 cursor);
+  // The pose for the cursor at `cursor`: the start pose with the joint's rotation changed.
+  Pose update(glm::vec2 cursor, RotateMode mode);
+  const Pose& startPose() const { return start_; }
+  int node() const { return node_; }
+  float angleDegrees() const { return glm::degrees(angle_); }
+  RotateMode lastMode() const { return mode_; }
+
+ private:
+  Pose start_;
+  int node_;
+  render::Camera camera_;
+  glm::vec2 size_, jointPixel_, startCursor_, lastCursor_;
+  glm::vec3 jointPosition_;
+  glm::quat parentWorld_{1, 0, 0, 0}, jointWorld_{1, 0, 0, 0};
+  float angle_ = 0;  // accumulated swept angle, so turning past 180 degrees keeps going
+  RotateMode mode_ = RotateMode::View;
+};
+
+// Dragging a joint as an end effector: its ancestors follow by CCD inverse kinematics toward
+// the point under the cursor on the view plane through the joint.
+class IkGesture {
+ public:
+  IkGesture(const Model& model, const Pose& pose, int node, const render::Camera& camera, glm::vec2 size);
+  Pose update(const Model& model, glm::vec2 cursor, int chainLength, IkResult* result = nullptr);
+  const Pose& startPose() const { return start_; }
+  int node() const { return node_; }
+
+ private:
+  Pose start_;
+  int node_;
+  render::Camera camera_;
+  glm::vec2 size_;
+  glm::vec3 jointPosition_;
+};
+
+// local' such that the node's world rotation becomes worldDelta * (its world rotation):
+// inverse(parentWorld) * worldDelta * parentWorld * local.
+glm::quat rotateInWorld(const glm::quat& parentWorld, const glm::quat& local, const glm::quat& worldDelta);
+
+}  // namespace skin::app

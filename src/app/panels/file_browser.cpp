@@ -1,0 +1,170 @@
+// File > Open and the pose/key dialogs: an ImGui file browser (the chosen libraries have no
+// native dialog). A folder field, the folder's subfolders and matching files, recent files for
+// Open, a name field for saves, and a confirmation before replacing a file.
+#include <imgui.h>
+
+#include <cstring>
+#include <filesystem>
+
+#include "app/panels/panels.h"
+
+namespace skin::app::ui {
+namespace {
+
+const char* titleOf(BrowseFor p) {
+  switch (p) {
+    case BrowseFor::OpenModel: return "Open Model";
+    case BrowseFor::LoadPose: return "Load Pose";
+    case BrowseFor::SavePose: return "Save Pose";
+    case BrowseFor::ExportKeys: return "Export Keys";
+    case BrowseFor::None: break;
+  }
+  return "";
+}
+
+bool isSave(BrowseFor p) { return p == BrowseFor::SavePose || p == BrowseFor::ExportKeys; }
+
+std::vector<std::string> extensionsOf(BrowseFor p) {
+  if (p == BrowseFor::OpenModel) return {".glb", ".gltf"};
+  return {".json"};
+}
+
+void setFolder(FileBrowserState& b, const std::string& folder) {
+  b.folder = folder;
+  std::snprintf(b.folderText, sizeof b.folderText, "%s", folder.c_str());
+  b.stale = true;
+}
+
+// Carries the chosen file out; returns true when the dialog may close.
+bool accept(ViewerState& s, FileBrowserState& b, const std::string& path, bool confirmed) {
+  switch (b.purpose) {
+    case BrowseFor::OpenModel:
+      s.pendingOpen = path;
+      return true;
+    case BrowseFor::LoadPose:
+      if (Status st = loadPoseFile(s, path); !st) s.error = st.error().message;
+      return true;
+    case BrowseFor::SavePose:
+    case BrowseFor::ExportKeys: {
+      std::error_code ec;
+      if (!confirmed && std::filesystem::exists(path, ec)) {
+        b.confirmOverwrite = path;
+        return false;
+      }
+      Status st = b.purpose == BrowseFor::SavePose ? savePoseFile(s, path, true) : exportKeys(s, path);
+      if (!st) s.error = st.error().message;
+      else if (b.purpose == BrowseFor::ExportKeys) s.info = "Exported keys to " + path;
+      return true;
+    }
+    case BrowseFor::None: break;
+  }
+  return true;
+}
+
+}  // namespace
+
+void openBrowser(UiState& ui, BrowseFor purpose, const std::string& startFolder) {
+  auto& b = ui.browser;
+  b.purpose = purpose;
+  b.justOpened = true;
+  b.confirmOverwrite.clear();
+  if (b.folder.empty() || b.folder == ".") setFolder(b, startFolder);
+  else setFolder(b, b.folder);
+  if (isSave(purpose) && !b.fileName[0])
+    std::snprintf(b.fileName, sizeof b.fileName, "%s", purpose == BrowseFor::SavePose ? "pose.json" : "keys.json");
+}
+
+void fileBrowser(ViewerState& s, UiState& ui) {
+  auto& b = ui.browser;
+  if (b.purpose == BrowseFor::None) return;
+  const char* title = titleOf(b.purpose);
+  if (b.justOpened) {
+    ImGui::OpenPopup(title);
+    b.justOpened = false;
+  }
+  const ImVec2 display = ImGui::GetIO().DisplaySize;
+  ImGui::SetNextWindowSize(ImVec2(std::min(640.0f * ui.uiScale, display.x * 0.9f), std::min(480.0f * ui.uiScale, display.y * 0.9f)),
+                           ImGuiCond_Appearing);
+  ImGui::SetNextWindowPos(ImVec2(display.x * 0.5f, display.y * 0.5f), ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
+  bool open = true;
+  if (!ImGui::BeginPopupModal(title, &open)) {
+    if (!open) b.purpose = BrowseFor::None;
+    return;
+  }
+  if (b.stale) {
+    auto listed = listFolder(b.folder, extensionsOf(b.purpose));
+    b.entries = listed ? *listed : std::vector<FolderEntry>{};
+    b.listError = listed ? "" : listed.error().message;
+    b.stale = false;
+  }
+  if (ImGui::Button("Up")) setFolder(b, parentFolder(b.folder));
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(-1);
+  if (ImGui::InputText("##folder", b.folderText, sizeof b.folderText, ImGuiInputTextFlags_EnterReturnsTrue))
+    setFolder(b, b.folderText);
+  bool done = false;
+  std::string chosen;
+  const float footer = ImGui::GetFrameHeightWithSpacing() * (isSave(b.purpose) ? 2.2f : 1.2f);
+  if (b.purpose == BrowseFor::OpenModel && !s.settings.recentFiles.empty()) {
+    if (ImGui::TreeNodeEx("Recent", ImGuiTreeNodeFlags_DefaultOpen)) {
+      for (const auto& f : s.settings.recentFiles)
+        if (ImGui::Selectable(f.c_str())) chosen = f;
+      ImGui::TreePop();
+    }
+  }
+  ImGui::BeginChild("entries", ImVec2(0, -footer), true);
+  if (!b.listError.empty()) ImGui::TextColored(ImVec4(1, 0.5f, 0.4f, 1), "%s", b.listError.c_str());
+  for (const auto& e : b.entries) {
+    const std::string label = e.isFolder ? "[" + e.name + "]" : e.name;
+    if (ImGui::Selectable(label.c_str(), !e.isFolder && e.name == b.fileName, ImGuiSelectableFlags_AllowDoubleClick)) {
+      if (e.isFolder) {
+        setFolder(b, joinPath(b.folder, e.name));
+        break;  // the list is re-read next frame
+      }
+      std::snprintf(b.fileName, sizeof b.fileName, "%s", e.name.c_str());
+      if (ImGui::IsMouseDoubleClicked(0)) chosen = joinPath(b.folder, e.name);
+    }
+    if (!e.isFolder) {
+      ImGui::SameLine(ImGui::GetWindowWidth() - 90 * ui.uiScale);
+      ImGui::TextDisabled("%s", formatBytes(e.bytes).c_str());
+    }
+  }
+  if (b.entries.empty() && b.listError.empty())
+    ImGui::TextDisabled(b.purpose == BrowseFor::OpenModel ? "No .glb or .gltf files here" : "No .json files here");
+  ImGui::EndChild();
+  if (isSave(b.purpose)) {
+    ImGui::SetNextItemWidth(-1);
+    if (ImGui::InputText("##name", b.fileName, sizeof b.fileName, ImGuiInputTextFlags_EnterReturnsTrue) && b.fileName[0])
+      chosen = joinPath(b.folder, b.fileName);
+  }
+  ImGui::BeginDisabled(!b.fileName[0]);
+  if (ImGui::Button(isSave(b.purpose) ? "Save" : "Open", ImVec2(90 * ui.uiScale, 0))) chosen = joinPath(b.folder, b.fileName);
+  ImGui::EndDisabled();
+  ImGui::SameLine();
+  if (ImGui::Button("Cancel", ImVec2(90 * ui.uiScale, 0))) done = true;
+  if (!chosen.empty()) done = accept(s, b, chosen, false);
+
+  if (!b.confirmOverwrite.empty()) ImGui::OpenPopup("Replace file?");
+  if (ImGui::BeginPopupModal("Replace file?", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    ImGui::Text("%s already exists.", b.confirmOverwrite.c_str());
+    ImGui::Text("Replace it?");
+    if (ImGui::Button("Replace")) {
+      done = accept(s, b, b.confirmOverwrite, true);
+      b.confirmOverwrite.clear();
+      ImGui::CloseCurrentPopup();
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Keep it")) {
+      b.confirmOverwrite.clear();
+      ImGui::CloseCurrentPopup();
+    }
+    ImGui::EndPopup();
+  }
+  if (done || !open) {
+    b.purpose = BrowseFor::None;
+    ImGui::CloseCurrentPopup();
+  }
+  ImGui::EndPopup();
+}
+
+}  // namespace skin::app::ui

@@ -1,0 +1,107 @@
+// The joint tree: the scene's node hierarchy with joints marked, a search filter (a flat list
+// of matches, case-insensitive), click to select. The selection made in the viewport opens its
+// ancestors and scrolls into view.
+#include <imgui.h>
+
+#include <algorithm>
+#include <cctype>
+#include <set>
+
+#include "app/panels/panels.h"
+
+namespace skin::app::ui {
+namespace {
+
+bool containsNoCase(const std::string& hay, const char* needle) {
+  std::string h = hay, n = needle;
+  for (char& c : h) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  for (char& c : n) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return h.find(n) != std::string::npos;
+}
+
+struct TreeContext {
+  ViewerState& s;
+  UiState& ui;
+  std::set<int> joints;
+  std::set<int> openPath;  // ancestors of a selection made elsewhere
+};
+
+void nodeRow(TreeContext& t, int node, int depth) {
+  const Model& m = t.s.doc.model;
+  if (depth > 256) return;  // deeper than any rig; the tree stays usable
+  const Node& n = m.nodes[node];
+  ImGuiTreeNodeFlags flags = ImGuiTreeNodeFlags_OpenOnArrow | ImGuiTreeNodeFlags_OpenOnDoubleClick |
+                             ImGuiTreeNodeFlags_SpanAvailWidth;
+  if (n.children.empty()) flags |= ImGuiTreeNodeFlags_Leaf | ImGuiTreeNodeFlags_NoTreePushOnOpen;
+  if (node == t.s.selected) flags |= ImGuiTreeNodeFlags_Selected;
+  if (depth < 2) flags |= ImGuiTreeNodeFlags_DefaultOpen;
+  if (t.openPath.count(node)) ImGui::SetNextItemOpen(true);
+  const bool isJoint = t.joints.count(node) > 0;
+  if (!isJoint) ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyle().Colors[ImGuiCol_TextDisabled]);
+  const std::string label = nodeName(m, node) + (n.mesh >= 0 ? "  [mesh]" : "");
+  const bool open = ImGui::TreeNodeEx(reinterpret_cast<void*>(static_cast<intptr_t>(node)), flags, "%s", label.c_str());
+  if (!isJoint) ImGui::PopStyleColor();
+  if (ImGui::IsItemClicked() && !ImGui::IsItemToggledOpen()) select(t.s, node);
+  if (node == t.s.selected && t.ui.scrollTreeToSelection) {
+    ImGui::SetScrollHereY(0.4f);
+    t.ui.scrollTreeToSelection = false;
+  }
+  if (open && !n.children.empty()) {
+    for (int c : n.children) nodeRow(t, c, depth + 1);
+    ImGui::TreePop();
+  }
+}
+
+}  // namespace
+
+void jointTreePanel(ViewerState& s, UiState& ui, glm::vec2 pos, glm::vec2 size) {
+  ImGui::SetNextWindowPos(ImVec2(pos.x, pos.y), ImGuiCond_Always);
+  ImGui::SetNextWindowSize(ImVec2(size.x, size.y), ImGuiCond_Always);
+  ImGui::SetNextWindowSizeConstraints(ImVec2(120, size.y), ImVec2(ImGui::GetIO().DisplaySize.x * 0.4f, size.y));
+  const ImGuiWindowFlags flags = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoCollapse |
+                                 ImGuiWindowFlags_NoBringToFrontOnFocus | ImGuiWindowFlags_NoSavedSettings;
+  if (ImGui::Begin("Joints", nullptr, flags)) {
+    ui.leftWidth = ImGui::GetWindowWidth() / ui.uiScale;
+    TreeContext t{s, ui, {s.joints.begin(), s.joints.end()}, {}};
+    if (s.selected != ui.lastSelected) {
+      ui.lastSelected = s.selected;
+      ui.scrollTreeToSelection = s.selected >= 0;
+      for (int p = s.selected >= 0 ? s.doc.model.nodes[s.selected].parent : -1; p >= 0; p = s.doc.model.nodes[p].parent)
+        t.openPath.insert(p);
+    }
+    ImGui::SetNextItemWidth(-1);
+    ImGui::InputTextWithHint("##filter", "Search joints", ui.jointFilter, sizeof ui.jointFilter);
+    ImGui::TextDisabled("%zu joints, %zu nodes", s.joints.size(), s.doc.model.nodes.size());
+    ImGui::Separator();
+    ImGui::BeginChild("tree");
+    const Model& m = s.doc.model;
+    if (ui.jointFilter[0]) {
+      int shown = 0;
+      for (size_t n = 0; n < m.nodes.size(); ++n) {
+        const std::string name = nodeName(m, static_cast<int>(n));
+        if (!containsNoCase(name, ui.jointFilter)) continue;
+        ++shown;
+        const bool isJoint = t.joints.count(static_cast<int>(n)) > 0;
+        if (!isJoint) ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyle().Colors[ImGuiCol_TextDisabled]);
+        ImGui::PushID(static_cast<int>(n));
+        if (ImGui::Selectable(name.c_str(), s.selected == static_cast<int>(n))) select(s, static_cast<int>(n));
+        ImGui::PopID();
+        if (!isJoint) ImGui::PopStyleColor();
+        if (m.nodes[n].parent >= 0 && ImGui::IsItemHovered())
+          ImGui::SetTooltip("parent: %s", nodeName(m, m.nodes[n].parent).c_str());
+      }
+      if (shown == 0) ImGui::TextDisabled("No node matches \"%s\"", ui.jointFilter);
+    } else {
+      std::vector<int> roots;
+      if (m.defaultScene >= 0 && m.defaultScene < static_cast<int>(m.scenes.size())) roots = m.scenes[m.defaultScene].roots;
+      else
+        for (size_t n = 0; n < m.nodes.size(); ++n)
+          if (m.nodes[n].parent < 0) roots.push_back(static_cast<int>(n));
+      for (int r : roots) nodeRow(t, r, 0);
+    }
+    ImGui::EndChild();
+  }
+  ImGui::End();
+}
+
+}  // namespace skin::app::ui

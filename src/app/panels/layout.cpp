@@ -1,0 +1,51 @@
+// The frame's layout: a menu bar on top, the joint tree on the left, the inspector on the
+// right, the status bar at the bottom and the viewports in what is left. Side panels keep the
+// width the user drags them to (saved in the settings file).
+#include <imgui.h>
+
+#include <algorithm>
+
+#include "app/panels/panels.h"
+
+namespace skin::app::ui {
+
+std::vector<ViewportRect> drawPanels(ViewerState& s, UiState& ui) {
+  const ImGuiIO& io = ImGui::GetIO();
+  menuBar(s, ui);
+  const float menuH = ImGui::GetFrameHeight();
+  const float statusH = ImGui::GetFrameHeight() + 4.0f * ui.uiScale;
+  const glm::vec2 display(io.DisplaySize.x, io.DisplaySize.y);
+  const float bodyH = std::max(display.y - menuH - statusH, 50.0f);
+  const float maxSide = std::max(display.x * 0.4f, 120.0f);
+  float left = std::clamp(ui.leftWidth * ui.uiScale, 120.0f, maxSide);
+  float right = std::clamp(ui.rightWidth * ui.uiScale, 160.0f, maxSide);
+  jointTreePanel(s, ui, {0, menuH}, {left, bodyH});
+  inspectorPanel(s, ui, {display.x - right, menuH}, {right, bodyH});
+  statusBar(s, {0, display.y - statusH}, {display.x, statusH});
+  fileBrowser(s, ui);
+  messagePopups(s, ui);
+  // The panels may have been resized this frame: their widths are read back in the panels.
+  left = std::clamp(ui.leftWidth * ui.uiScale, 120.0f, maxSide);
+  right = std::clamp(ui.rightWidth * ui.uiScale, 160.0f, maxSide);
+  const glm::vec2 area(std::max(display.x - left - right, 1.0f), bodyH);
+  std::vector<ViewportRect> v;
+  if (s.view.split) {
+    const float half = std::floor(area.x / 2.0f);
+    v.push_back({{left, menuH}, {half, area.y}, s.view.left});
+    // Both halves the same size, so they share one offscreen target.
+    v.push_back({{left + half, menuH}, {half, area.y}, s.view.right});
+  } else {
+    v.push_back({{left, menuH}, area, s.view.left});
+  }
+  viewportOverlays(s, v);
+  return v;
+}
+
+glm::vec3 rampColor(float t) {
+  t = std::clamp(t, 0.0f, 1.0f) * 4.0f;
+  const glm::vec3 c[5] = {{0, 0, 1}, {0, 1, 1}, {0, 1, 0}, {1, 1, 0}, {1, 0, 0}};
+  const int i = std::min(static_cast<int>(t), 3);
+  return glm::mix(c[i], c[i + 1], t - static_cast<float>(i));
+}
+
+}  // namespace skin::app::ui

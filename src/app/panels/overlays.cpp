@@ -1,0 +1,125 @@
+// What is drawn over the 3D viewports (labels, the difference legend, the drag in progress)
+// and the message popups (load errors, quitting with unsaved pose edits).
+#include <imgui.h>
+
+#include <cstdio>
+
+#include "app/panels/panels.h"
+#include "app/viewport_input.h"
+
+namespace skin::app::ui {
+namespace {
+
+ImU32 toColor(glm::vec3 c, float a = 1.0f) { return ImGui::ColorConvertFloat4ToU32(ImVec4(c.x, c.y, c.z, a)); }
+
+void outlinedText(ImDrawList* dl, ImVec2 p, ImU32 color, const char* text) {
+  const ImU32 shadow = IM_COL32(0, 0, 0, 200);
+  dl->AddText(ImVec2(p.x + 1, p.y + 1), shadow, text);
+  dl->AddText(p, color, text);
+}
+
+void legend(ViewerState& s, ImDrawList* dl, const ViewportRect& v) {
+  const float scale = differenceScale(s);
+  const float w = std::min(260.0f * ImGui::GetIO().FontGlobalScale, v.size.x - 40.0f), h = 12.0f;
+  const ImVec2 origin(v.pos.x + 16, v.pos.y + v.size.y - 52);
+  dl->AddRectFilled(ImVec2(origin.x - 8, origin.y - 24), ImVec2(origin.x + w + 8, origin.y + h + 22),
+                    IM_COL32(20, 22, 26, 190), 4.0f);
+  outlinedText(dl, ImVec2(origin.x, origin.y - 20), IM_COL32(230, 230, 230, 255), "|LBS - DQS| per vertex");
+  const int steps = 32;
+  for (int i = 0; i < steps; ++i) {
+    const float a = static_cast<float>(i) / steps, b = static_cast<float>(i + 1) / steps;
+    dl->AddRectFilledMultiColor(ImVec2(origin.x + a * w, origin.y), ImVec2(origin.x + b * w, origin.y + h),
+                                toColor(rampColor(a)), toColor(rampColor(b)), toColor(rampColor(b)),
+                                toColor(rampColor(a)));
+  }
+  char lo[32], hi[64], mid[32];
+  std::snprintf(lo, sizeof lo, "0");
+  std::snprintf(mid, sizeof mid, "%.3g", scale * 0.5f);
+  std::snprintf(hi, sizeof hi, "%.3g (%.2g%%)", scale, 100.0 * scale / std::max(s.modelSize, 1e-12f));
+  outlinedText(dl, ImVec2(origin.x, origin.y + h + 2), IM_COL32(230, 230, 230, 255), lo);
+  outlinedText(dl, ImVec2(origin.x + w * 0.5f - ImGui::CalcTextSize(mid).x * 0.5f, origin.y + h + 2),
+               IM_COL32(230, 230, 230, 255), mid);
+  outlinedText(dl, ImVec2(origin.x + w - ImGui::CalcTextSize(hi).x, origin.y + h + 2), IM_COL32(230, 230, 230, 255), hi);
+}
+
+}  // namespace
+
+void viewportOverlays(ViewerState& s, const std::vector<ViewportRect>& viewports) {
+  ImDrawList* dl = ImGui::GetBackgroundDrawList();
+  for (size_t i = 0; i < viewports.size(); ++i) {
+    const ViewportRect& v = viewports[i];
+    const char* label = v.method == Method::Lbs ? "LBS  linear blend skinning" : "DQS  dual quaternion skinning";
+    outlinedText(dl, ImVec2(v.pos.x + 10, v.pos.y + 8), IM_COL32(255, 255, 255, 255), label);
+    if (i > 0) dl->AddLine(ImVec2(v.pos.x, v.pos.y), ImVec2(v.pos.x, v.pos.y + v.size.y), IM_COL32(15, 15, 18, 255), 2.0f);
+    if (s.view.difference) legend(s, dl, v);
+  }
+  if (viewports.empty()) return;
+  // The rotate gizmo of the selected joint: a ring (view axis) around a trackball disc.
+  if (s.tool == DragTool::Rotate && s.selected >= 0) {
+    const glm::vec2 mouse(ImGui::GetIO().MousePos.x, ImGui::GetIO().MousePos.y);
+    for (const auto& vp : viewports) {
+      auto c = jointWindowPixel(s, vp, s.selected);
+      if (!c || !vp.contains(*c)) continue;
+      const bool active = s.gesture.kind == Gesture::Kind::Rotate;
+      const GizmoHit hover = s.gesture.kind == Gesture::Kind::None ? gizmoHit(s, vp, mouse) : GizmoHit::None;
+      const float r = kGizmoRadius * gizmoScale();
+      const bool ringHot = hover == GizmoHit::Ring || (active && s.gesture.startMode == RotateMode::View);
+      const bool discHot = hover == GizmoHit::Inside || (active && s.gesture.startMode == RotateMode::Trackball);
+      dl->PushClipRect(ImVec2(vp.pos.x, vp.pos.y), ImVec2(vp.pos.x + vp.size.x, vp.pos.y + vp.size.y), true);
+      dl->AddCircleFilled(ImVec2(c->x, c->y), r - kGizmoRingHalfWidth * gizmoScale(),
+                          discHot ? IM_COL32(255, 255, 255, 40) : IM_COL32(255, 255, 255, 14), 48);
+      dl->AddCircle(ImVec2(c->x, c->y), r, ringHot ? IM_COL32(255, 230, 120, 255) : IM_COL32(235, 235, 235, 170), 64,
+                    (ringHot ? 3.0f : 2.0f) * gizmoScale());
+      dl->PopClipRect();
+    }
+  }
+  const ViewportRect& v = viewports[std::min<size_t>(s.gesture.viewport, viewports.size() - 1)];
+  char hint[256] = {};
+  if (s.gesture.kind == Gesture::Kind::Rotate && s.gesture.rotate) {
+    std::snprintf(hint, sizeof hint, "Rotate %s: %.1f deg about the %s   (Esc cancels)",
+                  nodeName(s.doc.model, s.gesture.rotate->node()).c_str(), s.gesture.rotate->angleDegrees(),
+                  rotateModeName(s.gesture.rotate->lastMode()));
+  } else if (s.gesture.kind == Gesture::Kind::Ik && s.gesture.ik) {
+    std::snprintf(hint, sizeof hint, "IK drag %s, chain %d   (Esc cancels)",
+                  nodeName(s.doc.model, s.gesture.ik->node()).c_str(), s.ikChain);
+  }
+  if (hint[0]) outlinedText(dl, ImVec2(v.pos.x + 10, v.pos.y + 28), IM_COL32(140, 220, 255, 255), hint);
+}
+
+void messagePopups(ViewerState& s, UiState& ui) {
+  if (!s.error.empty() && !ImGui::IsPopupOpen("Error")) ImGui::OpenPopup("Error");
+  ImGui::SetNextWindowSizeConstraints(ImVec2(300, 0), ImVec2(ImGui::GetIO().DisplaySize.x * 0.8f, FLT_MAX));
+  if (ImGui::BeginPopupModal("Error", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    ImGui::PushTextWrapPos(ImGui::GetIO().DisplaySize.x * 0.75f);
+    ImGui::TextUnformatted(s.error.c_str());
+    ImGui::PopTextWrapPos();
+    if (ImGui::Button("OK", ImVec2(100, 0)) || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Enter))) {
+      s.error.clear();
+      ImGui::CloseCurrentPopup();
+    }
+    ImGui::EndPopup();
+  }
+  if (ui.confirmQuit) ImGui::OpenPopup("Discard pose edits?");
+  if (ImGui::BeginPopupModal("Discard pose edits?", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    ui.confirmQuit = false;
+    ImGui::Text("The pose has edits that are not saved (File > Save Pose).");
+    const bool opening = !s.openAfterConfirm.empty();
+    if (opening) ImGui::Text("Open %s and drop them?", s.openAfterConfirm.c_str());
+    else ImGui::Text("Quit and drop them?");
+    if (ImGui::Button(opening ? "Open" : "Quit")) {
+      s.discardConfirmed = true;
+      if (opening) s.pendingOpen = s.openAfterConfirm;
+      else s.quitRequested = true;
+      s.openAfterConfirm.clear();
+      ImGui::CloseCurrentPopup();
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel")) {
+      s.openAfterConfirm.clear();
+      ImGui::CloseCurrentPopup();
+    }
+    ImGui::EndPopup();
+  }
+}
+
+}  // namespace skin::app::ui

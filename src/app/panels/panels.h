@@ -1,0 +1,45 @@
+#pragma once
+// The viewer's ImGui panels. Each draws from and acts on ViewerState through its actions; none
+// touches GL, so all of them run on ImGui's null backend in the tests.
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "app/ui_state.h"
+#include "app/viewer_state.h"
+
+namespace skin::app::ui {
+
+// One 3D viewport in window coordinates (pixels from the top left, ImGui's).
+struct ViewportRect {
+  glm::vec2 pos{0.0f}, size{0.0f};
+  Method method = Method::Lbs;
+  bool contains(glm::vec2 p) const {
+    return p.x >= pos.x && p.y >= pos.y && p.x < pos.x + size.x && p.y < pos.y + size.y;
+  }
+};
+
+// Draws every panel for this frame and returns where the viewports go (the space they leave).
+std::vector<ViewportRect> drawPanels(ViewerState& s, UiState& ui);
+
+void menuBar(ViewerState& s, UiState& ui);
+void jointTreePanel(ViewerState& s, UiState& ui, glm::vec2 pos, glm::vec2 size);
+void inspectorPanel(ViewerState& s, UiState& ui, glm::vec2 pos, glm::vec2 size);
+void jointSection(ViewerState& s, UiState& ui);
+void toolSection(ViewerState& s);
+void animationSection(ViewerState& s);
+void compareSection(ViewerState& s);
+void viewSection(ViewerState& s);
+void statusBar(ViewerState& s, glm::vec2 pos, glm::vec2 size);
+void fileBrowser(ViewerState& s, UiState& ui);
+void messagePopups(ViewerState& s, UiState& ui);
+void viewportOverlays(ViewerState& s, const std::vector<ViewportRect>& viewports);
+
+// Opens the file browser for a purpose (File menu, Ctrl+O).
+void openBrowser(UiState& ui, BrowseFor purpose, const std::string& startFolder);
+
+// The weight ramp of the shader (blue, cyan, green, yellow, red) in display colours, for legends.
+glm::vec3 rampColor(float t);
+
+}  // namespace skin::app::ui

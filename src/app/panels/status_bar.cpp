@@ -1,0 +1,31 @@
+// The status bar: model, counts, method, frame time, and the last message.
+#include <imgui.h>
+
+#include "app/panels/panels.h"
+
+namespace skin::app::ui {
+
+void statusBar(ViewerState& s, glm::vec2 pos, glm::vec2 size) {
+  ImGui::SetNextWindowPos(ImVec2(pos.x, pos.y), ImGuiCond_Always);
+  ImGui::SetNextWindowSize(ImVec2(size.x, size.y), ImGuiCond_Always);
+  const ImGuiWindowFlags flags = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove |
+                                 ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoBringToFrontOnFocus |
+                                 ImGuiWindowFlags_NoFocusOnAppearing;
+  ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(8, 2));
+  if (ImGui::Begin("##status", nullptr, flags)) {
+    std::string method = s.view.split ? std::string(methodName(s.view.left)) + " | " + methodName(s.view.right)
+                                      : std::string(methodName(s.view.left));
+    if (s.view.difference) method += ", difference";
+    ImGui::Text("%s   %zu vertices   %zu joints   %s   %.1f ms (%.0f fps)%s", s.displayName.c_str(), s.vertexCount,
+                s.joints.size(), method.c_str(), s.frameMs, s.frameMs > 0 ? 1000.0f / s.frameMs : 0.0f,
+                s.history.modified() ? "   pose edited" : "");
+    if (!s.info.empty()) {
+      ImGui::SameLine();
+      ImGui::TextDisabled("   %s", s.info.c_str());
+    }
+  }
+  ImGui::End();
+  ImGui::PopStyleVar();
+}
+
+}  // namespace skin::app::ui

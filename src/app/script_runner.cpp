@@ -1,0 +1,181 @@
+#include "app/script_runner.h"
+
+#include <algorithm>
+#include <cstdlib>
+
+#include "app/key_codes.h"
+#include "render/image.h"
+
+namespace skin::app {
+
+int keys::fromName(const std::string& k) {
+  if (k.size() == 1 && std::isalnum(static_cast<unsigned char>(k[0]))) return letter(k[0]);
+  if (k.size() >= 2 && k[0] == 'f' && std::isdigit(static_cast<unsigned char>(k[1]))) {
+    const int n = std::atoi(k.c_str() + 1);
+    return n >= 1 && n <= 12 ? kF1 + n - 1 : -1;
+  }
+  static const std::pair<const char*, int> named[] = {
+      {"space", kSpace}, {"enter", kEnter}, {"escape", kEscape}, {"delete", kDelete}, {"tab", kTab},
+      {"backspace", kBackspace}, {"left", kLeft}, {"right", kRight}, {"up", kUp}, {"down", kDown},
+      {"home", kHome}, {"end", kEnd}};
+  for (auto& [name, code] : named)
+    if (k == name) return code;
+  return -1;
+}
+
+namespace {
+
+int buttonIndex(Button b) { return b == Button::Left ? 0 : b == Button::Right ? 1 : 2; }
+
+}  // namespace
+
+ScriptRunner::ScriptRunner(std::vector<ScriptStep> steps, std::string file) : steps_(std::move(steps)), file_(std::move(file)) {}
+
+void ScriptRunner::fail(const ScriptStep& st, const std::string& why) {
+  if (failure_.empty()) failure_ = file_ + ":" + std::to_string(st.line) + ": " + why;
+  finished_ = true;
+}
+
+bool ScriptRunner::resolve(const ScriptHooks& hooks, const ScriptStep& st, const std::string& joint, glm::vec2& p) {
+  if (joint.empty()) return true;
+  auto at = hooks.jointPixel ? hooks.jointPixel(joint) : std::nullopt;
+  if (!at) {
+    fail(st, "no joint '" + joint + "' on screen");
+    return false;
+  }
+  p = *at;
+  return true;
+}
+
+void ScriptRunner::screenshotDone(const Status& written) {
+  if (!written && screenshotStep_ < steps_.size()) fail(steps_[screenshotStep_], written.error().message);
+  screenshot_.clear();
+}
+
+void ScriptRunner::beginFrame(const ScriptHooks& hooks) {
+  ++frames_;
+  input_.wheel = 0;
+  screenshot_.clear();
+  if (finished_) return;
+  auto refreshKeys = [&] { input_.keys = held_; };
+  if (releaseKey_ >= 0) {  // the frame after a key press releases it
+    releaseKey_ = -1;
+    input_.ctrl = input_.shift = input_.alt = false;
+    refreshKeys();
+    return;
+  }
+  if (dragFrame_ >= 0) {
+    const ScriptStep& st = steps_[next_ - 1];
+    if (dragFrame_ <= st.count) {
+      input_.mouse = dragFrom_ + (dragTo_ - dragFrom_) * (static_cast<float>(dragFrame_) / st.count);
+      ++dragFrame_;
+    } else {
+      input_.mouse = dragTo_;
+      input_.buttons[buttonIndex(st.button)] = false;
+      dragFrame_ = -1;
+    }
+    return;
+  }
+  if (waitLeft_ > 0) {
+    --waitLeft_;
+    return;
+  }
+  while (next_ < steps_.size() && !finished_) {
+    const ScriptStep& st = steps_[next_++];
+    using K = ScriptStep::Kind;
+    switch (st.kind) {
+      case K::Move: {
+        glm::vec2 p(st.x, st.y);
+        if (!resolve(hooks, st, st.joint, p)) return;
+        input_.mouse = p;
+        return;
+      }
+      case K::Press: input_.buttons[buttonIndex(st.button)] = true; return;
+      case K::Release: input_.buttons[buttonIndex(st.button)] = false; return;
+      case K::Drag: {
+        glm::vec2 from(st.x, st.y), to(st.x1, st.y1);
+        if (!resolve(hooks, st, st.joint, from)) return;
+        if (st.relative) to = from + glm::vec2(st.x1, st.y1);
+        else if (!resolve(hooks, st, st.jointTo, to)) return;
+        dragFrom_ = from;
+        dragTo_ = to;
+        input_.mouse = from;
+        input_.buttons[buttonIndex(st.button)] = true;
+        dragFrame_ = 1;
+        return;
+      }
+      case K::Scroll: input_.wheel = static_cast<float>(st.count); return;
+      case K::Key: {
+        const int code = keys::fromName(st.name);
+        refreshKeys();
+        input_.keys.push_back(code);
+        input_.ctrl = st.ctrl;
+        input_.shift = st.shift;
+        input_.alt = st.alt;
+        releaseKey_ = code;
+        return;
+      }
+      case K::KeyDown:
+        held_.push_back(keys::fromName(st.name));
+        refreshKeys();
+        return;
+      case K::KeyUp:
+        held_.erase(std::remove(held_.begin(), held_.end(), keys::fromName(st.name)), held_.end());
+        refreshKeys();
+        return;
+      case K::Wait:
+        if (st.count <= 0) break;
+        waitLeft_ = st.count - 1;
+        return;
+      case K::Command: {
+        Status r = hooks.command ? hooks.command(st.name, st.argument) : Status(Error{"no commands"});
+        if (!r) fail(st, r.error().message);
+        break;
+      }
+      case K::Screenshot:
+        screenshot_ = st.name;
+        screenshotStep_ = next_ - 1;
+        return;
+      case K::Expect: {
+        const std::string got = hooks.state ? hooks.state(st.name) : "";
+        if (got != st.argument) fail(st, "expected " + st.name + " = " + st.argument + ", got " + got);
+        break;
+      }
+      case K::Compare: {
+        auto share = differingPixelShare(st.name, st.argument);
+        if (!share) {
+          fail(st, share.error().message);
+          break;
+        }
+        // "differ": more than 0.2% of the pixels changed; "same": fewer than 0.05% (antialiased
+        // edges may move by a bit between runs of the same pose, nothing more).
+        if (st.differ && *share <= 0.002)
+          fail(st, st.name + " and " + st.argument + " should differ but " + std::to_string(*share * 100) + "% of pixels do");
+        if (!st.differ && *share >= 0.0005)
+          fail(st, st.name + " and " + st.argument + " should match but " + std::to_string(*share * 100) + "% of pixels differ");
+        break;
+      }
+      case K::Quit: finished_ = true; return;
+    }
+  }
+  if (next_ >= steps_.size() && waitLeft_ == 0 && dragFrame_ < 0 && releaseKey_ < 0) finished_ = true;
+}
+
+Result<double> differingPixelShare(const std::string& a, const std::string& b, int tolerance) {
+  auto ia = render::readPng(a);
+  if (!ia) return ia.error();
+  auto ib = render::readPng(b);
+  if (!ib) return ib.error();
+  if (ia->width != ib->width || ia->height != ib->height) return 1.0;
+  size_t differing = 0;
+  const size_t n = static_cast<size_t>(ia->width) * ia->height;
+  for (size_t i = 0; i < n; ++i)
+    for (int c = 0; c < 3; ++c)
+      if (std::abs(int(ia->pixels[i * 4 + c]) - int(ib->pixels[i * 4 + c])) > tolerance) {
+        ++differing;
+        break;
+      }
+  return n ? static_cast<double>(differing) / n : 0.0;
+}
+
+}  // namespace skin::app

@@ -1,0 +1,44 @@
+#pragma once
+// State that belongs to the panels alone (text being typed, which dialog is open, the Euler
+// angles shown for the selected joint); the viewer's real state is ViewerState.
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+#include <glm/gtc/quaternion.hpp>
+
+#include "app/file_listing.h"
+
+namespace skin::app {
+
+enum class BrowseFor { None, OpenModel, LoadPose, SavePose, ExportKeys };
+
+struct FileBrowserState {
+  BrowseFor purpose = BrowseFor::None;
+  bool justOpened = false;
+  std::string folder = ".";
+  char fileName[512] = {};
+  char folderText[1024] = {};
+  std::vector<FolderEntry> entries;
+  std::string listError;
+  std::string confirmOverwrite;  // a save target that exists, awaiting "Replace"
+  bool stale = true;             // re-list the folder
+};
+
+struct UiState {
+  char jointFilter[128] = {};
+  FileBrowserState browser;
+  // The Euler angles shown stay as typed while the rotation is the one they produced, so
+  // typing 200 degrees does not snap back to -160 (the quaternion is the same rotation).
+  int eulerNode = -1;
+  glm::quat eulerFor{1, 0, 0, 0};
+  glm::vec3 euler{0.0f};
+  float leftWidth = 250, rightWidth = 330;  // panel widths (pixels, before the UI scale)
+  float uiScale = 1.0f;
+  bool showHelp = false;
+  bool confirmQuit = false;
+  bool scrollTreeToSelection = false;
+  int lastSelected = -1;
+};
+
+}  // namespace skin::app

@@ -1,0 +1,548 @@
+// The viewer's window, frame loop and GL side: uploads the model, draws the viewports with the
+// renderer, runs ImGui's GLFW and OpenGL3 backends, feeds scripted input, takes screenshots.
+#include "app/viewer.h"
+
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+#include <imgui_impl_glfw.h>
+#include <imgui_impl_opengl3.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "app/key_codes.h"
+#include "app/panels/panels.h"
+#include "app/script_runner.h"
+#include "app/viewport_input.h"
+#include "render/context/context.h"
+#include "render/gl/gl.h"
+#include "render/gpu_model.h"
+#include "render/renderer.h"
+
+namespace skin::app {
+
+static_assert(keys::kEscape == GLFW_KEY_ESCAPE && keys::kSpace == GLFW_KEY_SPACE && keys::kF1 == GLFW_KEY_F1 &&
+              keys::kLeftControl == GLFW_KEY_LEFT_CONTROL && keys::letter('a') == GLFW_KEY_A &&
+              keys::kHome == GLFW_KEY_HOME && keys::kDelete == GLFW_KEY_DELETE);
+
+namespace {
+
+std::vector<std::string> g_dropped;  // files dropped on the window since the last frame
+
+void onDrop(GLFWwindow*, int count, const char** paths) {
+  for (int i = 0; i < count; ++i) g_dropped.emplace_back(paths[i]);
+}
+
+std::string readText(const std::string& path, std::string& error) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    error = path + ": cannot read the script";
+    return {};
+  }
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+std::string onOff(bool b) { return b ? "on" : "off"; }
+
+bool parseOnOff(const std::string& a, bool current) {
+  if (a == "on" || a == "true" || a == "1") return true;
+  if (a == "off" || a == "false" || a == "0") return false;
+  return !current;  // no argument: toggle
+}
+
+std::string fixed(float v, int digits) {
+  char b[64];
+  std::snprintf(b, sizeof b, "%.*f", digits, v);
+  return b;
+}
+
+class Viewer {
+ public:
+  explicit Viewer(const ViewerOptions& o) : options_(o) {}
+  int run();
+
+ private:
+  bool open(const std::string& path);
+  void frame(float dt);
+  void renderViewports(const std::vector<ui::ViewportRect>& viewports);
+  Status screenshot(const std::string& path);
+  Status command(const std::string& name, const std::string& arg);
+  std::string state(const std::string& name);
+  void applyScriptInput();
+  void saveSettings();
+  void updateTitle();
+
+  ViewerOptions options_;
+  ViewerState s_;
+  UiState ui_;
+  std::unique_ptr<render::Context> context_;
+  GLFWwindow* window_ = nullptr;
+  std::unique_ptr<render::Renderer> renderer_;
+  std::unique_ptr<render::GpuModel> gpu_;
+  size_t gpuPoseVersion_ = 0;
+  std::unique_ptr<ScriptRunner> script_;
+  std::vector<ui::ViewportRect> viewports_;
+  std::string settingsPath_, iniPath_;
+  bool framedOnce_ = false;
+  std::vector<double> frameTimes_;
+};
+
+bool Viewer::open(const std::string& path) {
+  LoadedModel loaded;
+  if (path.empty() || path == ":candy_wrapper") {
+    loaded = builtInCandyWrapper();
+  } else {
+    auto r = loadModelFile(path);
+    if (!r) {
+      s_.error = r.error().message;  // the open model stays
+      std::cerr << "skinlab: " << s_.error << "\n";
+      return false;
+    }
+    loaded = std::move(*r);
+  }
+  auto gpu = render::GpuModel::upload(loaded.model, loaded.warnings);
+  if (!gpu) {
+    s_.error = (path.empty() ? std::string("built-in rig") : path) + ": " + gpu.error().message;
+    return false;
+  }
+  gpu_ = std::move(*gpu);
+  for (const auto& w : loaded.warnings.items) std::cerr << "skinlab: warning: " << w << "\n";
+  const std::string adopted = path == ":candy_wrapper" ? "" : path;
+  adoptModel(s_, std::move(loaded), adopted);
+  gpuPoseVersion_ = 0;
+  framedOnce_ = false;
+  if (!adopted.empty()) {
+    std::error_code ec;
+    auto abs = std::filesystem::absolute(adopted, ec);
+    s_.settings.addRecent(ec ? adopted : abs.lexically_normal().string());
+    saveSettings();
+  }
+  s_.info = "Opened " + s_.displayName + (s_.loadWarnings.empty() ? "" : " (" + std::to_string(s_.loadWarnings.items.size()) + " warnings, see Model)");
+  updateTitle();
+  return true;
+}
+
+void Viewer::updateTitle() {
+  if (window_) glfwSetWindowTitle(window_, ("skinlab - " + s_.displayName).c_str());
+}
+
+void Viewer::saveSettings() {
+  if (window_) {
+    int w = 0, h = 0;
+    glfwGetWindowSize(window_, &w, &h);
+    if (w >= 200 && h >= 150) {
+      s_.settings.windowWidth = w;
+      s_.settings.windowHeight = h;
+    }
+  }
+  s_.settings.leftPanelWidth = ui_.leftWidth;
+  s_.settings.rightPanelWidth = ui_.rightWidth;
+  if (Status st = app::saveSettings(s_.settings, settingsPath_); !st)
+    std::cerr << "skinlab: warning: " << st.error().message << "\n";
+}
+
+int Viewer::run() {
+  settingsPath_ = configFolder() + "/settings.json";
+  Warnings sw;
+  s_.settings = loadSettings(settingsPath_, sw);
+  for (const auto& w : sw.items) std::cerr << "skinlab: warning: " << w << "\n";
+  ui_.leftWidth = s_.settings.leftPanelWidth;
+  ui_.rightWidth = s_.settings.rightPanelWidth;
+
+  if (!options_.script.empty()) {
+    std::string err;
+    const std::string text = readText(options_.script, err);
+    if (!err.empty()) {
+      std::cerr << "skinlab: " << err << "\n";
+      return 2;
+    }
+    auto steps = parseScript(text, options_.script);
+    if (!steps) {
+      std::cerr << "skinlab: " << steps.error().message << "\n";
+      return 2;
+    }
+    script_ = std::make_unique<ScriptRunner>(std::move(*steps), options_.script);
+  }
+
+  render::ContextRequest req;
+  req.backend = "glfw";
+  req.width = options_.width > 0 ? options_.width : s_.settings.windowWidth;
+  req.height = options_.height > 0 ? options_.height : s_.settings.windowHeight;
+  req.title = "skinlab";
+  auto ctx = render::createContext(req);
+  if (!ctx) {
+    std::cerr << "skinlab: " << ctx.error().message
+              << "\nskinlab: the viewer needs a display; `skinlab render` draws without one\n";
+    return 1;
+  }
+  context_ = std::move(*ctx);
+  window_ = static_cast<GLFWwindow*>(context_->nativeWindow());
+  glfwSwapInterval(script_ ? 0 : 1);
+  glfwSetDropCallback(window_, onDrop);
+
+  IMGUI_CHECKVERSION();
+  ImGui::CreateContext();
+  ImGuiIO& io = ImGui::GetIO();
+  std::error_code ec;
+  std::filesystem::create_directories(configFolder(), ec);
+  iniPath_ = configFolder() + "/imgui.ini";
+  io.IniFilename = script_ ? nullptr : iniPath_.c_str();  // scripted runs start from the defaults
+  // HiDPI: scale fonts and sizes by the monitor's content scale.
+  float xs = 1, ys = 1;
+  glfwGetWindowContentScale(window_, &xs, &ys);
+  ui_.uiScale = std::clamp(std::max(xs, ys), 1.0f, 4.0f);
+  setGizmoScale(ui_.uiScale);
+  ImFontConfig font;
+  font.SizePixels = std::round(13.0f * ui_.uiScale);
+  io.Fonts->AddFontDefault(&font);
+  ImGui::StyleColorsDark();
+  ImGui::GetStyle().ScaleAllSizes(ui_.uiScale);
+  ImGui::GetStyle().WindowRounding = 0;
+  ImGui_ImplGlfw_InitForOpenGL(window_, true);
+  ImGui_ImplOpenGL3_Init("#version 330 core");
+
+  auto renderer = render::Renderer::create();
+  if (!renderer) {
+    std::cerr << "skinlab: " << renderer.error().message << "\n";
+    return 1;
+  }
+  renderer_ = std::move(*renderer);
+  if (!open(options_.model) && !open("")) return 1;
+  if (!options_.model.empty() && s_.path.empty()) {
+    // The file named on the command line failed: say so and show the built-in rig instead.
+    std::cerr << "skinlab: opened the built-in candy-wrapper rig instead\n";
+    if (script_) return 1;
+  }
+
+  auto last = std::chrono::steady_clock::now();
+  int exitCode = 0;
+  while (true) {
+    glfwPollEvents();
+    if (glfwWindowShouldClose(window_)) {
+      glfwSetWindowShouldClose(window_, GLFW_FALSE);
+      s_.quitRequested = true;
+    }
+    if (s_.quitRequested) {
+      s_.quitRequested = false;
+      if (script_ || s_.discardConfirmed || !s_.history.modified()) break;
+      ui_.confirmQuit = true;
+    }
+    const auto now = std::chrono::steady_clock::now();
+    const double seconds = std::chrono::duration<double>(now - last).count();
+    last = now;
+    frameTimes_.push_back(seconds);
+    s_.frameMs = static_cast<float>(s_.frameMs <= 0 ? seconds * 1000 : 0.9 * s_.frameMs + 0.1 * seconds * 1000);
+    // Scripted runs advance animation by a fixed step, so they are the same on any machine.
+    frame(script_ ? 1.0f / 60.0f : static_cast<float>(std::min(seconds, 0.25)));
+    if (script_ && script_->finished()) break;
+  }
+  if (script_ && script_->failed()) {
+    std::cerr << "skinlab: script failed: " << script_->failure() << "\n";
+    exitCode = 1;
+  }
+  if (options_.reportFrameTimes && frameTimes_.size() > 10) {
+    // The first frames include start-up (shader compiles, uploads): leave out the first 5.
+    std::vector<double> t(frameTimes_.begin() + 5, frameTimes_.end());
+    std::sort(t.begin(), t.end());
+    double sum = 0;
+    for (double x : t) sum += x;
+    std::printf("viewer: %zu frames, mean %.2f ms, median %.2f ms, 95th percentile %.2f ms\n", t.size(),
+                1000 * sum / t.size(), 1000 * t[t.size() / 2], 1000 * t[t.size() * 95 / 100]);
+  }
+  if (!script_) saveSettings();
+  gpu_.reset();
+  renderer_.reset();
+  ImGui_ImplOpenGL3_Shutdown();
+  ImGui_ImplGlfw_Shutdown();
+  ImGui::DestroyContext();
+  return exitCode;
+}
+
+void Viewer::applyScriptInput() {
+  // Scripted input replaces the devices entirely: what the script says is all ImGui sees.
+  ImGuiIO& io = ImGui::GetIO();
+  const VirtualInput& in = script_->input();
+  io.MousePos = ImVec2(in.mouse.x, in.mouse.y);
+  for (int b = 0; b < 3; ++b) io.MouseDown[b] = in.buttons[b];
+  io.MouseWheel = in.wheel;
+  for (bool& k : io.KeysDown) k = false;
+  for (int k : in.keys)
+    if (k >= 0 && k < static_cast<int>(IM_ARRAYSIZE(io.KeysDown))) io.KeysDown[k] = true;
+  io.KeyCtrl = in.ctrl;
+  io.KeyShift = in.shift;
+  io.KeyAlt = in.alt;
+  io.KeySuper = false;
+}
+
+void Viewer::frame(float dt) {
+  if (script_) {
+    ScriptHooks hooks;
+    hooks.jointPixel = [&](const std::string& name) -> std::optional<glm::vec2> {
+      const int node = findNode(s_, name);
+      if (node < 0 || viewports_.empty()) return std::nullopt;
+      return jointWindowPixel(s_, viewports_[0], node);
+    };
+    hooks.command = [&](const std::string& n, const std::string& a) { return command(n, a); };
+    hooks.state = [&](const std::string& n) { return state(n); };
+    script_->beginFrame(hooks);
+  }
+  for (auto& f : g_dropped) {
+    if (s_.pendingOpen.empty()) s_.pendingOpen = f;  // several files: the first one opens
+  }
+  g_dropped.clear();
+
+  ImGui_ImplOpenGL3_NewFrame();
+  ImGui_ImplGlfw_NewFrame();
+  if (script_) applyScriptInput();
+  ImGui::NewFrame();
+  viewports_ = ui::drawPanels(s_, ui_);
+  handleViewportMouse(s_, viewports_);
+  handleShortcuts(s_, ui_);
+
+  if (s_.player.playing() && s_.gesture.kind != Gesture::Kind::Rotate && s_.gesture.kind != Gesture::Kind::Ik) {
+    s_.player.advance(dt);
+    evaluateAnimation(s_);
+  }
+  const float aspect = viewports_.empty() ? 1.0f : viewports_[0].size.x / std::max(viewports_[0].size.y, 1.0f);
+  if (!framedOnce_ || s_.frameRequested) {
+    frameView(s_, aspect);
+    framedOnce_ = true;
+    s_.frameRequested = false;
+  }
+  if (!s_.pendingOpen.empty()) {
+    const std::string path = s_.pendingOpen;
+    s_.pendingOpen.clear();
+    if (s_.history.modified() && !s_.discardConfirmed && !script_) {
+      s_.openAfterConfirm = path;
+      ui_.confirmQuit = true;
+    } else {
+      s_.discardConfirmed = false;
+      open(path);
+    }
+  }
+  if (gpuPoseVersion_ != s_.poseVersion) {
+    gpu_->update(s_.doc.model, s_.doc.pose);
+    gpuPoseVersion_ = s_.poseVersion;
+  }
+  if (s_.comparisonWanted || s_.view.difference) refreshComparison(s_);
+
+  ImGui::Render();
+  int fbW = 0, fbH = 0;
+  glfwGetFramebufferSize(window_, &fbW, &fbH);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  glViewport(0, 0, fbW, fbH);
+  glClearColor(0.1f, 0.1f, 0.11f, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  renderViewports(viewports_);
+  ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+  if (script_ && !script_->screenshotRequest().empty()) script_->screenshotDone(screenshot(script_->screenshotRequest()));
+  context_->swapBuffers();
+}
+
+void Viewer::renderViewports(const std::vector<ui::ViewportRect>& viewports) {
+  const ImGuiIO& io = ImGui::GetIO();
+  const float sx = io.DisplayFramebufferScale.x, sy = io.DisplayFramebufferScale.y;
+  int fbW = 0, fbH = 0;
+  glfwGetFramebufferSize(window_, &fbW, &fbH);
+  for (const auto& v : viewports) {
+    render::DrawSettings d;
+    d.method = v.method;
+    d.skeleton = s_.view.skeleton;
+    d.selectedNode = s_.selected;
+    d.exposure = s_.view.exposure;
+    d.tonemap = s_.view.tonemap;
+    d.differenceView = s_.view.difference && !s_.draws.empty();
+    d.differenceScale = differenceScale(s_);
+    d.grid = s_.view.grid;
+    d.gridHeight = s_.restBounds.empty() ? 0.0f : s_.restBounds.min.y;
+    d.gridCenter = s_.restBounds.empty() ? glm::vec3(0.0f) : s_.restBounds.center();
+    // Lines every power of ten that gives about 10-100 of them across the model.
+    d.gridSpacing = std::pow(10.0f, std::floor(std::log10(std::max(s_.modelSize, 1e-6f) / 10.0f)));
+    d.gridLines = std::clamp(static_cast<int>(std::ceil(s_.modelSize / d.gridSpacing)), 10, 60);
+    const int x = static_cast<int>(std::lround(v.pos.x * sx));
+    const int w = static_cast<int>(std::lround(v.size.x * sx)), h = static_cast<int>(std::lround(v.size.y * sy));
+    const int y = fbH - static_cast<int>(std::lround(v.pos.y * sy)) - h;
+    render::Camera cam = s_.camera.camera();
+    if (Status st = renderer_->drawToWindow(s_.doc.model, *gpu_, s_.doc.pose, cam, d, x, y, w, h); !st && s_.error.empty())
+      s_.error = st.error().message;
+  }
+}
+
+Status Viewer::screenshot(const std::string& path) {
+  int w = 0, h = 0;
+  glfwGetFramebufferSize(window_, &w, &h);
+  render::RgbaImage im(w, h);
+  glReadBuffer(GL_BACK);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, im.pixels.data());
+  std::vector<uint8_t> row(size_t(w) * 4);
+  for (int y = 0; y < h / 2; ++y) {
+    std::memcpy(row.data(), &im.pixels[size_t(y) * w * 4], row.size());
+    std::memcpy(&im.pixels[size_t(y) * w * 4], &im.pixels[size_t(h - 1 - y) * w * 4], row.size());
+    std::memcpy(&im.pixels[size_t(h - 1 - y) * w * 4], row.data(), row.size());
+  }
+  for (size_t i = 3; i < im.pixels.size(); i += 4) im.pixels[i] = 255;
+  std::error_code ec;
+  if (auto parent = std::filesystem::path(path).parent_path(); !parent.empty())
+    std::filesystem::create_directories(parent, ec);
+  return render::writePng(im, path);
+}
+
+Status Viewer::command(const std::string& n, const std::string& a) {
+  auto method = [](const std::string& m, Method& out) {
+    if (m == "lbs") out = Method::Lbs;
+    else if (m == "dqs") out = Method::Dqs;
+    else return false;
+    return true;
+  };
+  auto number = [&](float& out) {
+    char* end = nullptr;
+    out = std::strtof(a.c_str(), &end);
+    return !a.empty() && *end == 0 && std::isfinite(out);
+  };
+  float f = 0;
+  if (n == "select") {
+    const int node = a.empty() ? -1 : findNode(s_, a);
+    if (!a.empty() && node < 0) return Error{"no node named '" + a + "'"};
+    select(s_, node);
+  } else if (n == "method" || n == "left" || n == "right") {
+    Method m;
+    if (!method(a, m)) return Error{n + " needs lbs or dqs"};
+    (n == "right" ? s_.view.right : s_.view.left) = m;
+  } else if (n == "split") {
+    s_.view.split = parseOnOff(a, s_.view.split);
+  } else if (n == "difference") {
+    s_.view.difference = parseOnOff(a, s_.view.difference);
+  } else if (n == "skeleton") {
+    s_.view.skeleton = parseOnOff(a, s_.view.skeleton);
+  } else if (n == "grid") {
+    s_.view.grid = parseOnOff(a, s_.view.grid);
+  } else if (n == "animation") {
+    if (a == "none") {
+      setAnimation(s_, -1);
+      return Ok{};
+    }
+    const auto& anims = s_.doc.model.animations;
+    for (size_t i = 0; i < anims.size(); ++i)
+      if (anims[i].name == a || std::to_string(i) == a) {
+        setAnimation(s_, static_cast<int>(i));
+        return Ok{};
+      }
+    if (a == "recorded") {
+      setAnimation(s_, static_cast<int>(anims.size()));
+      return Ok{};
+    }
+    return Error{"no animation '" + a + "'"};
+  } else if (n == "time") {
+    if (!number(f)) return Error{"time needs seconds"};
+    setTime(s_, f);
+  } else if (n == "play") {
+    s_.player.play();
+  } else if (n == "pause") {
+    s_.player.pause();
+  } else if (n == "loop") {
+    s_.player.setLoop(parseOnOff(a, s_.player.loop()));
+  } else if (n == "speed") {
+    if (!number(f)) return Error{"speed needs a number"};
+    s_.player.setSpeed(f);
+  } else if (n == "undo") {
+    undo(s_);
+  } else if (n == "redo") {
+    redo(s_);
+  } else if (n == "open") {
+    open(a);  // an error stays in the UI (and `expect error ...` can check it)
+  } else if (n == "tool") {
+    if (a == "rotate") s_.tool = DragTool::Rotate;
+    else if (a == "ik") s_.tool = DragTool::Ik;
+    else return Error{"tool needs rotate or ik"};
+  } else if (n == "rotate-mode") {
+    if (a == "view") s_.rotateMode = RotateMode::View;
+    else if (a == "trackball") s_.rotateMode = RotateMode::Trackball;
+    else return Error{"rotate-mode needs view or trackball"};
+  } else if (n == "chain") {
+    if (!number(f) || f < 1) return Error{"chain needs a length of 1 or more"};
+    s_.ikChain = static_cast<int>(f);
+  } else if (n == "frame") {
+    s_.frameRequested = true;
+  } else if (n == "reset") {
+    if (a == "joint") resetJoint(s_);
+    else if (a == "rest") resetToRest(s_);
+    else if (a == "bind") resetToBind(s_);
+    else return Error{"reset needs joint, rest or bind"};
+  } else if (n == "savepose") {
+    return savePoseFile(s_, a, false);
+  } else if (n == "loadpose") {
+    return loadPoseFile(s_, a);
+  } else if (n == "key") {
+    setKeyNow(s_);
+  } else if (n == "exportkeys") {
+    return exportKeys(s_, a);
+  } else if (n == "exposure") {
+    if (!number(f) || f <= 0) return Error{"exposure needs a positive number"};
+    s_.view.exposure = f;
+  } else if (n == "mark") {
+    s_.mark = s_.doc.pose;
+  } else if (n == "dismiss") {
+    s_.error.clear();
+  } else {
+    return Error{"unknown command '" + n + "'"};
+  }
+  return Ok{};
+}
+
+std::string Viewer::state(const std::string& n) {
+  if (n == "selected") return s_.selected < 0 ? "none" : nodeName(s_.doc.model, s_.selected);
+  if (n == "pose_at_mark") {
+    const auto& a = s_.mark.local;
+    const auto& b = s_.doc.pose.local;
+    if (a.size() != b.size()) return "false";
+    for (size_t i = 0; i < a.size(); ++i)
+      if (glm::length(a[i].translation - b[i].translation) > 1e-6f * s_.modelSize ||
+          std::abs(std::abs(glm::dot(a[i].rotation, b[i].rotation)) - 1.0f) > 1e-6f ||
+          glm::length(a[i].scale - b[i].scale) > 1e-6f)
+        return "false";
+    return "true";
+  }
+  if (n == "pose_modified") return poseModified(s_) ? "true" : "false";
+  if (n == "undo") return std::to_string(s_.history.undoCount());
+  if (n == "redo") return std::to_string(s_.history.redoCount());
+  if (n == "undo_label") return s_.history.undoLabel();
+  if (n == "method") return methodName(s_.view.left);
+  if (n == "right") return methodName(s_.view.right);
+  if (n == "split") return onOff(s_.view.split);
+  if (n == "difference") return onOff(s_.view.difference);
+  if (n == "animation") {
+    const Animation* an = currentAnimation(s_);
+    return an ? (an->name.empty() ? std::to_string(s_.animation) : an->name) : "none";
+  }
+  if (n == "time") return fixed(s_.player.time(), 2);
+  if (n == "playing") return s_.player.playing() ? "true" : "false";
+  if (n == "model") return s_.displayName;
+  if (n == "error") return s_.error.empty() ? "none" : s_.error;
+  if (n == "has_error") return s_.error.empty() ? "false" : "true";
+  if (n == "tool") return s_.tool == DragTool::Rotate ? "rotate" : "ik";
+  if (n == "keys") return std::to_string(s_.recorded.samplers.empty() ? 0 : s_.recorded.samplers[0].times.size());
+  if (n == "joints") return std::to_string(s_.joints.size());
+  if (n == "closed") return s_.comparison.closed ? "true" : "false";
+  if (n == "differs") return s_.comparison.largest > 1e-4f * s_.modelSize ? "true" : "false";
+  return "unknown state '" + n + "'";
+}
+
+}  // namespace
+
+int runViewer(const ViewerOptions& options) {
+  Viewer v(options);
+  return v.run();
+}
+
+}  // namespace skin::app

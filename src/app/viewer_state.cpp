@@ -1,0 +1,255 @@
+#include "app/viewer_state.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <set>
+
+#include "core/anim/record.h"
+#include "core/anim/sample.h"
+#include "core/gltf/import.h"
+#include "core/mesh/obj_writer.h"
+#include "core/rig/generate.h"
+#include "core/rig/pose_file.h"
+
+namespace skin::app {
+
+Result<LoadedModel> loadModelFile(const std::string& path) {
+  LoadedModel l;
+  auto m = importGltf(path, l.warnings);
+  if (!m) return m.error();
+  l.model = std::move(*m);
+  l.displayName = std::filesystem::path(path).filename().string();
+  return l;
+}
+
+LoadedModel builtInCandyWrapper() {
+  LoadedModel l;
+  l.model = makeCandyWrapperRig();
+  l.displayName = "candy_wrapper (built in)";
+  return l;
+}
+
+void adoptModel(ViewerState& s, LoadedModel loaded, const std::string& path) {
+  s.doc.model = std::move(loaded.model);
+  s.doc.pose = restPose(s.doc.model);
+  s.history = History();
+  s.path = path;
+  s.displayName = loaded.displayName;
+  s.loadWarnings = std::move(loaded.warnings);
+  s.draws = skinnedDraws(s.doc.model);
+  std::set<int> joints;
+  for (const auto& skin : s.doc.model.skins) joints.insert(skin.joints.begin(), skin.joints.end());
+  s.joints.assign(joints.begin(), joints.end());
+  s.restBounds = posedBounds(s.doc.model, s.doc.pose, Method::Lbs);
+  s.modelSize = std::max(s.restBounds.diagonal(), 1e-6f);
+  s.vertexCount = 0;
+  for (int n : s.doc.model.sceneNodes())
+    if (int mesh = s.doc.model.nodes[n].mesh; mesh >= 0)
+      for (const auto& p : s.doc.model.meshes[mesh].primitives) s.vertexCount += p.positions.size();
+  s.selected = -1;
+  s.gesture = Gesture{};
+  s.panelGesture = false;
+  s.recorded = Animation{};
+  s.recorded.name = "Recorded keys";
+  s.animation = -1;
+  s.player = AnimationPlayer{};
+  s.sampledTime = -1e30f;
+  s.editedSinceSample = false;
+  // A file with animations opens on its first one, paused at the start, as the sample viewer does.
+  if (!s.doc.model.animations.empty()) setAnimation(s, 0);
+  s.view.differenceScale = 0.01f * s.modelSize;
+  s.comparison = MethodComparison{};
+  s.comparisonVersion = 0;
+  ++s.modelVersion;
+  poseChanged(s);
+}
+
+void poseChanged(ViewerState& s) { ++s.poseVersion; }
+
+void applyPose(ViewerState& s, const std::string& label, const Pose& target) {
+  auto edit = PoseEdit::between(label, s.doc.pose, target);
+  if (!edit) return;
+  s.history.perform(s.doc, std::move(edit));
+  s.editedSinceSample = true;
+  poseChanged(s);
+}
+
+void setJointTrs(ViewerState& s, int node, const Trs& trs, const std::string& label) {
+  if (node < 0 || node >= static_cast<int>(s.doc.pose.local.size())) return;
+  Pose p = s.doc.pose;
+  setLocal(p, node, trs);
+  applyPose(s, label, p);
+}
+
+void resetJoint(ViewerState& s) {
+  if (s.selected < 0) return;
+  setJointTrs(s, s.selected, s.doc.model.nodes[s.selected].rest, "Reset " + nodeName(s.doc.model, s.selected));
+}
+
+void resetToRest(ViewerState& s) { applyPose(s, "Reset pose to rest", restPose(s.doc.model)); }
+
+void resetToBind(ViewerState& s) {
+  const int skin = activeSkin(s);
+  if (skin < 0) {
+    s.info = "This model has no skin, so it has no bind pose";
+    return;
+  }
+  Pose bind = bindPose(s.doc.model, skin);
+  // Nodes outside the skin keep the user's pose; only the skin's joints return to bind.
+  Pose target = s.doc.pose;
+  for (int j : s.doc.model.skins[skin].joints) target.local[j] = bind.local[j];
+  applyPose(s, "Reset to bind pose", target);
+}
+
+bool undo(ViewerState& s) {
+  if (!s.history.undo(s.doc)) return false;
+  s.editedSinceSample = true;
+  poseChanged(s);
+  return true;
+}
+
+bool redo(ViewerState& s) {
+  if (!s.history.redo(s.doc)) return false;
+  s.editedSinceSample = true;
+  poseChanged(s);
+  return true;
+}
+
+void beginPoseGesture(ViewerState& s) {
+  s.gestureStart = s.doc.pose;
+  s.panelGesture = true;
+}
+
+void endPoseGesture(ViewerState& s, const std::string& label) {
+  if (!s.panelGesture) return;
+  s.panelGesture = false;
+  auto edit = PoseEdit::between(label, s.gestureStart, s.doc.pose);
+  if (edit) s.editedSinceSample = true;
+  s.history.record(std::move(edit));
+}
+
+void select(ViewerState& s, int node) {
+  s.selected = node >= 0 && node < static_cast<int>(s.doc.model.nodes.size()) ? node : -1;
+}
+
+std::string nodeName(const Model& model, int node) {
+  if (node < 0 || node >= static_cast<int>(model.nodes.size())) return "";
+  const std::string& n = model.nodes[node].name;
+  return n.empty() ? "node" + std::to_string(node) : n;
+}
+
+int findNode(const ViewerState& s, const std::string& name) {
+  for (size_t n = 0; n < s.doc.model.nodes.size(); ++n)
+    if (nodeName(s.doc.model, static_cast<int>(n)) == name) return static_cast<int>(n);
+  return -1;
+}
+
+int activeSkin(const ViewerState& s) {
+  const auto& skins = s.doc.model.skins;
+  for (size_t k = 0; k < skins.size() && s.selected >= 0; ++k)
+    if (std::find(skins[k].joints.begin(), skins[k].joints.end(), s.selected) != skins[k].joints.end())
+      return static_cast<int>(k);
+  return skins.empty() ? -1 : 0;
+}
+
+const Animation* currentAnimation(const ViewerState& s) {
+  const int n = static_cast<int>(s.doc.model.animations.size());
+  if (s.animation >= 0 && s.animation < n) return &s.doc.model.animations[s.animation];
+  if (s.animation == n && !s.recorded.channels.empty()) return &s.recorded;
+  return nullptr;
+}
+
+void setAnimation(ViewerState& s, int index) {
+  s.animation = index;
+  const Animation* a = currentAnimation(s);
+  if (!a) {
+    s.animation = -1;
+    s.player.pause();
+    s.player.setRange(0, 0);
+    return;
+  }
+  s.player.setRange(a->start, a->end);
+  s.player.seek(a->start);
+  s.sampledTime = -1e30f;  // sample on the next evaluation even at the same time
+  evaluateAnimation(s);
+}
+
+void setTime(ViewerState& s, float t) {
+  s.player.seek(t);
+  evaluateAnimation(s);
+}
+
+void evaluateAnimation(ViewerState& s) {
+  const Animation* a = currentAnimation(s);
+  if (!a || s.player.time() == s.sampledTime) return;
+  Pose sampled = s.doc.pose;
+  applyAnimation(s.doc.model, *a, s.player.time(), sampled);
+  s.sampledTime = s.player.time();
+  // An edit made over the clip is about to be replaced: keep it reachable by undo.
+  if (s.editedSinceSample) {
+    applyPose(s, "Animation time (drops unkeyed edits)", sampled);
+  } else {
+    s.doc.pose = std::move(sampled);
+    poseChanged(s);
+  }
+  s.editedSinceSample = false;
+}
+
+void setKeyNow(ViewerState& s) {
+  const float t = currentAnimation(s) ? s.player.time() : 0.0f;
+  setKey(s.doc.model, s.doc.pose, t, s.recorded);
+  s.info = "Key set at " + std::to_string(t).substr(0, std::to_string(t).find('.') + 3) + " s (" +
+           std::to_string(s.recorded.samplers.empty() ? 0 : s.recorded.samplers[0].times.size()) + " keys)";
+}
+
+Status exportKeys(const ViewerState& s, const std::string& path) {
+  if (s.recorded.channels.empty()) return Error{"no keys recorded yet: pose the rig and press K (Set key)"};
+  return writeFileAtomic(path, keysToJson(s.doc.model, s.recorded));
+}
+
+Status savePoseFile(ViewerState& s, const std::string& path, bool overwrite) {
+  std::error_code ec;
+  if (!overwrite && std::filesystem::exists(path, ec))
+    return Error{path + ": the file exists; confirm to replace it"};
+  if (Status st = savePose(s.doc.model, s.doc.pose, path); !st) return st;
+  s.history.markSaved();
+  s.info = "Saved pose to " + path;
+  return Ok{};
+}
+
+Status loadPoseFile(ViewerState& s, const std::string& path) {
+  Pose p = s.doc.pose;
+  Warnings w;
+  if (Status st = loadPose(s.doc.model, path, p, w); !st) return st;
+  applyPose(s, "Load pose " + std::filesystem::path(path).filename().string(), p);
+  s.info = w.empty() ? "Loaded pose " + path : w.items.front() + (w.items.size() > 1 ? " (and more)" : "");
+  return Ok{};
+}
+
+void refreshComparison(ViewerState& s) {
+  if (s.comparisonVersion == s.poseVersion) return;
+  s.comparison = compareMethods(s.doc.model, s.draws, s.doc.pose);
+  s.comparisonVersion = s.poseVersion;
+}
+
+float differenceScale(const ViewerState& s) {
+  if (!s.view.autoDifferenceScale) return std::max(s.view.differenceScale, 1e-9f);
+  // Automatic: the largest difference at this pose, but never below 0.1% of the model, so the
+  // rest pose (no difference) stays blue instead of amplifying float noise.
+  return std::max(s.comparison.largest, 1e-3f * s.modelSize);
+}
+
+bool poseModified(const ViewerState& s) {
+  const Pose rest = restPose(s.doc.model);
+  for (size_t n = 0; n < rest.local.size(); ++n) {
+    const Trs& a = rest.local[n];
+    const Trs& b = s.doc.pose.local[n];
+    if (glm::length(a.translation - b.translation) > 1e-6f * s.modelSize || glm::length(a.scale - b.scale) > 1e-6f ||
+        std::abs(std::abs(glm::dot(a.rotation, b.rotation)) - 1.0f) > 1e-6f)
+      return true;
+  }
+  return false;
+}
+
+}  // namespace skin::app

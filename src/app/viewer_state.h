@@ -1,0 +1,164 @@
+#pragma once
+// Everything the viewer knows besides GL: the open document and its history, the selection,
+// the tools, the animation player, the view options and the figures derived from the pose.
+// Panels, keyboard shortcuts and the script runner all change the viewer through the actions
+// below, so each of them is one tested path and the panels can run without a window.
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "app/animation_player.h"
+#include "app/joint_drag.h"
+#include "app/orbit_controller.h"
+#include "app/settings.h"
+#include "core/doc/document.h"
+#include "core/mesh/bounds.h"
+#include "core/skinning/compare.h"
+#include "core/skinning/skin_model.h"
+#include "render/renderer.h"
+
+namespace skin::app {
+
+enum class DragTool { Rotate, Ik };
+
+// The rotate gizmo around the selected joint, as in Blender: drag the ring to turn about the
+// view axis, drag inside it for a trackball. Radius in pixels before the UI scale.
+constexpr float kGizmoRadius = 70.0f;
+constexpr float kGizmoRingHalfWidth = 9.0f;
+
+struct ViewOptions {
+  Method left = Method::Lbs, right = Method::Dqs;  // single view shows `left`
+  bool split = false;
+  bool difference = false;
+  bool autoDifferenceScale = true;
+  float differenceScale = 0.01f;  // model units at the top of the ramp when not automatic
+  bool skeleton = true;
+  bool grid = true;
+  float exposure = 1.0f;
+  render::Tonemap tonemap = render::Tonemap::Reinhard;
+};
+
+// A loaded model, ready to become the document: import happens off to the side so a file
+// that fails leaves the open one as it was.
+struct LoadedModel {
+  Model model;
+  Warnings warnings;
+  std::string displayName;
+};
+Result<LoadedModel> loadModelFile(const std::string& path);
+LoadedModel builtInCandyWrapper();
+
+// The drag in progress in the viewport, from press to release.
+struct Gesture {
+  enum class Kind { None, Orbit, Pan, Rotate, Ik, Click } kind = Kind::None;
+  std::optional<RotateGesture> rotate;
+  std::optional<IkGesture> ik;
+  glm::vec2 pressAt{0.0f}, last{0.0f};
+  int viewport = 0;
+  int pressedJoint = -1;  // the joint under the cursor at press
+  int button = 0;         // ImGui's: 0 left, 2 middle
+  RotateMode startMode = RotateMode::View;  // from where the press hit the gizmo
+  bool moved = false;
+};
+
+struct ViewerState {
+  Document doc;
+  History history;
+  std::string path;         // the file, or "" for the built-in rig
+  std::string displayName;  // title bar and status bar
+  Warnings loadWarnings;
+  size_t modelVersion = 0;  // bumps when a model is adopted: the GL side re-uploads
+  std::vector<SkinnedDraw> draws;
+  std::vector<int> joints;  // nodes used as joints by any skin, ascending
+  Bounds restBounds;
+  float modelSize = 1.0f;
+  size_t vertexCount = 0;
+
+  int selected = -1;  // node
+  DragTool tool = DragTool::Rotate;
+  RotateMode rotateMode = RotateMode::View;  // X/Y/Z held during a drag override it
+  int ikChain = 2;
+  Gesture gesture;
+  Pose gestureStart;  // pose before a panel widget's drag, for its single undo step
+  bool panelGesture = false;
+
+  // Animation: -1 none; 0..n-1 the file's; n the keys the user recorded.
+  int animation = -1;
+  AnimationPlayer player;
+  Animation recorded;
+  float sampledTime = -1e30f;  // the time the pose last came from the animation
+  bool editedSinceSample = false;  // a pose edit since then, which a time change would replace
+
+  ViewOptions view;
+  OrbitController camera;
+
+  // The pose changes: GL joint data and the comparison follow this counter.
+  size_t poseVersion = 1;
+  MethodComparison comparison;
+  size_t comparisonVersion = 0;
+  bool comparisonWanted = true;  // panels or the difference view show it
+
+  // Messages for the user: the last error stays until dismissed; info fades in the status bar.
+  std::string error;
+  std::string info;
+  float frameMs = 0;
+
+  // Requests the GL side carries out at the start of the next frame.
+  std::string pendingOpen;
+  bool frameRequested = false;  // F
+  bool quitRequested = false;
+  bool discardConfirmed = false;  // the user agreed to drop unsaved pose edits (quit, open)
+  std::string openAfterConfirm;   // a model to open once the user agrees
+  Pose mark;                      // `command mark` in scripts: a pose to compare against
+
+  Settings settings;
+};
+
+// Adopting a model: new document and history, selection cleared, camera framed by the caller.
+void adoptModel(ViewerState& s, LoadedModel loaded, const std::string& path);
+
+// Pose edits, each one undo step (labels are what Edit > Undo shows).
+void applyPose(ViewerState& s, const std::string& label, const Pose& target);
+void setJointTrs(ViewerState& s, int node, const Trs& trs, const std::string& label);
+void resetJoint(ViewerState& s);
+void resetToRest(ViewerState& s);
+void resetToBind(ViewerState& s);
+bool undo(ViewerState& s);
+bool redo(ViewerState& s);
+void poseChanged(ViewerState& s);
+
+// A continuous change (a panel slider, a viewport drag) as a single step: begin, change the
+// pose freely, end records one edit from the start.
+void beginPoseGesture(ViewerState& s);
+void endPoseGesture(ViewerState& s, const std::string& label);
+
+void select(ViewerState& s, int node);
+int findNode(const ViewerState& s, const std::string& name);
+std::string nodeName(const Model& model, int node);
+// The skin whose bind pose "Reset to bind" restores: the selected joint's, else the first.
+int activeSkin(const ViewerState& s);
+
+// Animation
+const Animation* currentAnimation(const ViewerState& s);
+void setAnimation(ViewerState& s, int index);
+void setTime(ViewerState& s, float t);
+// Samples the current animation into the pose when the time moved (Blender's behaviour:
+// animated joints follow the clip, edits made while paused show until the time changes; an
+// unkeyed edit dropped that way is one undo step back).
+void evaluateAnimation(ViewerState& s);
+void setKeyNow(ViewerState& s);
+Status exportKeys(const ViewerState& s, const std::string& path);
+
+// Poses as JSON files; saving refuses to replace a file unless `overwrite`.
+Status savePoseFile(ViewerState& s, const std::string& path, bool overwrite);
+Status loadPoseFile(ViewerState& s, const std::string& path);
+
+// The LBS/DQS comparison for the current pose (recomputed only when the pose changed).
+void refreshComparison(ViewerState& s);
+float differenceScale(const ViewerState& s);
+
+// Whether the pose differs from the rest pose anywhere.
+bool poseModified(const ViewerState& s);
+
+}  // namespace skin::app

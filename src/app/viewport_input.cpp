@@ -1,0 +1,206 @@
+#include "app/viewport_input.h"
+
+#include <imgui.h>
+
+#include <algorithm>
+
+#include "app/joint_picking.h"
+#include "app/key_codes.h"
+
+namespace skin::app {
+namespace {
+
+glm::vec2 toVec(ImVec2 v) { return {v.x, v.y}; }
+float g_gizmoScale = 1.0f;
+
+bool keyDown(int code) { return code >= 0 && code < 512 && ImGui::GetIO().KeysDown[code]; }
+bool keyPressed(int code) { return code >= 0 && code < 512 && ImGui::IsKeyPressed(code, false); }
+
+RotateMode rotateModeNow(const ViewerState& s) {
+  if (keyDown(keys::letter('x'))) return RotateMode::AxisX;
+  if (keyDown(keys::letter('y'))) return RotateMode::AxisY;
+  if (keyDown(keys::letter('z'))) return RotateMode::AxisZ;
+  if (ImGui::GetIO().KeyAlt) return RotateMode::Trackball;
+  return s.gesture.startMode;
+}
+
+void finishGesture(ViewerState& s) {
+  Gesture& g = s.gesture;
+  const Pose* start = g.rotate ? &g.rotate->startPose() : g.ik ? &g.ik->startPose() : nullptr;
+  if (start) {
+    const std::string what = g.kind == Gesture::Kind::Ik ? "IK drag " : "Rotate ";
+    auto edit = PoseEdit::between(what + nodeName(s.doc.model, g.rotate ? g.rotate->node() : g.ik->node()), *start,
+                                  s.doc.pose);
+    if (edit) s.editedSinceSample = true;
+    s.history.record(std::move(edit));
+  } else if (g.kind == Gesture::Kind::Click && !g.moved && g.pressedJoint < 0) {
+    select(s, -1);  // a click on empty space clears the selection, as in Blender
+  }
+  g = Gesture{};
+}
+
+}  // namespace
+
+std::optional<glm::vec2> jointWindowPixel(const ViewerState& s, const ui::ViewportRect& v, int node) {
+  if (node < 0 || node >= static_cast<int>(s.doc.model.nodes.size())) return std::nullopt;
+  const glm::vec3 p(worldTransforms(s.doc.model, s.doc.pose)[node][3]);
+  const glm::mat4 vp = s.camera.camera().projection(v.size.x / std::max(v.size.y, 1.0f)) * s.camera.camera().view();
+  auto sj = projectJoints({node}, {p}, vp, v.size);
+  if (!sj[0].visible) return std::nullopt;
+  return v.pos + sj[0].pixel;
+}
+
+float gizmoScale() { return g_gizmoScale; }
+void setGizmoScale(float scale) { g_gizmoScale = scale; }
+
+GizmoHit gizmoHit(const ViewerState& s, const ui::ViewportRect& v, glm::vec2 cursor) {
+  if (s.tool != DragTool::Rotate || s.selected < 0) return GizmoHit::None;
+  auto center = jointWindowPixel(s, v, s.selected);
+  if (!center) return GizmoHit::None;
+  const float d = glm::length(cursor - *center);
+  const float r = kGizmoRadius * gizmoScale(), half = kGizmoRingHalfWidth * gizmoScale();
+  if (std::abs(d - r) <= half) return GizmoHit::Ring;
+  if (d < r - half) return GizmoHit::Inside;
+  return GizmoHit::None;
+}
+
+int jointUnderCursor(const ViewerState& s, const ui::ViewportRect& v, glm::vec2 cursor) {
+  if (s.joints.empty()) return -1;
+  const auto world = worldTransforms(s.doc.model, s.doc.pose);
+  std::vector<glm::vec3> positions;
+  positions.reserve(s.joints.size());
+  for (int j : s.joints) positions.emplace_back(world[j][3]);
+  const glm::mat4 vp = s.camera.camera().projection(v.size.x / std::max(v.size.y, 1.0f)) * s.camera.camera().view();
+  const auto screen = projectJoints(s.joints, positions, vp, v.size);
+  return pickJoint(screen, cursor - v.pos, 10.0f * g_gizmoScale);
+}
+
+void frameView(ViewerState& s, float aspect) {
+  Bounds b;
+  if (s.selected >= 0) {
+    const auto world = worldTransforms(s.doc.model, s.doc.pose);
+    const glm::vec3 p(world[s.selected][3]);
+    float r = 0.12f * s.modelSize;
+    for (int c : s.doc.model.nodes[s.selected].children) r = std::max(r, glm::length(glm::vec3(world[c][3]) - p));
+    if (int parent = s.doc.model.nodes[s.selected].parent; parent >= 0)
+      r = std::max(r, 0.5f * glm::length(glm::vec3(world[parent][3]) - p));
+    b.add(p - glm::vec3(r));
+    b.add(p + glm::vec3(r));
+  } else {
+    b = posedBounds(s.doc.model, s.doc.pose, s.view.left);
+    if (b.empty()) b = s.restBounds;
+  }
+  if (!b.empty()) s.camera.frame(b, aspect);
+}
+
+void handleViewportMouse(ViewerState& s, const std::vector<ui::ViewportRect>& viewports) {
+  const ImGuiIO& io = ImGui::GetIO();
+  const glm::vec2 cursor = toVec(io.MousePos);
+  Gesture& g = s.gesture;
+  if (viewports.empty()) return;
+
+  if (g.kind == Gesture::Kind::None) {
+    int over = -1;
+    for (size_t i = 0; i < viewports.size(); ++i)
+      if (viewports[i].contains(cursor)) over = static_cast<int>(i);
+    if (over < 0 || io.WantCaptureMouse) return;
+    const ui::ViewportRect& v = viewports[over];
+    if (io.MouseWheel != 0) s.camera.zoom(io.MouseWheel);
+    const bool left = io.MouseClicked[0], middle = io.MouseClicked[2];
+    if (!left && !middle) return;
+    g.viewport = over;
+    g.pressAt = g.last = cursor;
+    g.button = left ? 0 : 2;
+    if (middle || (left && io.KeyShift)) {
+      g.kind = Gesture::Kind::Pan;
+      return;
+    }
+    g.kind = Gesture::Kind::Click;
+    g.pressedJoint = jointUnderCursor(s, v, cursor);
+    // On the selected joint's gizmo (and not on another joint): the drag rotates it.
+    if (s.tool == DragTool::Rotate && s.selected >= 0 && (g.pressedJoint < 0 || g.pressedJoint == s.selected)) {
+      if (auto ring = gizmoHit(s, v, cursor); ring != GizmoHit::None) {
+        g.pressedJoint = s.selected;
+        g.startMode = ring == GizmoHit::Ring ? RotateMode::View : RotateMode::Trackball;
+        return;
+      }
+    }
+    g.startMode = s.rotateMode;
+    if (g.pressedJoint >= 0) select(s, g.pressedJoint);
+    return;
+  }
+
+  const ui::ViewportRect& v = viewports[std::min<size_t>(g.viewport, viewports.size() - 1)];
+  const glm::vec2 local = cursor - v.pos;
+  const bool held = io.MouseDown[g.button];
+  if (keyPressed(keys::kEscape) && (g.rotate || g.ik)) {
+    // Cancel: back to the pose at the press, nothing recorded.
+    s.doc.pose = g.rotate ? g.rotate->startPose() : g.ik->startPose();
+    poseChanged(s);
+    g = Gesture{};
+    return;
+  }
+  const glm::vec2 delta = cursor - g.last;
+  if (glm::length(cursor - g.pressAt) > 3.0f) g.moved = true;
+  switch (g.kind) {
+    case Gesture::Kind::Click:
+      if (!g.moved) break;
+      if (g.pressedJoint < 0) {
+        g.kind = Gesture::Kind::Orbit;
+        s.camera.orbit(cursor - g.pressAt);
+      } else if (s.tool == DragTool::Rotate) {
+        g.kind = Gesture::Kind::Rotate;
+        g.rotate.emplace(s.doc.model, s.doc.pose, g.pressedJoint, s.camera.camera(), v.size, g.pressAt - v.pos);
+      } else {
+        g.kind = Gesture::Kind::Ik;
+        g.ik.emplace(s.doc.model, s.doc.pose, g.pressedJoint, s.camera.camera(), v.size);
+      }
+      break;
+    case Gesture::Kind::Orbit: s.camera.orbit(delta); break;
+    case Gesture::Kind::Pan: s.camera.pan(delta, v.size); break;
+    default: break;
+  }
+  // Every frame, not only on motion: pressing X mid-drag switches the axis at once.
+  if (g.kind == Gesture::Kind::Rotate && g.rotate) {
+    s.doc.pose = g.rotate->update(local, rotateModeNow(s));
+    poseChanged(s);
+  } else if (g.kind == Gesture::Kind::Ik && g.ik) {
+    s.doc.pose = g.ik->update(s.doc.model, local, s.ikChain);
+    poseChanged(s);
+  }
+  g.last = cursor;
+  if (!held) finishGesture(s);
+}
+
+void handleShortcuts(ViewerState& s, UiState& ui) {
+  const ImGuiIO& io = ImGui::GetIO();
+  if (io.WantCaptureKeyboard || io.WantTextInput) return;
+  const bool ctrl = io.KeyCtrl, shift = io.KeyShift;
+  if (ctrl && keyPressed(keys::letter('z'))) {
+    if (shift) redo(s);
+    else undo(s);
+    return;
+  }
+  if (ctrl && keyPressed(keys::letter('y'))) {
+    redo(s);
+    return;
+  }
+  if (ctrl && keyPressed(keys::letter('o'))) {
+    ui::openBrowser(ui, BrowseFor::OpenModel, ".");
+    return;
+  }
+  if (ctrl && keyPressed(keys::letter('q'))) {
+    s.quitRequested = true;
+    return;
+  }
+  if (ctrl || s.gesture.kind == Gesture::Kind::Rotate) return;  // X/Y/Z pick an axis during a drag
+  if (keyPressed(keys::letter('f'))) s.frameRequested = true;
+  if (keyPressed(keys::letter('r'))) s.tool = DragTool::Rotate;
+  if (keyPressed(keys::letter('i'))) s.tool = DragTool::Ik;
+  if (keyPressed(keys::letter('s'))) s.view.split = !s.view.split;
+  if (keyPressed(keys::letter('d'))) s.view.difference = !s.view.difference;
+  if (keyPressed(keys::letter('k'))) setKeyNow(s);
+  if (keyPressed(keys::kSpace) && currentAnimation(s)) s.player.toggle();
+}
+
+}  // namespace skin::app

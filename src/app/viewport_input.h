@@ -1,0 +1,35 @@
+#pragma once
+// The viewport's mouse and the viewer's keyboard shortcuts, read from ImGui's IO (fed by GLFW,
+// or by the script runner), acting on ViewerState. No GL: it runs on the null backend too.
+#include <optional>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "app/panels/panels.h"
+#include "app/ui_state.h"
+#include "app/viewer_state.h"
+
+namespace skin::app {
+
+// Camera gestures, joint picking, rotate and IK drags, wheel zoom.
+void handleViewportMouse(ViewerState& s, const std::vector<ui::ViewportRect>& viewports);
+// Ctrl+Z and the rest (help lists them); ignored while a text field has the keyboard.
+void handleShortcuts(ViewerState& s, UiState& ui);
+
+// The window pixel of a joint in a viewport; nullopt when behind the camera.
+std::optional<glm::vec2> jointWindowPixel(const ViewerState& s, const ui::ViewportRect& v, int node);
+// Where the cursor is on the selected joint's rotate gizmo.
+enum class GizmoHit { None, Ring, Inside };
+GizmoHit gizmoHit(const ViewerState& s, const ui::ViewportRect& v, glm::vec2 cursor);
+// The gizmo's size factor (the UI scale, set by the viewer for HiDPI screens).
+float gizmoScale();
+void setGizmoScale(float scale);
+
+// The joint under the cursor (window pixels) in a viewport, or -1.
+int jointUnderCursor(const ViewerState& s, const ui::ViewportRect& v, glm::vec2 cursor);
+
+// F: the selected joint with its bones around it, or the whole posed model.
+void frameView(ViewerState& s, float aspect);
+
+}  // namespace skin::app

@@ -1,0 +1,48 @@
+// `skinlab [view] [MODEL] [--script FILE] [--size WxH] [--report-frame-times]`: the viewer.
+#include <cstdio>
+#include <iostream>
+
+#include "app/viewer.h"
+#include "cli/args.h"
+#include "cli/commands.h"
+
+namespace skin::cli {
+
+static const char* kViewHelp =
+    "usage: skinlab [view] [MODEL] [--script FILE] [--size WxH] [--report-frame-times]\n"
+    "  Opens the viewer: MODEL (.gltf or .glb), or the built-in candy-wrapper rig.\n"
+    "  --script FILE          run a script of input events and commands, then quit\n"
+    "                         (exit 1 when an expectation fails; see src/app/script.h)\n"
+    "  --size WxH             window size (default: the last one used)\n"
+    "  --report-frame-times   print frame-time figures at exit\n";
+
+int runView(int argc, char** argv, int first) {
+  for (int i = first; i < argc; ++i)
+    if (std::string(argv[i]) == "--help" || std::string(argv[i]) == "-h") return std::cout << kViewHelp, 0;
+  std::string error;
+  auto args = parseArgs(argc, argv, first,
+                        {{"--script", true, "FILE"}, {"--size", true, "WxH"}, {"--report-frame-times", false, ""}},
+                        error);
+  if (!args) {
+    std::cerr << "skinlab: " << error << "\n" << kViewHelp;
+    return 2;
+  }
+  if (args->positional.size() > 1) {
+    std::cerr << "skinlab: expected at most one MODEL\n" << kViewHelp;
+    return 2;
+  }
+  app::ViewerOptions o;
+  if (!args->positional.empty()) o.model = args->positional[0];
+  o.script = args->get("--script").value_or("");
+  o.reportFrameTimes = args->has("--report-frame-times");
+  if (auto size = args->get("--size")) {
+    if (std::sscanf(size->c_str(), "%dx%d", &o.width, &o.height) != 2 || o.width < 200 || o.height < 150 ||
+        o.width > 16384 || o.height > 16384) {
+      std::cerr << "skinlab: --size needs WxH, at least 200x150\n";
+      return 2;
+    }
+  }
+  return app::runViewer(o);
+}
+
+}  // namespace skin::cli
