@@ -7,3 +7,7 @@ add_executable(skinlab_render_bench render_bench.cpp)
 target_link_libraries(skinlab_render_bench PRIVATE skin_render benchmark::benchmark)
 target_compile_definitions(skinlab_render_bench PRIVATE SKINLAB_SHARED_DIR="${SKINLAB_SHARED}"
                                                         SKINLAB_ASSETS_DIR="${CMAKE_SOURCE_DIR}/assets")
+
+add_executable(skinlab_viewer_bench viewer_bench.cpp)
+target_link_libraries(skinlab_viewer_bench PRIVATE skin_core benchmark::benchmark)
+target_compile_definitions(skinlab_viewer_bench PRIVATE SKINLAB_SHARED_DIR="${SKINLAB_SHARED}")

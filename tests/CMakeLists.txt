@@ -31,3 +31,18 @@ add_test(NAME cli_bake_every_shared_model
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/bake_all.sh $<TARGET_FILE:skinlab> ${SKINLAB_SHARED}/assets)
 set_tests_properties(cli_bake_every_shared_model PROPERTIES TIMEOUT 300)
 add_test(NAME cli_errors COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/errors.sh $<TARGET_FILE:skinlab>)
+
+# The real window under Xvfb, driven by scripts of input events (tests/ui).
+foreach(ui candy_wrapper shared_model ik_and_files)
+  set(dir ${CMAKE_CURRENT_BINARY_DIR}/ui/${ui})
+  file(MAKE_DIRECTORY ${dir})
+  set(model "")
+  if(ui STREQUAL "shared_model")
+    set(model ${SKINLAB_SHARED}/assets/CesiumMan/CesiumMan.glb)
+  endif()
+  add_test(NAME ui_${ui}
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/ui/run_script.sh $<TARGET_FILE:skinlab> ${CMAKE_CURRENT_SOURCE_DIR}/ui/${ui}.txt ${model}
+    WORKING_DIRECTORY ${dir})
+  set_tests_properties(ui_${ui} PROPERTIES TIMEOUT 300)
+endforeach()
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/ui/ik_and_files/bad.gltf "{ this is not json")

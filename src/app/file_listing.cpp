@@ -57,7 +57,9 @@ std::string parentFolder(const std::string& folder) {
 }
 
 std::string joinPath(const std::string& folder, const std::string& name) {
-  return (fs::path(folder.empty() ? "." : folder) / name).lexically_normal().string();
+  std::string p = (fs::path(folder.empty() ? "." : folder) / name).lexically_normal().string();
+  while (p.size() > 1 && p.back() == '/') p.pop_back();  // "a/b/.." normalises to "a/"
+  return p;
 }
 
 std::string formatBytes(unsigned long long bytes) {

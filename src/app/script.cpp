@@ -136,14 +136,23 @@ Result<std::vector<ScriptStep>> parseScript(const std::string& text, const std::
       st.name = w[1];
       if (w.size() == 3) st.argument = w[2];
     } else if (cmd == "screenshot") {
-      if (w.size() != 2) return Error{where + "screenshot needs PATH"};
+      if (w.size() != 2 && !(w.size() == 3 && w[2] == "viewport"))
+        return Error{where + "screenshot needs PATH [viewport]"};
       st.kind = ScriptStep::Kind::Screenshot;
       st.name = w[1];
+      if (w.size() == 3) st.argument = w[2];
     } else if (cmd == "expect") {
-      if (w.size() != 3) return Error{where + "expect needs NAME VALUE"};
+      if (w.size() < 3) return Error{where + "expect needs NAME VALUE"};
       st.kind = ScriptStep::Kind::Expect;
       st.name = w[1];
+      st.argument = w[2];  // the value is the rest of the line, single spaces between words
+      for (size_t i = 3; i < w.size(); ++i) st.argument += " " + w[i];
+    } else if (cmd == "waitfor") {
+      if (w.size() != 4 || !numbers(3, 1, f) || f[0] < 1) return Error{where + "waitfor needs NAME VALUE FRAMES"};
+      st.kind = ScriptStep::Kind::WaitFor;
+      st.name = w[1];
       st.argument = w[2];
+      st.count = static_cast<int>(f[0]);
     } else if (cmd == "quit") {
       st.kind = ScriptStep::Kind::Quit;
     } else {

@@ -14,8 +14,9 @@
 //   keydown NAME / keyup NAME        hold a key (X, Y, Z pick an axis during a rotate drag)
 //   wait FRAMES           let the viewer run that many frames
 //   command NAME [ARG]    a viewer command by name (e.g. `command select Tip`, `command method dqs`)
-//   screenshot PATH       the window's pixels as PNG
-//   expect NAME VALUE     fail the script unless the viewer's state NAME equals VALUE
+//   screenshot PATH [viewport]       the window's pixels as PNG (only the 3D viewports' area)
+//   expect NAME VALUE     fail the script unless the viewer's state NAME equals VALUE (rest of the line)
+//   waitfor NAME VALUE FRAMES        run frames until state NAME equals VALUE; fail after FRAMES
 //   compare PATH PATH differ|same    fail unless two screenshots differ (or match)
 //   quit
 #include <string>
@@ -29,7 +30,7 @@ enum class Button { Left, Middle, Right };
 
 struct ScriptStep {
   enum class Kind { Move, Press, Release, Drag, Scroll, Key, KeyDown, KeyUp, Wait, Command, Screenshot, Expect,
-                    Compare, Quit };
+                    WaitFor, Compare, Quit };
   Kind kind = Kind::Wait;
   int line = 0;
   Button button = Button::Left;

@@ -80,6 +80,18 @@ void ScriptRunner::beginFrame(const ScriptHooks& hooks) {
     --waitLeft_;
     return;
   }
+  if (waitForLeft_ >= 0) {
+    const ScriptStep& st = steps_[next_ - 1];
+    if (hooks.state && hooks.state(st.name) == st.argument) {
+      waitForLeft_ = -1;  // met: go on with the next steps this frame
+    } else if (waitForLeft_-- == 0) {
+      fail(st, "waited " + std::to_string(st.count) + " frames for " + st.name + " = " + st.argument + ", it is " +
+                   (hooks.state ? hooks.state(st.name) : std::string()));
+      return;
+    } else {
+      return;
+    }
+  }
   while (next_ < steps_.size() && !finished_) {
     const ScriptStep& st = steps_[next_++];
     using K = ScriptStep::Kind;
@@ -134,6 +146,7 @@ void ScriptRunner::beginFrame(const ScriptHooks& hooks) {
       }
       case K::Screenshot:
         screenshot_ = st.name;
+        screenshotViewport_ = st.argument == "viewport";
         screenshotStep_ = next_ - 1;
         return;
       case K::Expect: {
@@ -155,10 +168,15 @@ void ScriptRunner::beginFrame(const ScriptHooks& hooks) {
           fail(st, st.name + " and " + st.argument + " should match but " + std::to_string(*share * 100) + "% of pixels differ");
         break;
       }
+      case K::WaitFor:
+        if (hooks.state && hooks.state(st.name) == st.argument) break;
+        waitForLeft_ = st.count - 1;
+        return;
       case K::Quit: finished_ = true; return;
     }
   }
-  if (next_ >= steps_.size() && waitLeft_ == 0 && dragFrame_ < 0 && releaseKey_ < 0) finished_ = true;
+  if (next_ >= steps_.size() && waitLeft_ == 0 && waitForLeft_ < 0 && dragFrame_ < 0 && releaseKey_ < 0)
+    finished_ = true;
 }
 
 Result<double> differingPixelShare(const std::string& a, const std::string& b, int tolerance) {

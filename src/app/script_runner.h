@@ -39,6 +39,7 @@ class ScriptRunner {
   const VirtualInput& input() const { return input_; }
   // A screenshot the viewer must write at the end of this frame (empty: none).
   const std::string& screenshotRequest() const { return screenshot_; }
+  bool screenshotViewportOnly() const { return screenshotViewport_; }
   void screenshotDone(const Status& written);
 
   bool finished() const { return finished_; }
@@ -60,8 +61,10 @@ class ScriptRunner {
   glm::vec2 dragFrom_{0.0f}, dragTo_{0.0f};
   int releaseKey_ = -1;
   int waitLeft_ = 0;
+  int waitForLeft_ = -1;  // frames a `waitfor` may still take; -1: none running
   std::string screenshot_;
   size_t screenshotStep_ = 0;
+  bool screenshotViewport_ = false;
   bool finished_ = false;
   std::string failure_;
   int frames_ = 0;

@@ -75,7 +75,9 @@ class Viewer {
   bool open(const std::string& path);
   void frame(float dt);
   void renderViewports(const std::vector<ui::ViewportRect>& viewports);
-  Status screenshot(const std::string& path);
+  // The window's pixels, or only the viewports' area (what the 3D views show, without the
+  // panels whose text changes every frame, such as the frame time).
+  Status screenshot(const std::string& path, bool viewportOnly);
   Status command(const std::string& name, const std::string& arg);
   std::string state(const std::string& name);
   void applyScriptInput();
@@ -94,6 +96,8 @@ class Viewer {
   std::vector<ui::ViewportRect> viewports_;
   std::string settingsPath_, iniPath_;
   bool framedOnce_ = false;
+  bool lastSplit_ = false;
+  bool realInput_ = false;  // a script that lets the devices through (tests driving X with xdotool)
   std::vector<double> frameTimes_;
 };
 
@@ -303,7 +307,7 @@ void Viewer::frame(float dt) {
 
   ImGui_ImplOpenGL3_NewFrame();
   ImGui_ImplGlfw_NewFrame();
-  if (script_) applyScriptInput();
+  if (script_ && !realInput_) applyScriptInput();
   ImGui::NewFrame();
   viewports_ = ui::drawPanels(s_, ui_);
   handleViewportMouse(s_, viewports_);
@@ -314,8 +318,11 @@ void Viewer::frame(float dt) {
     evaluateAnimation(s_);
   }
   const float aspect = viewports_.empty() ? 1.0f : viewports_[0].size.x / std::max(viewports_[0].size.y, 1.0f);
-  if (!framedOnce_ || s_.frameRequested) {
-    frameView(s_, aspect);
+  // Splitting halves the width: frame again so both halves show the model whole.
+  const bool splitChanged = s_.view.split != lastSplit_;
+  lastSplit_ = s_.view.split;
+  if (!framedOnce_ || s_.frameRequested || splitChanged) {
+    frameView(s_, aspect, !framedOnce_ || splitChanged);
     framedOnce_ = true;
     s_.frameRequested = false;
   }
@@ -345,7 +352,8 @@ void Viewer::frame(float dt) {
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   renderViewports(viewports_);
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
-  if (script_ && !script_->screenshotRequest().empty()) script_->screenshotDone(screenshot(script_->screenshotRequest()));
+  if (script_ && !script_->screenshotRequest().empty()) 
+    script_->screenshotDone(screenshot(script_->screenshotRequest(), script_->screenshotViewportOnly()));
   context_->swapBuffers();
 }
 
@@ -378,7 +386,7 @@ void Viewer::renderViewports(const std::vector<ui::ViewportRect>& viewports) {
   }
 }
 
-Status Viewer::screenshot(const std::string& path) {
+Status Viewer::screenshot(const std::string& path, bool viewportOnly) {
   int w = 0, h = 0;
   glfwGetFramebufferSize(window_, &w, &h);
   render::RgbaImage im(w, h);
@@ -392,6 +400,20 @@ Status Viewer::screenshot(const std::string& path) {
     std::memcpy(&im.pixels[size_t(h - 1 - y) * w * 4], row.data(), row.size());
   }
   for (size_t i = 3; i < im.pixels.size(); i += 4) im.pixels[i] = 255;
+  if (viewportOnly && !viewports_.empty()) {
+    const float sx = ImGui::GetIO().DisplayFramebufferScale.x, sy = ImGui::GetIO().DisplayFramebufferScale.y;
+    glm::vec2 lo = viewports_[0].pos, hi = viewports_[0].pos + viewports_[0].size;
+    for (const auto& v : viewports_) {
+      lo = glm::min(lo, v.pos);
+      hi = glm::max(hi, v.pos + v.size);
+    }
+    const int x0 = std::clamp(static_cast<int>(lo.x * sx), 0, w), y0 = std::clamp(static_cast<int>(lo.y * sy), 0, h);
+    const int x1 = std::clamp(static_cast<int>(hi.x * sx), x0, w), y1 = std::clamp(static_cast<int>(hi.y * sy), y0, h);
+    render::RgbaImage crop(x1 - x0, y1 - y0);
+    for (int y = y0; y < y1; ++y)
+      std::memcpy(&crop.pixels[size_t(y - y0) * crop.width * 4], &im.pixels[(size_t(y) * w + x0) * 4], size_t(crop.width) * 4);
+    im = std::move(crop);
+  }
   std::error_code ec;
   if (auto parent = std::filesystem::path(path).parent_path(); !parent.empty())
     std::filesystem::create_directories(parent, ec);
@@ -494,6 +516,16 @@ Status Viewer::command(const std::string& n, const std::string& a) {
     s_.mark = s_.doc.pose;
   } else if (n == "dismiss") {
     s_.error.clear();
+  } else if (n == "real-input") {
+    realInput_ = parseOnOff(a, realInput_);
+  } else if (n == "print-joint") {
+    // For tests that drive the real X pointer: where a joint is on screen (window pixels).
+    const int node = findNode(s_, a);
+    if (node < 0 || viewports_.empty()) return Error{"no joint '" + a + "' on screen"};
+    auto p = jointWindowPixel(s_, viewports_[0], node);
+    if (!p) return Error{"joint '" + a + "' is behind the camera"};
+    std::printf("joint %s at %d %d\n", a.c_str(), static_cast<int>(std::lround(p->x)), static_cast<int>(std::lround(p->y)));
+    std::fflush(stdout);
   } else {
     return Error{"unknown command '" + n + "'"};
   }

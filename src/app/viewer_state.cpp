@@ -59,6 +59,7 @@ void adoptModel(ViewerState& s, LoadedModel loaded, const std::string& path) {
   // A file with animations opens on its first one, paused at the start, as the sample viewer does.
   if (!s.doc.model.animations.empty()) setAnimation(s, 0);
   s.view.differenceScale = 0.01f * s.modelSize;
+  s.comparer = std::make_shared<const MethodComparer>(s.doc.model, s.draws);
   s.comparison = MethodComparison{};
   s.comparisonVersion = 0;
   ++s.modelVersion;
@@ -229,7 +230,8 @@ Status loadPoseFile(ViewerState& s, const std::string& path) {
 
 void refreshComparison(ViewerState& s) {
   if (s.comparisonVersion == s.poseVersion) return;
-  s.comparison = compareMethods(s.doc.model, s.draws, s.doc.pose);
+  if (!s.comparer) s.comparer = std::make_shared<const MethodComparer>(s.doc.model, s.draws);
+  s.comparison = s.comparer->compare(s.doc.model, s.draws, s.doc.pose);
   s.comparisonVersion = s.poseVersion;
 }
 

@@ -95,6 +95,7 @@ struct ViewerState {
 
   // The pose changes: GL joint data and the comparison follow this counter.
   size_t poseVersion = 1;
+  std::shared_ptr<const MethodComparer> comparer;  // per model
   MethodComparison comparison;
   size_t comparisonVersion = 0;
   bool comparisonWanted = true;  // panels or the difference view show it

@@ -75,9 +75,9 @@ int jointUnderCursor(const ViewerState& s, const ui::ViewportRect& v, glm::vec2 
   return pickJoint(screen, cursor - v.pos, 10.0f * g_gizmoScale);
 }
 
-void frameView(ViewerState& s, float aspect) {
+void frameView(ViewerState& s, float aspect, bool wholeModel) {
   Bounds b;
-  if (s.selected >= 0) {
+  if (s.selected >= 0 && !wholeModel) {
     const auto world = worldTransforms(s.doc.model, s.doc.pose);
     const glm::vec3 p(world[s.selected][3]);
     float r = 0.12f * s.modelSize;

@@ -29,7 +29,8 @@ void setGizmoScale(float scale);
 // The joint under the cursor (window pixels) in a viewport, or -1.
 int jointUnderCursor(const ViewerState& s, const ui::ViewportRect& v, glm::vec2 cursor);
 
-// F: the selected joint with its bones around it, or the whole posed model.
-void frameView(ViewerState& s, float aspect);
+// F: the selected joint with its bones around it, or the whole posed model (always the whole
+// model when `wholeModel`).
+void frameView(ViewerState& s, float aspect, bool wholeModel = false);
 
 }  // namespace skin::app

@@ -48,7 +48,7 @@ TEST(Script, ErrorsNameTheLine) {
   for (auto [text, want] : {std::pair{"move 1\n", "t.txt:1: move needs X Y"},
                             std::pair{"\n\ndrag left 1 2 3\n", "t.txt:3: drag needs"},
                             std::pair{"key notakey\n", "t.txt:1: key needs a key name"},
-                            std::pair{"key a alt\n", "t.txt:1: unknown modifier 'alt'"},
+                            std::pair{"key a meta\n", "t.txt:1: unknown modifier 'meta'"},
                             std::pair{"jump\n", "t.txt:1: unknown command 'jump'"},
                             std::pair{"wait -1\n", "t.txt:1: wait needs FRAMES"}}) {
     auto s = app::parseScript(text, "t.txt");

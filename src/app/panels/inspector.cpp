@@ -47,7 +47,7 @@ void jointSection(ViewerState& s, UiState& ui) {
     ui.eulerFor = trs.rotation;
     ui.euler = eulerXyzDegrees(trs.rotation);
   }
-  if (ImGui::DragFloat3("Rotation XYZ", &ui.euler.x, 0.5f, 0, 0, "%.2f deg")) {
+  if (ImGui::DragFloat3("Rotation XYZ", &ui.euler.x, 0.5f, 0, 0, "%.2f\xc2\xb0")) {
     trs.rotation = quatFromEulerXyzDegrees(ui.euler);
     setLive(s, n, trs);
     ui.eulerFor = s.doc.pose.local[n].rotation;
@@ -122,7 +122,7 @@ void animationSection(ViewerState& s) {
   ImGui::BeginDisabled(a == nullptr);
   if (ImGui::Button("|<")) setTime(s, s.player.start());
   ImGui::SameLine();
-  if (ImGui::Button(s.player.playing() ? "Pause" : "Play", ImVec2(60 * ImGui::GetIO().FontGlobalScale, 0)))
+  if (ImGui::Button(s.player.playing() ? "Pause" : "Play", ImVec2(60 * (ImGui::GetFontSize() / 13.0f), 0)))
     s.player.toggle();
   ImGui::SameLine();
   if (ImGui::Button(">|")) setTime(s, s.player.end());
@@ -157,11 +157,11 @@ void animationSection(ViewerState& s) {
 void compareSection(ViewerState& s) {
   const char* methods[] = {"LBS", "DQS"};
   int left = static_cast<int>(s.view.left), right = static_cast<int>(s.view.right);
-  ImGui::SetNextItemWidth(80 * ImGui::GetIO().FontGlobalScale);
+  ImGui::SetNextItemWidth(80 * (ImGui::GetFontSize() / 13.0f));
   if (ImGui::Combo(s.view.split ? "Left" : "Method", &left, methods, 2)) s.view.left = static_cast<Method>(left);
   if (s.view.split) {
     ImGui::SameLine();
-    ImGui::SetNextItemWidth(80 * ImGui::GetIO().FontGlobalScale);
+    ImGui::SetNextItemWidth(80 * (ImGui::GetFontSize() / 13.0f));
     if (ImGui::Combo("Right", &right, methods, 2)) s.view.right = static_cast<Method>(right);
   }
   ImGui::Checkbox("Split view (S)", &s.view.split);

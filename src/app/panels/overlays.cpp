@@ -20,7 +20,7 @@ void outlinedText(ImDrawList* dl, ImVec2 p, ImU32 color, const char* text) {
 
 void legend(ViewerState& s, ImDrawList* dl, const ViewportRect& v) {
   const float scale = differenceScale(s);
-  const float w = std::min(260.0f * ImGui::GetIO().FontGlobalScale, v.size.x - 40.0f), h = 12.0f;
+  const float w = std::min(320.0f * gizmoScale(), v.size.x - 40.0f), h = 12.0f;
   const ImVec2 origin(v.pos.x + 16, v.pos.y + v.size.y - 52);
   dl->AddRectFilled(ImVec2(origin.x - 8, origin.y - 24), ImVec2(origin.x + w + 8, origin.y + h + 22),
                     IM_COL32(20, 22, 26, 190), 4.0f);

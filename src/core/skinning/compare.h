@@ -20,4 +20,19 @@ struct MethodComparison {
 
 MethodComparison compareMethods(const Model& model, const std::vector<SkinnedDraw>& draws, const Pose& pose);
 
+// The same for many poses of one model (the viewer, every frame the pose changes): what does
+// not depend on the pose (closedness, rest volume, size) is measured once.
+class MethodComparer {
+ public:
+  MethodComparer(const Model& model, const std::vector<SkinnedDraw>& draws);
+  MethodComparison compare(const Model& model, const std::vector<SkinnedDraw>& draws, const Pose& pose) const;
+
+ private:
+  std::vector<char> closed_;  // per draw
+  std::vector<std::vector<uint32_t>> triangles_;  // per draw, kept for the closed ones
+  bool allClosed_ = false;
+  double restVolume_ = 0;
+  float modelSize_ = 0;
+};
+
 }  // namespace skin

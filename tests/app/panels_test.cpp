@@ -1,0 +1,292 @@
+// Every panel on ImGui's null backend (no window, no GL) for the built-in rig and every shared
+// model, in every state a user can put it in, so a panel that crashes fails here. Then the
+// viewport's mouse handling, driven through ImGui's IO exactly as GLFW or a script drives it.
+#include <gtest/gtest.h>
+#include <imgui.h>
+
+#include <filesystem>
+
+#include "app/key_codes.h"
+#include "app/panels/panels.h"
+#include "app/viewport_input.h"
+
+namespace skin {
+namespace {
+
+namespace fs = std::filesystem;
+using app::ui::ViewportRect;
+
+class NullBackend {
+ public:
+  NullBackend() {
+    ImGui::CreateContext();
+    ImGuiIO& io = ImGui::GetIO();
+    io.DisplaySize = ImVec2(1280, 800);
+    io.IniFilename = nullptr;
+    io.DeltaTime = 1.0f / 60.0f;
+    unsigned char* pixels = nullptr;
+    int w = 0, h = 0;
+    io.Fonts->GetTexDataAsRGBA32(&pixels, &w, &h);  // builds the font atlas, as a backend would
+    io.KeyMap[ImGuiKey_Escape] = app::keys::kEscape;
+    io.KeyMap[ImGuiKey_Enter] = app::keys::kEnter;
+    io.KeyMap[ImGuiKey_Space] = app::keys::kSpace;
+    io.KeyMap[ImGuiKey_Tab] = app::keys::kTab;
+    io.KeyMap[ImGuiKey_Backspace] = app::keys::kBackspace;
+  }
+  ~NullBackend() { ImGui::DestroyContext(); }
+
+  std::vector<ViewportRect> frame(app::ViewerState& s, app::UiState& ui) {
+    ImGui::NewFrame();
+    auto v = app::ui::drawPanels(s, ui);
+    app::handleViewportMouse(s, v);
+    app::handleShortcuts(s, ui);
+    if (s.comparisonWanted) app::refreshComparison(s);
+    ImGui::Render();
+    EXPECT_GT(ImGui::GetDrawData()->CmdListsCount, 0);
+    // Key presses last one frame, like the script runner's.
+    for (bool& k : ImGui::GetIO().KeysDown) k = false;
+    ImGui::GetIO().KeyCtrl = ImGui::GetIO().KeyShift = false;
+    ImGui::GetIO().MouseWheel = 0;
+    return v;
+  }
+  void mouse(glm::vec2 at, bool down) {
+    ImGui::GetIO().MousePos = ImVec2(at.x, at.y);
+    ImGui::GetIO().MouseDown[0] = down;
+  }
+  void key(char c, bool ctrl = false, bool shift = false) {
+    ImGui::GetIO().KeysDown[app::keys::letter(c)] = true;
+    ImGui::GetIO().KeyCtrl = ctrl;
+    ImGui::GetIO().KeyShift = shift;
+  }
+};
+
+std::vector<std::string> sharedModels() {
+  std::vector<std::string> out;
+  const fs::path root = fs::path(SKINLAB_SHARED_DIR) / "assets";
+  std::error_code ec;
+  for (const auto& dir : fs::directory_iterator(root, ec))
+    for (const auto& f : fs::directory_iterator(dir.path(), ec)) {
+      const auto ext = f.path().extension();
+      if (ext == ".glb" || ext == ".gltf") out.push_back(f.path().string());
+    }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+void exerciseEveryPanel(app::ViewerState& s) {
+  NullBackend imgui;
+  app::UiState ui;
+  auto v = imgui.frame(s, ui);
+  ASSERT_EQ(v.size(), 1u);
+  EXPECT_GT(v[0].size.x, 300.0f);
+  app::frameView(s, v[0].size.x / v[0].size.y, true);
+  // Each joint selected (capped for the 840-joint stress model), with every section open.
+  size_t step = std::max<size_t>(1, s.joints.size() / 12);
+  for (size_t i = 0; i < s.joints.size(); i += step) {
+    app::select(s, s.joints[i]);
+    imgui.frame(s, ui);
+  }
+  std::snprintf(ui.jointFilter, sizeof ui.jointFilter, "%s", "a");
+  imgui.frame(s, ui);
+  std::snprintf(ui.jointFilter, sizeof ui.jointFilter, "%s", "no-such-joint-zz");
+  imgui.frame(s, ui);
+  ui.jointFilter[0] = 0;
+  s.view.split = true;
+  s.view.difference = true;
+  v = imgui.frame(s, ui);
+  EXPECT_EQ(v.size(), 2u);
+  EXPECT_EQ(v[0].size, v[1].size);
+  s.tool = app::DragTool::Ik;
+  imgui.frame(s, ui);
+  if (app::currentAnimation(s)) {
+    s.player.play();
+    for (int i = 0; i < 5; ++i) {
+      s.player.advance(0.1f);
+      app::evaluateAnimation(s);
+      imgui.frame(s, ui);
+    }
+    s.player.pause();
+  }
+  app::setKeyNow(s);
+  app::setAnimation(s, static_cast<int>(s.doc.model.animations.size()));
+  imgui.frame(s, ui);
+  for (auto purpose : {app::BrowseFor::OpenModel, app::BrowseFor::LoadPose, app::BrowseFor::SavePose,
+                       app::BrowseFor::ExportKeys}) {
+    app::ui::openBrowser(ui, purpose, SKINLAB_SHARED_DIR);
+    imgui.frame(s, ui);
+    imgui.frame(s, ui);
+    ui.browser.purpose = app::BrowseFor::None;
+    imgui.frame(s, ui);
+  }
+  s.error = "model.glb: something went wrong";
+  imgui.frame(s, ui);
+  ui.showHelp = true;
+  ui.confirmQuit = true;
+  imgui.frame(s, ui);
+  imgui.frame(s, ui);
+}
+
+TEST(Panels, EveryPanelOnTheBuiltInRig) {
+  app::ViewerState s;
+  app::adoptModel(s, app::builtInCandyWrapper(), "");
+  exerciseEveryPanel(s);
+}
+
+TEST(Panels, EveryPanelOnEverySharedModel) {
+  const auto models = sharedModels();
+  ASSERT_GE(models.size(), 8u) << "the shared models are missing from " << SKINLAB_SHARED_DIR;
+  for (const auto& path : models) {
+    SCOPED_TRACE(path);
+    auto loaded = app::loadModelFile(path);
+    ASSERT_TRUE(loaded) << loaded.error().message;
+    app::ViewerState s;
+    app::adoptModel(s, std::move(*loaded), path);
+    exerciseEveryPanel(s);
+  }
+}
+
+class ViewportMouse : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    app::adoptModel(s, app::builtInCandyWrapper(), "");
+    app::setAnimation(s, -1);
+    v = imgui.frame(s, ui);
+    app::frameView(s, v[0].size.x / v[0].size.y, true);
+    tip = app::findNode(s, "Tip");
+  }
+  glm::vec2 pixelOf(int node) { return *app::jointWindowPixel(s, v[0], node); }
+  void drag(glm::vec2 from, glm::vec2 to, int steps = 8) {
+    imgui.mouse(from, false);
+    imgui.frame(s, ui);
+    imgui.mouse(from, true);
+    imgui.frame(s, ui);
+    for (int k = 1; k <= steps; ++k) {
+      imgui.mouse(from + (to - from) * (float(k) / steps), true);
+      imgui.frame(s, ui);
+    }
+    imgui.mouse(to, false);
+    imgui.frame(s, ui);
+  }
+
+  NullBackend imgui;
+  app::ViewerState s;
+  app::UiState ui;
+  std::vector<ViewportRect> v;
+  int tip = -1;
+};
+
+TEST_F(ViewportMouse, ClickSelectsAJointAndEmptySpaceClears) {
+  const glm::vec2 p = pixelOf(tip);
+  drag(p, p, 1);
+  EXPECT_EQ(s.selected, tip);
+  EXPECT_FALSE(s.history.canUndo());  // a click is not an edit
+  drag(v[0].pos + glm::vec2(5, 5), v[0].pos + glm::vec2(5, 5), 1);
+  EXPECT_EQ(s.selected, -1);
+}
+
+TEST_F(ViewportMouse, DragInsideTheGizmoRotatesAndUndoRestores) {
+  const glm::vec2 p = pixelOf(tip);
+  drag(p, p, 1);  // select
+  drag(p, p + glm::vec2(0, -100));
+  EXPECT_EQ(s.selected, tip);
+  EXPECT_EQ(s.history.undoLabel(), "Rotate Tip");
+  EXPECT_TRUE(app::poseModified(s));
+  EXPECT_EQ(s.history.undoCount(), 1u);  // one step for the whole drag
+  imgui.key('z', true);
+  imgui.frame(s, ui);
+  EXPECT_FALSE(app::poseModified(s));
+  imgui.frame(s, ui);  // a frame with the key up, so the next press is a new one
+  imgui.key('z', true, true);
+  imgui.frame(s, ui);
+  EXPECT_TRUE(app::poseModified(s));
+}
+
+TEST_F(ViewportMouse, RingDragTurnsAboutTheViewAxis) {
+  const glm::vec2 p = pixelOf(tip);
+  drag(p, p, 1);
+  const float r = app::kGizmoRadius;
+  // A half turn along the ring, counter-clockwise, in small steps.
+  imgui.mouse(p + glm::vec2(r, 0), true);
+  imgui.frame(s, ui);
+  for (int k = 1; k <= 18; ++k) {
+    const float a = glm::radians(10.0f * k);
+    imgui.mouse(p + r * glm::vec2(std::cos(a), -std::sin(a)), true);
+    imgui.frame(s, ui);
+  }
+  imgui.mouse(p + glm::vec2(-r, 0), false);
+  imgui.frame(s, ui);
+  const glm::quat delta = s.doc.pose.local[tip].rotation * glm::inverse(s.doc.model.nodes[tip].rest.rotation);
+  EXPECT_NEAR(glm::degrees(glm::angle(delta)), 180.0f, 1.0f);
+  const glm::vec3 toViewer = glm::normalize(s.camera.camera().eye() - s.camera.camera().target);
+  EXPECT_GT(std::abs(glm::dot(glm::axis(delta), toViewer)), 0.99f);
+}
+
+TEST_F(ViewportMouse, EscapeCancelsADrag) {
+  const glm::vec2 p = pixelOf(tip);
+  drag(p, p, 1);
+  imgui.mouse(p, true);
+  imgui.frame(s, ui);
+  imgui.mouse(p + glm::vec2(60, 0), true);
+  imgui.frame(s, ui);
+  EXPECT_TRUE(app::poseModified(s));
+  ImGui::GetIO().KeysDown[app::keys::kEscape] = true;
+  imgui.frame(s, ui);
+  EXPECT_FALSE(app::poseModified(s));
+  imgui.mouse(p + glm::vec2(90, 0), false);
+  imgui.frame(s, ui);
+  EXPECT_FALSE(app::poseModified(s));
+  EXPECT_FALSE(s.history.canUndo());
+}
+
+TEST_F(ViewportMouse, IkDragMovesTheEffectorsParents) {
+  s.tool = app::DragTool::Ik;
+  s.ikChain = 1;
+  const glm::vec2 p = pixelOf(tip);
+  drag(p, p, 1);
+  drag(p, p + glm::vec2(0, -80));
+  const int base = app::findNode(s, "Base");
+  EXPECT_FALSE(s.doc.pose.local[base] == s.doc.model.nodes[base].rest);  // the parent turned
+  EXPECT_LT(glm::length(pixelOf(tip) - (p + glm::vec2(0, -80))), 3.0f);
+  EXPECT_EQ(s.history.undoLabel(), "IK drag Tip");
+}
+
+TEST_F(ViewportMouse, EmptySpaceOrbitsShiftPansWheelZooms) {
+  const glm::vec2 corner = v[0].pos + glm::vec2(20, 20);
+  const float yaw = s.camera.camera().yawDegrees;
+  drag(corner, corner + glm::vec2(50, 0));
+  EXPECT_NE(s.camera.camera().yawDegrees, yaw);
+  const glm::vec3 target = s.camera.camera().target;
+  ImGui::GetIO().KeyShift = true;
+  imgui.mouse(corner, true);
+  imgui.frame(s, ui);
+  ImGui::GetIO().KeyShift = true;
+  imgui.mouse(corner + glm::vec2(30, 30), true);
+  imgui.frame(s, ui);
+  imgui.mouse(corner + glm::vec2(30, 30), false);
+  imgui.frame(s, ui);
+  EXPECT_GT(glm::length(s.camera.camera().target - target), 1e-4f);
+  const float d = s.camera.camera().distance;
+  imgui.mouse(corner, false);
+  ImGui::GetIO().MouseWheel = 2;
+  imgui.frame(s, ui);
+  EXPECT_LT(s.camera.camera().distance, d);
+  EXPECT_FALSE(s.history.canUndo());  // camera moves are not pose edits
+}
+
+TEST_F(ViewportMouse, ShortcutsToggleViews) {
+  imgui.key('s');
+  imgui.frame(s, ui);
+  EXPECT_TRUE(s.view.split);
+  imgui.key('d');
+  imgui.frame(s, ui);
+  EXPECT_TRUE(s.view.difference);
+  imgui.key('i');
+  imgui.frame(s, ui);
+  EXPECT_EQ(s.tool, app::DragTool::Ik);
+  imgui.key('k');
+  imgui.frame(s, ui);
+  EXPECT_EQ(s.recorded.samplers.empty() ? 0u : s.recorded.samplers[0].times.size(), 1u);
+}
+
+}  // namespace
+}  // namespace skin

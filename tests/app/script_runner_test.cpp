@@ -1,0 +1,154 @@
+// Scripts: the joint-relative syntax, and the runner turning steps into frames of virtual input,
+// commands and expectations that fail with the script's line.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <unistd.h>
+
+#include "app/script_runner.h"
+#include "render/image.h"
+
+namespace skin {
+namespace {
+
+namespace fs = std::filesystem;
+using Kind = app::ScriptStep::Kind;
+
+std::vector<app::ScriptStep> parse(const std::string& text) {
+  auto r = app::parseScript(text, "t.txt");
+  EXPECT_TRUE(r) << (r ? "" : r.error().message);
+  return r ? *r : std::vector<app::ScriptStep>{};
+}
+
+TEST(ScriptSyntax, JointPositionsRelativeDragsHoldsAndComparisons) {
+  const auto v = parse(
+      "move @Tip\n"
+      "drag left @Tip by 0 -120 5\n"
+      "drag middle 10 20 @Base\n"
+      "keydown x\nkeyup x\n"
+      "compare a.png b.png same\n"
+      "waitfor selected Tip 100\n");
+  ASSERT_EQ(v.size(), 7u);
+  EXPECT_EQ(v[0].joint, "Tip");
+  EXPECT_EQ(v[1].joint, "Tip");
+  EXPECT_TRUE(v[1].relative);
+  EXPECT_FLOAT_EQ(v[1].y1, -120);
+  EXPECT_EQ(v[1].count, 5);
+  EXPECT_EQ(v[2].jointTo, "Base");
+  EXPECT_FLOAT_EQ(v[2].x, 10);
+  EXPECT_EQ(v[2].count, 10);
+  EXPECT_EQ(v[3].kind, Kind::KeyDown);
+  EXPECT_EQ(v[4].kind, Kind::KeyUp);
+  EXPECT_EQ(v[5].kind, Kind::Compare);
+  EXPECT_FALSE(v[5].differ);
+  EXPECT_EQ(v[6].kind, Kind::WaitFor);
+  EXPECT_EQ(v[6].count, 100);
+  for (const char* bad : {"move @\n", "drag left @Tip by 1\n", "compare a.png b.png maybe\n", "waitfor x\n",
+                          "drag left 1 2 3 4 5 6\n"})
+    EXPECT_FALSE(app::parseScript(bad, "t.txt")) << bad;
+}
+
+struct Recorder {
+  std::vector<std::string> commands;
+  std::string selected = "none";
+  app::ScriptHooks hooks() {
+    app::ScriptHooks h;
+    h.jointPixel = [](const std::string& j) -> std::optional<glm::vec2> {
+      if (j == "Tip") return glm::vec2(100, 200);
+      return std::nullopt;
+    };
+    h.command = [this](const std::string& n, const std::string& a) -> Status {
+      commands.push_back(n + " " + a);
+      if (n == "select") selected = a;
+      if (n == "bad") return Error{"no such thing"};
+      return Ok{};
+    };
+    h.state = [this](const std::string& n) { return n == "selected" ? selected : std::string("?"); };
+    return h;
+  }
+};
+
+TEST(ScriptRunner, ADragIsPressMovesRelease) {
+  app::ScriptRunner r(parse("drag left @Tip by 40 0 4\n"), "t.txt");
+  Recorder rec;
+  const auto hooks = rec.hooks();
+  std::vector<glm::vec2> at;
+  std::vector<bool> down;
+  while (!r.finished()) {
+    r.beginFrame(hooks);
+    at.push_back(r.input().mouse);
+    down.push_back(r.input().buttons[0]);
+  }
+  ASSERT_EQ(at.size(), 7u);  // press, 4 moves, release, and the frame that finds the end
+  EXPECT_EQ(at[0], glm::vec2(100, 200));
+  EXPECT_TRUE(down[0]);
+  EXPECT_EQ(at[2], glm::vec2(120, 200));
+  EXPECT_EQ(at[4], glm::vec2(140, 200));
+  EXPECT_FALSE(down[5]);
+  EXPECT_FALSE(r.failed());
+}
+
+TEST(ScriptRunner, KeysLastOneFrameAndHoldsStay) {
+  app::ScriptRunner r(parse("keydown x\nkey z ctrl\nwait 1\nkeyup x\nwait 1\n"), "t.txt");
+  Recorder rec;
+  const auto hooks = rec.hooks();
+  r.beginFrame(hooks);
+  EXPECT_EQ(r.input().keys, std::vector<int>{'X'});
+  r.beginFrame(hooks);
+  EXPECT_EQ(r.input().keys, (std::vector<int>{'X', 'Z'}));
+  EXPECT_TRUE(r.input().ctrl);
+  r.beginFrame(hooks);  // the release
+  EXPECT_EQ(r.input().keys, std::vector<int>{'X'});
+  EXPECT_FALSE(r.input().ctrl);
+  r.beginFrame(hooks);  // wait 1
+  r.beginFrame(hooks);  // keyup
+  EXPECT_TRUE(r.input().keys.empty());
+}
+
+TEST(ScriptRunner, CommandsExpectationsAndFailuresNameTheLine) {
+  {
+    app::ScriptRunner r(parse("command select Tip\nexpect selected Tip\nwaitfor selected Tip 5\nquit\n"), "t.txt");
+    Recorder rec;
+    const auto hooks = rec.hooks();
+    while (!r.finished()) r.beginFrame(hooks);
+    EXPECT_FALSE(r.failed()) << r.failure();
+    EXPECT_EQ(rec.commands, std::vector<std::string>{"select Tip"});
+  }
+  for (auto [script, want] : {std::pair{"expect selected Base\n", "t.txt:1: expected selected = Base, got none"},
+                              std::pair{"\ncommand bad x\n", "t.txt:2: no such thing"},
+                              std::pair{"move @Nobody\n", "t.txt:1: no joint 'Nobody' on screen"},
+                              std::pair{"waitfor selected Tip 3\n", "t.txt:1: waited 3 frames"}}) {
+    app::ScriptRunner r(parse(script), "t.txt");
+    Recorder rec;
+    const auto hooks = rec.hooks();
+    for (int i = 0; i < 20 && !r.finished(); ++i) r.beginFrame(hooks);
+    EXPECT_TRUE(r.failed()) << script;
+    EXPECT_EQ(r.failure().rfind(want, 0), 0u) << r.failure();
+  }
+}
+
+TEST(ScriptRunner, ScreenshotComparisons) {
+  const fs::path dir = fs::temp_directory_path() / ("skinlab-cmp-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  render::RgbaImage a(100, 100, {50, 60, 70, 255}), b = a;
+  for (int y = 0; y < 10; ++y)
+    for (int x = 0; x < 10; ++x) b.set(x, y, {250, 60, 70, 255});  // 1% of the pixels
+  ASSERT_TRUE(render::writePng(a, (dir / "a.png").string()));
+  ASSERT_TRUE(render::writePng(b, (dir / "b.png").string()));
+  auto share = app::differingPixelShare((dir / "a.png").string(), (dir / "b.png").string());
+  ASSERT_TRUE(share);
+  EXPECT_NEAR(*share, 0.01, 1e-9);
+  const std::string A = (dir / "a.png").string(), B = (dir / "b.png").string();
+  Recorder rec;
+  const auto hooks = rec.hooks();
+  app::ScriptRunner ok(parse("compare " + A + " " + B + " differ\ncompare " + A + " " + A + " same\n"), "t.txt");
+  while (!ok.finished()) ok.beginFrame(hooks);
+  EXPECT_FALSE(ok.failed()) << ok.failure();
+  app::ScriptRunner bad(parse("compare " + A + " " + B + " same\n"), "t.txt");
+  while (!bad.finished()) bad.beginFrame(hooks);
+  EXPECT_TRUE(bad.failed());
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace skin

@@ -1,0 +1,192 @@
+// The viewer's actions without a window: every pose edit is one undo step, gestures record
+// once, resets, animation over edits, keys, pose files that never overwrite unasked.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <unistd.h>
+
+#include "app/viewer_state.h"
+#include "core/rig/generate.h"
+
+namespace skin {
+namespace {
+
+namespace fs = std::filesystem;
+
+app::ViewerState candy() {
+  app::ViewerState s;
+  app::adoptModel(s, app::builtInCandyWrapper(), "");
+  return s;
+}
+
+glm::quat turn(float degrees) { return glm::angleAxis(glm::radians(degrees), glm::vec3(1, 0, 0)); }
+
+TEST(ViewerState, AdoptingAModelSetsEverythingUp) {
+  app::ViewerState s = candy();
+  EXPECT_EQ(s.joints.size(), 2u);
+  EXPECT_GT(s.vertexCount, 1000u);
+  EXPECT_NEAR(s.modelSize, std::sqrt(2.0f * 2.0f + 0.5f * 0.5f + 0.5f * 0.5f), 1e-3f);
+  EXPECT_EQ(s.animation, 0);  // files with animations open on the first, paused at its start
+  EXPECT_FALSE(s.player.playing());
+  EXPECT_FALSE(s.history.canUndo());
+  EXPECT_EQ(s.selected, -1);
+  EXPECT_GE(app::findNode(s, "Tip"), 0);
+}
+
+TEST(ViewerState, EditsUndoAndRedoOneStepEach) {
+  app::ViewerState s = candy();
+  const int tip = app::findNode(s, "Tip");
+  app::select(s, tip);
+  Trs t = s.doc.pose.local[tip];
+  t.rotation = turn(90);
+  const size_t v0 = s.poseVersion;
+  app::setJointTrs(s, tip, t, "Rotate Tip");
+  EXPECT_GT(s.poseVersion, v0);
+  EXPECT_TRUE(app::poseModified(s));
+  EXPECT_EQ(s.history.undoLabel(), "Rotate Tip");
+  ASSERT_TRUE(app::undo(s));
+  EXPECT_FALSE(app::poseModified(s));
+  ASSERT_TRUE(app::redo(s));
+  EXPECT_TRUE(app::poseModified(s));
+  app::resetJoint(s);
+  EXPECT_FALSE(app::poseModified(s));
+  EXPECT_EQ(s.history.undoCount(), 2u);
+}
+
+TEST(ViewerState, AGestureIsOneStepHoweverManyChanges) {
+  app::ViewerState s = candy();
+  const int tip = app::findNode(s, "Tip");
+  app::beginPoseGesture(s);
+  for (int k = 1; k <= 30; ++k) setRotation(s.doc.pose, tip, turn(3.0f * k));
+  app::endPoseGesture(s, "Rotate Tip");
+  EXPECT_EQ(s.history.undoCount(), 1u);
+  app::undo(s);
+  EXPECT_FALSE(app::poseModified(s));
+  // A gesture that changed nothing records nothing.
+  app::beginPoseGesture(s);
+  app::endPoseGesture(s, "nothing");
+  EXPECT_EQ(s.history.undoCount(), 0u);
+}
+
+TEST(ViewerState, ResetToBindTouchesOnlyTheSkinsJoints) {
+  app::ViewerState s;
+  app::adoptModel(s, app::builtInCandyWrapper(), "");
+  const int tip = app::findNode(s, "Tip");
+  Pose p = s.doc.pose;
+  setRotation(p, tip, turn(45));
+  app::applyPose(s, "bend", p);
+  app::resetToBind(s);
+  const Pose bind = bindPose(s.doc.model, 0);
+  EXPECT_EQ(s.doc.pose.local[tip], bind.local[tip]);
+  EXPECT_EQ(s.history.undoLabel(), "Reset to bind pose");
+  app::resetToRest(s);
+  EXPECT_FALSE(app::poseModified(s));
+}
+
+TEST(ViewerState, ScrubbingReplacesAnimatedJointsAndAnUnkeyedEditCanBeUndone) {
+  app::ViewerState s = candy();
+  const int tip = app::findNode(s, "Tip");
+  app::setTime(s, 1.0f);  // halfway through the twist: 90 degrees
+  const glm::quat atOne = s.doc.pose.local[tip].rotation;
+  EXPECT_NEAR(glm::degrees(glm::angle(atOne)), 90.0f, 0.5f);
+  EXPECT_FALSE(s.history.canUndo());  // playing and scrubbing are not edits
+  Trs t = s.doc.pose.local[tip];
+  t.rotation = turn(10);
+  app::setJointTrs(s, tip, t, "Rotate Tip");  // an edit over the clip, while paused
+  app::setTime(s, 1.5f);
+  EXPECT_NEAR(glm::degrees(glm::angle(s.doc.pose.local[tip].rotation)), 135.0f, 0.5f);
+  EXPECT_EQ(s.history.undoCount(), 2u);  // the edit, and the time change that dropped it
+  app::undo(s);
+  EXPECT_NEAR(glm::degrees(glm::angle(s.doc.pose.local[tip].rotation)), 10.0f, 0.01f);
+  // Without an edit in between, scrubbing adds no steps.
+  app::setTime(s, 0.5f);
+  app::setTime(s, 0.7f);
+  EXPECT_EQ(s.history.undoCount(), 2u);
+}
+
+TEST(ViewerState, PlayingAdvancesAndLoops) {
+  app::ViewerState s = candy();
+  s.player.play();
+  for (int i = 0; i < 150; ++i) {  // 2.5 s at 60 fps over a 2 s clip
+    s.player.advance(1.0f / 60.0f);
+    app::evaluateAnimation(s);
+  }
+  EXPECT_NEAR(s.player.time(), 0.5f, 1e-3f);
+  EXPECT_FALSE(s.history.canUndo());
+}
+
+TEST(ViewerState, KeysRecordAndExport) {
+  app::ViewerState s = candy();
+  app::setAnimation(s, -1);  // posing without a clip
+  const int tip = app::findNode(s, "Tip");
+  app::setKeyNow(s);
+  s.player.setRange(0, 2);
+  Trs t = s.doc.pose.local[tip];
+  t.rotation = turn(60);
+  app::setJointTrs(s, tip, t, "Rotate Tip");
+  app::setAnimation(s, static_cast<int>(s.doc.model.animations.size()));  // the recorded keys
+  EXPECT_EQ(app::currentAnimation(s), &s.recorded);
+  const fs::path out = fs::temp_directory_path() / ("skinlab-keys-" + std::to_string(::getpid()) + ".json");
+  ASSERT_TRUE(app::exportKeys(s, out.string()));
+  std::ifstream in(out);
+  std::string text((std::istreambuf_iterator<char>(in)), {});
+  EXPECT_NE(text.find("\"keys\""), std::string::npos);
+  EXPECT_NE(text.find("\"Tip\""), std::string::npos);
+  fs::remove(out);
+  app::ViewerState empty = candy();
+  EXPECT_FALSE(app::exportKeys(empty, out.string()));  // nothing recorded: says so
+}
+
+TEST(ViewerState, PoseFilesRoundTripAndNeverOverwriteUnasked) {
+  app::ViewerState s = candy();
+  app::setAnimation(s, -1);
+  const int tip = app::findNode(s, "Tip");
+  Trs t = s.doc.pose.local[tip];
+  t.rotation = turn(77);
+  app::setJointTrs(s, tip, t, "Rotate Tip");
+  EXPECT_TRUE(s.history.modified());
+  const fs::path out = fs::temp_directory_path() / ("skinlab-pose-" + std::to_string(::getpid()) + ".json");
+  fs::remove(out);
+  ASSERT_TRUE(app::savePoseFile(s, out.string(), false));
+  EXPECT_FALSE(s.history.modified());
+  auto again = app::savePoseFile(s, out.string(), false);
+  ASSERT_FALSE(again);
+  EXPECT_NE(again.error().message.find("exists"), std::string::npos);
+  EXPECT_TRUE(app::savePoseFile(s, out.string(), true));
+  app::resetToRest(s);
+  ASSERT_TRUE(app::loadPoseFile(s, out.string()));
+  EXPECT_NEAR(std::abs(glm::dot(s.doc.pose.local[tip].rotation, turn(77))), 1.0f, 1e-6f);
+  app::undo(s);  // loading is one step
+  EXPECT_FALSE(app::poseModified(s));
+  fs::remove(out);
+  EXPECT_FALSE(app::loadPoseFile(s, out.string()));
+}
+
+TEST(ViewerState, ComparisonFollowsThePose) {
+  app::ViewerState s = candy();
+  app::setAnimation(s, -1);
+  app::refreshComparison(s);
+  EXPECT_TRUE(s.comparison.closed);
+  EXPECT_LT(s.comparison.largest, 1e-5f);
+  EXPECT_GE(app::differenceScale(s), 1e-3f * s.modelSize);  // floor: the rest pose stays blue
+  Pose p = s.doc.pose;
+  setRotation(p, app::findNode(s, "Tip"), turn(180));
+  app::applyPose(s, "twist", p);
+  app::refreshComparison(s);
+  EXPECT_GT(s.comparison.largest, 0.1f);  // the candy wrapper: LBS collapses, DQS does not
+  EXPECT_LT(s.comparison.lbsVolume / s.comparison.restVolume, s.comparison.dqsVolume / s.comparison.restVolume);
+  EXPECT_FLOAT_EQ(app::differenceScale(s), s.comparison.largest);
+  s.view.autoDifferenceScale = false;
+  s.view.differenceScale = 0.05f;
+  EXPECT_FLOAT_EQ(app::differenceScale(s), 0.05f);
+}
+
+TEST(ViewerState, LoadingABadFileIsAnErrorNamingIt) {
+  auto r = app::loadModelFile("/no/such/model.glb");
+  ASSERT_FALSE(r);
+  EXPECT_NE(r.error().message.find("model.glb"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace skin
