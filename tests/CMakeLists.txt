@@ -46,3 +46,8 @@ foreach(ui candy_wrapper shared_model ik_and_files)
   set_tests_properties(ui_${ui} PROPERTIES TIMEOUT 300)
 endforeach()
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/ui/ik_and_files/bad.gltf "{ this is not json")
+# Real X input: xdotool drives the pointer over the window.
+file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/ui/real_input)
+add_test(NAME ui_real_input COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/ui/real_input.sh $<TARGET_FILE:skinlab>
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/ui/real_input)
+set_tests_properties(ui_real_input PROPERTIES TIMEOUT 300)
