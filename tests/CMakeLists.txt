@@ -51,3 +51,9 @@ file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/ui/real_input)
 add_test(NAME ui_real_input COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/ui/real_input.sh $<TARGET_FILE:skinlab>
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/ui/real_input)
 set_tests_properties(ui_real_input PROPERTIES TIMEOUT 300)
+# Panel widths, window size and recent files persist between runs.
+file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/ui/layout)
+add_test(NAME ui_layout_persists
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/ui/layout.sh $<TARGET_FILE:skinlab> ${SKINLAB_SHARED}/assets/Fox/Fox.glb
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/ui/layout)
+set_tests_properties(ui_layout_persists PROPERTIES TIMEOUT 300)

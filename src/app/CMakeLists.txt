@@ -12,7 +12,10 @@ add_library(skin_imgui_backends STATIC
   ${IMGUI_BACKEND_SOURCES}/imgui_impl_opengl3.cpp)
 target_include_directories(skin_imgui_backends PUBLIC /usr/include/imgui/backends)
 target_link_libraries(skin_imgui_backends PUBLIC PkgConfig::IMGUI glfw ${CMAKE_DL_LIBS})
-target_compile_options(skin_imgui_backends PRIVATE -w)  # not our code
+# Not our code. Debian's 1.86 loader (imgui_impl_opengl3_loader.h) names 54 functions but
+# declares ptr[53] in a union whose struct holds 54: the last write indexes past the array yet
+# stays inside the union. UBSan rightly flags the index, so the backends build unsanitized.
+target_compile_options(skin_imgui_backends PRIVATE -w -fno-sanitize=all)
 
 add_library(skin_app STATIC
   orbit_controller.cpp

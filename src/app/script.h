@@ -2,8 +2,9 @@
 // A deterministic script of input events and commands for the viewer, so the real window can be
 // tested under Xvfb: `skinlab MODEL --script FILE`. One command per line; '#' starts a comment.
 //
-// A position POS is either `X Y` (window pixels from the top left) or `@JOINT`, the joint's
-// place on screen in the (first) viewport when the step runs, so scripts survive layout changes.
+// A position POS is either `X Y` (window pixels from the top left), `@JOINT`, the joint's
+// place on screen in the (first) viewport when the step runs, or `@ui:WIDGET`, the centre of a
+// panel widget (timeline, play, split, difference), so scripts survive layout changes.
 //
 //   move POS              pointer to POS
 //   press [left|middle|right] / release [...]

@@ -1,6 +1,7 @@
 #pragma once
 // State that belongs to the panels alone (text being typed, which dialog is open, the Euler
 // angles shown for the selected joint); the viewer's real state is ViewerState.
+#include <map>
 #include <string>
 #include <vector>
 
@@ -39,6 +40,12 @@ struct UiState {
   bool confirmQuit = false;
   bool scrollTreeToSelection = false;
   int lastSelected = -1;
+  // Where some widgets were drawn this frame (window pixels, centre), so scripts can click them
+  // as a user would: `@ui:timeline`, `@ui:split`, `@ui:difference`, `@ui:play`.
+  std::map<std::string, glm::vec2> widgets;
 };
+
+// Records the last drawn ImGui item under `name` (panels call it after the widget).
+void rememberWidget(UiState& ui, const std::string& name);
 
 }  // namespace skin::app

@@ -292,6 +292,11 @@ void Viewer::frame(float dt) {
   if (script_) {
     ScriptHooks hooks;
     hooks.jointPixel = [&](const std::string& name) -> std::optional<glm::vec2> {
+      if (name.rfind("ui:", 0) == 0) {  // a widget drawn last frame
+        auto it = ui_.widgets.find(name.substr(3));
+        if (it == ui_.widgets.end()) return std::nullopt;
+        return it->second;
+      }
       const int node = findNode(s_, name);
       if (node < 0 || viewports_.empty()) return std::nullopt;
       return jointWindowPixel(s_, viewports_[0], node);
@@ -516,6 +521,8 @@ Status Viewer::command(const std::string& n, const std::string& a) {
     s_.mark = s_.doc.pose;
   } else if (n == "dismiss") {
     s_.error.clear();
+  } else if (n == "save-settings") {
+    saveSettings();  // scripted runs leave the settings alone unless told
   } else if (n == "real-input") {
     realInput_ = parseOnOff(a, realInput_);
   } else if (n == "print-joint") {
@@ -566,6 +573,13 @@ std::string Viewer::state(const std::string& n) {
   if (n == "keys") return std::to_string(s_.recorded.samplers.empty() ? 0 : s_.recorded.samplers[0].times.size());
   if (n == "joints") return std::to_string(s_.joints.size());
   if (n == "closed") return s_.comparison.closed ? "true" : "false";
+  if (n == "panels") return std::to_string(std::lround(ui_.leftWidth)) + " " + std::to_string(std::lround(ui_.rightWidth));
+  if (n == "window") {
+    int w = 0, h = 0;
+    glfwGetWindowSize(window_, &w, &h);
+    return std::to_string(w) + "x" + std::to_string(h);
+  }
+  if (n == "recent") return s_.settings.recentFiles.empty() ? "none" : s_.settings.recentFiles.front();
   if (n == "differs") return s_.comparison.largest > 1e-4f * s_.modelSize ? "true" : "false";
   return "unknown state '" + n + "'";
 }

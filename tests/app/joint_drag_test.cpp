@@ -83,8 +83,9 @@ TEST(JointDrag, RingDragTurnsAboutTheViewAxisByTheSweptAngle) {
   EXPECT_NEAR(std::abs(glm::dot(gained, glm::angleAxis(glm::radians(90.0f), axis))), 1.0f, 1e-5f);
   // Only the dragged joint changed, and the start pose is kept for cancel and undo.
   EXPECT_EQ(g.startPose().local[tip], rest.local[tip]);
-  for (size_t n = 0; n < m.nodes.size(); ++n)
+  for (size_t n = 0; n < m.nodes.size(); ++n) {
     if (static_cast<int>(n) != tip) EXPECT_EQ(p.local[n], rest.local[n]);
+  }
 }
 
 TEST(JointDrag, AxisModeTurnsAboutTheJointsOwnAxis) {

@@ -29,16 +29,25 @@ TEST(Settings, RoundTripAndDamage) {
   s.windowWidth = 1600;
   s.windowHeight = 900;
   s.addRecent("/a/b.glb");
+  s.leftPanelWidth = 310;
+  s.rightPanelWidth = 420;
   ASSERT_TRUE(app::saveSettings(s, path).ok());
   Warnings w;
   app::Settings back = app::loadSettings(path, w);
   EXPECT_TRUE(w.empty());
   EXPECT_EQ(back.windowWidth, 1600);
+  EXPECT_FLOAT_EQ(back.leftPanelWidth, 310);  // the panel layout persists too
+  EXPECT_FLOAT_EQ(back.rightPanelWidth, 420);
   EXPECT_EQ(back.recentFiles, s.recentFiles);
   std::ofstream(path) << "{ not json";
   back = app::loadSettings(path, w);
   ASSERT_EQ(w.items.size(), 1u);
   EXPECT_EQ(back.windowWidth, 1280);
+  w = {};
+  std::ofstream(path) << R"({"panels": {"left": 5, "right": "wide"}})";
+  back = app::loadSettings(path, w);
+  EXPECT_EQ(w.items.size(), 2u);  // each bad width named, defaults kept
+  EXPECT_FLOAT_EQ(back.leftPanelWidth, app::Settings{}.leftPanelWidth);
   w = {};
   app::loadSettings((dir / "missing.json").string(), w);
   EXPECT_TRUE(w.empty());

@@ -7,6 +7,11 @@ set -uo pipefail
 skinlab=$1
 for tool in xvfb-run xdotool; do command -v $tool >/dev/null || { echo "$tool is missing"; exit 1; }; done
 export XDG_CONFIG_HOME=$PWD/config
+# Under the sanitizer build: Mesa's GLX driver is unloaded when the window closes, before
+# LeakSanitizer looks, so its leftovers come out as frames of no library that no suppression can
+# name. Leak checking of skinlab's own code runs in the unit tests (the panels on ImGui's null
+# backend among them); here ASan still catches every bad access.
+export ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0"
 rm -rf "$XDG_CONFIG_HOME" ./*.png viewer.log
 cat > real_input_script.txt <<'SCRIPT'
 wait 3

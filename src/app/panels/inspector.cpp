@@ -98,7 +98,7 @@ void toolSection(ViewerState& s) {
   }
 }
 
-void animationSection(ViewerState& s) {
+void animationSection(ViewerState& s, UiState& ui) {
   const auto& anims = s.doc.model.animations;
   const int n = static_cast<int>(anims.size());
   auto nameOf = [&](int i) -> std::string {
@@ -124,6 +124,7 @@ void animationSection(ViewerState& s) {
   ImGui::SameLine();
   if (ImGui::Button(s.player.playing() ? "Pause" : "Play", ImVec2(60 * (ImGui::GetFontSize() / 13.0f), 0)))
     s.player.toggle();
+  rememberWidget(ui, "play");
   ImGui::SameLine();
   if (ImGui::Button(">|")) setTime(s, s.player.end());
   ImGui::SameLine();
@@ -136,6 +137,7 @@ void animationSection(ViewerState& s) {
   if (ImGui::SliderFloat("##timeline", &t, s.player.start(), std::max(s.player.end(), s.player.start() + 1e-3f),
                          "%.3f s"))
     setTime(s, t);
+  rememberWidget(ui, "timeline");
   ImGui::EndDisabled();
   ImGui::Separator();
   const size_t keys = s.recorded.samplers.empty() ? 0 : s.recorded.samplers[0].times.size();
@@ -154,7 +156,7 @@ void animationSection(ViewerState& s) {
   ImGui::EndDisabled();
 }
 
-void compareSection(ViewerState& s) {
+void compareSection(ViewerState& s, UiState& ui) {
   const char* methods[] = {"LBS", "DQS"};
   int left = static_cast<int>(s.view.left), right = static_cast<int>(s.view.right);
   ImGui::SetNextItemWidth(80 * (ImGui::GetFontSize() / 13.0f));
@@ -165,8 +167,10 @@ void compareSection(ViewerState& s) {
     if (ImGui::Combo("Right", &right, methods, 2)) s.view.right = static_cast<Method>(right);
   }
   ImGui::Checkbox("Split view (S)", &s.view.split);
+  rememberWidget(ui, "split");
   ImGui::SameLine();
   ImGui::Checkbox("Difference (D)", &s.view.difference);
+  rememberWidget(ui, "difference");
   if (s.view.difference) {
     ImGui::Checkbox("Automatic scale", &s.view.autoDifferenceScale);
     if (!s.view.autoDifferenceScale)
@@ -202,17 +206,19 @@ void viewSection(ViewerState& s) {
 void inspectorPanel(ViewerState& s, UiState& ui, glm::vec2 pos, glm::vec2 size) {
   ImGui::SetNextWindowPos(ImVec2(pos.x, pos.y), ImGuiCond_Always);
   ImGui::SetNextWindowSize(ImVec2(size.x, size.y), ImGuiCond_Always);
+  ImGui::SetNextWindowSizeConstraints(ImVec2(160, size.y), ImVec2(ImGui::GetIO().DisplaySize.x * 0.4f, size.y));
   const ImGuiWindowFlags flags = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoCollapse |
-                                 ImGuiWindowFlags_NoBringToFrontOnFocus | ImGuiWindowFlags_NoSavedSettings |
-                                 ImGuiWindowFlags_NoResize;
+                                 ImGuiWindowFlags_NoBringToFrontOnFocus | ImGuiWindowFlags_NoSavedSettings;
   if (ImGui::Begin("Inspector", nullptr, flags)) {
+    // Dragging the left edge resizes it; the layout keeps its right edge on the window's.
+    ui.rightWidth = ImGui::GetWindowWidth() / ui.uiScale;
     if (ImGui::CollapsingHeader("Joint", ImGuiTreeNodeFlags_DefaultOpen)) jointSection(s, ui);
     if (ImGui::CollapsingHeader("Drag tool", ImGuiTreeNodeFlags_DefaultOpen)) toolSection(s);
-    if (ImGui::CollapsingHeader("Animation", ImGuiTreeNodeFlags_DefaultOpen)) animationSection(s);
+    if (ImGui::CollapsingHeader("Animation", ImGuiTreeNodeFlags_DefaultOpen)) animationSection(s, ui);
     s.comparisonWanted = s.view.difference;
     if (ImGui::CollapsingHeader("Compare LBS | DQS", ImGuiTreeNodeFlags_DefaultOpen)) {
       s.comparisonWanted = true;
-      compareSection(s);
+      compareSection(s, ui);
     }
     if (ImGui::CollapsingHeader("View")) viewSection(s);
     if (ImGui::CollapsingHeader("Model")) {

@@ -11,6 +11,7 @@ namespace skin::app::ui {
 
 std::vector<ViewportRect> drawPanels(ViewerState& s, UiState& ui) {
   const ImGuiIO& io = ImGui::GetIO();
+  ui.widgets.clear();
   menuBar(s, ui);
   const float menuH = ImGui::GetFrameHeight();
   const float statusH = ImGui::GetFrameHeight() + 4.0f * ui.uiScale;
@@ -40,6 +41,19 @@ std::vector<ViewportRect> drawPanels(ViewerState& s, UiState& ui) {
   viewportOverlays(s, v);
   return v;
 }
+
+}  // namespace skin::app::ui
+
+namespace skin::app {
+
+void rememberWidget(UiState& ui, const std::string& name) {
+  const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
+  ui.widgets[name] = glm::vec2((a.x + b.x) * 0.5f, (a.y + b.y) * 0.5f);
+}
+
+}  // namespace skin::app
+
+namespace skin::app::ui {
 
 glm::vec3 rampColor(float t) {
   t = std::clamp(t, 0.0f, 1.0f) * 4.0f;

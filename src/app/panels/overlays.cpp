@@ -73,6 +73,17 @@ void viewportOverlays(ViewerState& s, const std::vector<ViewportRect>& viewports
       dl->PopClipRect();
     }
   }
+  // The name of the joint under the pointer, so picking among close joints is not guesswork.
+  if (s.gesture.kind == Gesture::Kind::None && !ImGui::GetIO().WantCaptureMouse) {
+    const glm::vec2 mouse(ImGui::GetIO().MousePos.x, ImGui::GetIO().MousePos.y);
+    for (const auto& vp : viewports) {
+      if (!vp.contains(mouse)) continue;
+      const int hovered = jointUnderCursor(s, vp, mouse);
+      if (hovered >= 0)
+        outlinedText(dl, ImVec2(mouse.x + 14, mouse.y - 18), IM_COL32(255, 245, 190, 255),
+                     nodeName(s.doc.model, hovered).c_str());
+    }
+  }
   const ViewportRect& v = viewports[std::min<size_t>(s.gesture.viewport, viewports.size() - 1)];
   char hint[256] = {};
   if (s.gesture.kind == Gesture::Kind::Rotate && s.gesture.rotate) {
