@@ -204,7 +204,7 @@ int Viewer::run() {
   // HiDPI: scale fonts and sizes by the monitor's content scale.
   float xs = 1, ys = 1;
   glfwGetWindowContentScale(window_, &xs, &ys);
-  ui_.uiScale = std::clamp(std::max(xs, ys), 1.0f, 4.0f);
+  ui_.uiScale = std::clamp(options_.uiScale > 0 ? options_.uiScale : std::max(xs, ys), 1.0f, 4.0f);
   setGizmoScale(ui_.uiScale);
   ImFontConfig font;
   font.SizePixels = std::round(13.0f * ui_.uiScale);
@@ -374,6 +374,8 @@ void Viewer::renderViewports(const std::vector<ui::ViewportRect>& viewports) {
     d.selectedNode = s_.selected;
     d.exposure = s_.view.exposure;
     d.tonemap = s_.view.tonemap;
+    d.samples = s_.view.antialias ? 4 : 1;
+    d.overlayScale = ui_.uiScale * sx;
     d.differenceView = s_.view.difference && !s_.draws.empty();
     d.differenceScale = differenceScale(s_);
     d.grid = s_.view.grid;
@@ -454,6 +456,8 @@ Status Viewer::command(const std::string& n, const std::string& a) {
     s_.view.skeleton = parseOnOff(a, s_.view.skeleton);
   } else if (n == "grid") {
     s_.view.grid = parseOnOff(a, s_.view.grid);
+  } else if (n == "antialias") {
+    s_.view.antialias = parseOnOff(a, s_.view.antialias);
   } else if (n == "animation") {
     if (a == "none") {
       setAnimation(s_, -1);

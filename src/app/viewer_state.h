@@ -37,6 +37,7 @@ struct ViewOptions {
   bool grid = true;
   float exposure = 1.0f;
   render::Tonemap tonemap = render::Tonemap::Reinhard;
+  bool antialias = true;  // 4x MSAA; off roughly halves the frame time on llvmpipe
 };
 
 // A loaded model, ready to become the document: import happens off to the side so a file

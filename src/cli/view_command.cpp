@@ -1,5 +1,6 @@
 // `skinlab [view] [MODEL] [--script FILE] [--size WxH] [--report-frame-times]`: the viewer.
 #include <cstdio>
+#include <cstdlib>
 #include <iostream>
 
 #include "app/viewer.h"
@@ -9,11 +10,12 @@
 namespace skin::cli {
 
 static const char* kViewHelp =
-    "usage: skinlab [view] [MODEL] [--script FILE] [--size WxH] [--report-frame-times]\n"
+    "usage: skinlab [view] [MODEL] [--script FILE] [--size WxH] [--ui-scale S] [--report-frame-times]\n"
     "  Opens the viewer: MODEL (.gltf or .glb), or the built-in candy-wrapper rig.\n"
     "  --script FILE          run a script of input events and commands, then quit\n"
     "                         (exit 1 when an expectation fails; see src/app/script.h)\n"
     "  --size WxH             window size (default: the last one used)\n"
+    "  --ui-scale S           UI scale, 1 to 4 (default: the monitor's content scale)\n"
     "  --report-frame-times   print frame-time figures at exit\n";
 
 int runView(int argc, char** argv, int first) {
@@ -21,7 +23,8 @@ int runView(int argc, char** argv, int first) {
     if (std::string(argv[i]) == "--help" || std::string(argv[i]) == "-h") return std::cout << kViewHelp, 0;
   std::string error;
   auto args = parseArgs(argc, argv, first,
-                        {{"--script", true, "FILE"}, {"--size", true, "WxH"}, {"--report-frame-times", false, ""}},
+                        {{"--script", true, "FILE"}, {"--size", true, "WxH"}, {"--ui-scale", true, "S"},
+                         {"--report-frame-times", false, ""}},
                         error);
   if (!args) {
     std::cerr << "skinlab: " << error << "\n" << kViewHelp;
@@ -39,6 +42,14 @@ int runView(int argc, char** argv, int first) {
     if (std::sscanf(size->c_str(), "%dx%d", &o.width, &o.height) != 2 || o.width < 200 || o.height < 150 ||
         o.width > 16384 || o.height > 16384) {
       std::cerr << "skinlab: --size needs WxH, at least 200x150\n";
+      return 2;
+    }
+  }
+  if (auto scale = args->get("--ui-scale")) {
+    char* end = nullptr;
+    o.uiScale = std::strtof(scale->c_str(), &end);
+    if (scale->empty() || *end != 0 || !(o.uiScale >= 1.0f && o.uiScale <= 4.0f)) {
+      std::cerr << "skinlab: --ui-scale needs a number from 1 to 4\n";
       return 2;
     }
   }

@@ -30,11 +30,11 @@ Result<std::unique_ptr<Renderer>> Renderer::create() {
   return r;
 }
 
-Status Renderer::ensureTarget(int w, int h) {
-  if (w == targetW_ && h == targetH_ && msaaFbo_) return Ok{};
+Status Renderer::ensureTarget(int w, int h, int wantedSamples) {
+  if (w == targetW_ && h == targetH_ && wantedSamples == targetSamples_ && msaaFbo_) return Ok{};
   GLint maxSamples = 0;
   glGetIntegerv(GL_MAX_SAMPLES, &maxSamples);
-  const GLsizei samples = std::min<GLint>(4, maxSamples);
+  const GLsizei samples = wantedSamples <= 1 ? 0 : std::min<GLint>(wantedSamples, maxSamples);
   msaaFbo_ = gl::makeFramebuffer();
   msaaColor_ = gl::makeRenderbuffer();
   msaaDepth_ = gl::makeRenderbuffer();
@@ -58,6 +58,7 @@ Status Renderer::ensureTarget(int w, int h) {
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   targetW_ = w;
   targetH_ = h;
+  targetSamples_ = wantedSamples;
   return Ok{};
 }
 
@@ -126,7 +127,7 @@ void Renderer::drawRect(const Model& model, GpuModel& gpu, const Pose& pose, con
   }
   glBindVertexArray(0);
   if (s.grid) drawGrid(s, viewProj);
-  if (s.skeleton) drawSkeleton(model, pose, viewProj, s.selectedNode);
+  if (s.skeleton) drawSkeleton(model, pose, viewProj, s.selectedNode, s.overlayScale);
 }
 
 void Renderer::drawLines(const std::vector<float>& v, GLenum mode, float pointSize) {
@@ -164,7 +165,8 @@ void Renderer::drawGrid(const DrawSettings& s, const glm::mat4& viewProj) {
   drawLines(v, GL_LINES, 1.0f);
 }
 
-void Renderer::drawSkeleton(const Model& model, const Pose& pose, const glm::mat4& viewProj, int selectedNode) {
+void Renderer::drawSkeleton(const Model& model, const Pose& pose, const glm::mat4& viewProj, int selectedNode,
+                            float scale) {
   const auto world = worldTransforms(model, pose);
   std::set<int> joints;
   for (const auto& skin : model.skins) joints.insert(skin.joints.begin(), skin.joints.end());
@@ -186,16 +188,16 @@ void Renderer::drawSkeleton(const Model& model, const Pose& pose, const glm::mat
   glUseProgram(overlay_.id());
   gl::Uniforms(overlay_.id()).set("u_viewProj", viewProj);
   glEnable(GL_PROGRAM_POINT_SIZE);
-  drawLines(lines, GL_LINES, 7.0f);
-  drawLines(points, GL_POINTS, 7.0f);
-  if (!selected.empty()) drawLines(selected, GL_POINTS, 12.0f);
+  drawLines(lines, GL_LINES, 7.0f * scale);
+  drawLines(points, GL_POINTS, 7.0f * scale);
+  if (!selected.empty()) drawLines(selected, GL_POINTS, 12.0f * scale);
   glEnable(GL_DEPTH_TEST);
 }
 
 Status Renderer::drawToWindow(const Model& model, GpuModel& gpu, const Pose& pose, const Camera& camera,
                               const DrawSettings& s, int x, int y, int w, int h) {
   if (w <= 0 || h <= 0) return Ok{};
-  if (Status t = ensureTarget(w, h); !t) return t;
+  if (Status t = ensureTarget(w, h, s.samples); !t) return t;
   glBindFramebuffer(GL_FRAMEBUFFER, msaaFbo_.id());
   draw(model, gpu, pose, camera, s, w, h);
   // Resolve first (a multisampled blit must keep its rectangle), then place it in the window.
@@ -211,7 +213,7 @@ Status Renderer::drawToWindow(const Model& model, GpuModel& gpu, const Pose& pos
 
 Result<RgbaImage> Renderer::renderImage(const Model& model, GpuModel& gpu, const Pose& pose, const Camera& camera,
                                         const DrawSettings& s, int w, int h) {
-  if (Status t = ensureTarget(w, h); !t) return t.error();
+  if (Status t = ensureTarget(w, h, s.samples); !t) return t.error();
   glBindFramebuffer(GL_FRAMEBUFFER, msaaFbo_.id());
   draw(model, gpu, pose, camera, s, w, h);
   glBindFramebuffer(GL_READ_FRAMEBUFFER, msaaFbo_.id());

@@ -22,6 +22,7 @@ struct DrawSettings {
   int weightNode = -1;
   bool skeleton = false;     // joints as points, bones as lines, on top
   int selectedNode = -1;     // drawn larger and highlighted in the skeleton overlay
+  float overlayScale = 1.0f; // joint point sizes, for HiDPI screens
   // Difference view: colour by |p_lbs - p_dqs| / differenceScale on the weight ramp (the
   // surface itself is placed by `method`).
   bool differenceView = false;
@@ -34,6 +35,7 @@ struct DrawSettings {
   float exposure = 1.0f;
   Tonemap tonemap = Tonemap::Reinhard;
   glm::vec3 background{0.32f, 0.34f, 0.37f};  // neutral grey, display values
+  int samples = 4;           // multisampling of the offscreen target (1: none), capped by the driver
 };
 
 class Renderer {
@@ -58,17 +60,17 @@ class Renderer {
                                 const DrawSettings& settings, int width, int height);
 
  private:
-  void drawSkeleton(const Model& model, const Pose& pose, const glm::mat4& viewProj, int selectedNode);
+  void drawSkeleton(const Model& model, const Pose& pose, const glm::mat4& viewProj, int selectedNode, float scale);
   void drawGrid(const DrawSettings& settings, const glm::mat4& viewProj);
   void drawLines(const std::vector<float>& vertices, GLenum mode, float pointSize);
-  Status ensureTarget(int width, int height);
+  Status ensureTarget(int width, int height, int samples);
 
   gl::Program shaded_, overlay_;
   gl::Framebuffer msaaFbo_, resolveFbo_;
   gl::Renderbuffer msaaColor_, msaaDepth_, resolveColor_;
   gl::VertexArray overlayVao_;
   gl::Buffer overlayVbo_;
-  int targetW_ = 0, targetH_ = 0;
+  int targetW_ = 0, targetH_ = 0, targetSamples_ = 0;
 };
 
 }  // namespace skin::render

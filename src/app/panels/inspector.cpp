@@ -200,6 +200,9 @@ void viewSection(ViewerState& s) {
   ImGui::Checkbox("Skeleton", &s.view.skeleton);
   ImGui::SameLine();
   ImGui::Checkbox("Grid", &s.view.grid);
+  ImGui::SameLine();
+  ImGui::Checkbox("Anti-aliasing", &s.view.antialias);
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("4x multisampling; off draws faster on software GL (llvmpipe)");
   if (ImGui::Button("Frame (F)")) s.frameRequested = true;
 }
 
