@@ -46,6 +46,15 @@ foreach(ui candy_wrapper shared_model ik_and_files)
   set_tests_properties(ui_${ui} PROPERTIES TIMEOUT 300)
 endforeach()
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/ui/ik_and_files/bad.gltf "{ this is not json")
+# File > Open and Save Pose through the ImGui file browser (the script needs absolute paths).
+set(UI_DIR ${CMAKE_CURRENT_BINARY_DIR}/ui/file_browser)
+file(MAKE_DIRECTORY ${UI_DIR})
+configure_file(${CMAKE_CURRENT_SOURCE_DIR}/ui/file_browser.txt.in ${UI_DIR}/file_browser.txt @ONLY)
+add_test(NAME ui_file_browser
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/ui/run_script.sh $<TARGET_FILE:skinlab> ${UI_DIR}/file_browser.txt
+  WORKING_DIRECTORY ${UI_DIR})
+set_tests_properties(ui_file_browser PROPERTIES TIMEOUT 300)
+
 # Real X input: xdotool drives the pointer over the window.
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/ui/real_input)
 add_test(NAME ui_real_input COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/ui/real_input.sh $<TARGET_FILE:skinlab>
@@ -57,3 +66,8 @@ add_test(NAME ui_layout_persists
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/ui/layout.sh $<TARGET_FILE:skinlab> ${SKINLAB_SHARED}/assets/Fox/Fox.glb
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/ui/layout)
 set_tests_properties(ui_layout_persists PROPERTIES TIMEOUT 300)
+
+# `xvfb-run -a` picks a free display by looking for lock files, which races when two start at
+# once: the window tests take turns.
+set_tests_properties(ui_candy_wrapper ui_shared_model ui_ik_and_files ui_file_browser ui_real_input
+                     ui_layout_persists PROPERTIES RESOURCE_LOCK xvfb)

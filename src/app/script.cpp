@@ -115,6 +115,12 @@ Result<std::vector<ScriptStep>> parseScript(const std::string& text, const std::
         else if (w[i] == "alt") st.alt = true;
         else return Error{where + "unknown modifier '" + w[i] + "' (ctrl, shift, alt)"};
       }
+    } else if (cmd == "type") {
+      if (w.size() < 2) return Error{where + "type needs TEXT"};
+      st.kind = ScriptStep::Kind::Type;
+      st.argument = line.substr(line.find("type") + 4);
+      st.argument.erase(0, st.argument.find_first_not_of(" \t"));
+      st.argument.erase(st.argument.find_last_not_of(" \t\r") + 1);
     } else if (cmd == "keydown" || cmd == "keyup") {
       if (w.size() != 2 || !knownKey(w[1])) return Error{where + cmd + " needs a key name"};
       st.kind = cmd == "keydown" ? ScriptStep::Kind::KeyDown : ScriptStep::Kind::KeyUp;

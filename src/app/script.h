@@ -13,6 +13,7 @@
 //   scroll STEPS          wheel steps (positive: toward the scene)
 //   key NAME [ctrl] [shift] [alt]    a key press and release: a-z, 0-9, f1-f12, space, enter, escape, ...
 //   keydown NAME / keyup NAME        hold a key (X, Y, Z pick an axis during a rotate drag)
+//   type TEXT             characters typed into the focused text field (the rest of the line)
 //   wait FRAMES           let the viewer run that many frames
 //   command NAME [ARG]    a viewer command by name (e.g. `command select Tip`, `command method dqs`)
 //   screenshot PATH [viewport]       the window's pixels as PNG (only the 3D viewports' area)
@@ -30,8 +31,8 @@ namespace skin::app {
 enum class Button { Left, Middle, Right };
 
 struct ScriptStep {
-  enum class Kind { Move, Press, Release, Drag, Scroll, Key, KeyDown, KeyUp, Wait, Command, Screenshot, Expect,
-                    WaitFor, Compare, Quit };
+  enum class Kind { Move, Press, Release, Drag, Scroll, Key, KeyDown, KeyUp, Type, Wait, Command, Screenshot,
+                    Expect, WaitFor, Compare, Quit };
   Kind kind = Kind::Wait;
   int line = 0;
   Button button = Button::Left;

@@ -55,6 +55,7 @@ void ScriptRunner::screenshotDone(const Status& written) {
 void ScriptRunner::beginFrame(const ScriptHooks& hooks) {
   ++frames_;
   input_.wheel = 0;
+  input_.text.clear();
   screenshot_.clear();
   if (finished_) return;
   auto refreshKeys = [&] { input_.keys = held_; };
@@ -127,6 +128,7 @@ void ScriptRunner::beginFrame(const ScriptHooks& hooks) {
         releaseKey_ = code;
         return;
       }
+      case K::Type: input_.text = st.argument; return;
       case K::KeyDown:
         held_.push_back(keys::fromName(st.name));
         refreshKeys();

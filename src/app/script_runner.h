@@ -21,6 +21,7 @@ struct VirtualInput {
   float wheel = 0;
   std::vector<int> keys;  // held this frame (key codes)
   bool ctrl = false, shift = false, alt = false;
+  std::string text;  // characters typed this frame
 };
 
 struct ScriptHooks {

@@ -16,6 +16,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <sstream>
 
 #include "app/key_codes.h"
@@ -286,6 +287,7 @@ void Viewer::applyScriptInput() {
   io.KeyShift = in.shift;
   io.KeyAlt = in.alt;
   io.KeySuper = false;
+  if (!in.text.empty()) io.AddInputCharactersUTF8(in.text.c_str());
 }
 
 void Viewer::frame(float dt) {
@@ -525,6 +527,14 @@ Status Viewer::command(const std::string& n, const std::string& a) {
     s_.mark = s_.doc.pose;
   } else if (n == "dismiss") {
     s_.error.clear();
+  } else if (n == "browse") {
+    const std::map<std::string, BrowseFor> purposes = {{"open", BrowseFor::OpenModel},
+                                                       {"load-pose", BrowseFor::LoadPose},
+                                                       {"save-pose", BrowseFor::SavePose},
+                                                       {"export-keys", BrowseFor::ExportKeys}};
+    auto it = purposes.find(a);
+    if (it == purposes.end()) return Error{"browse needs open, load-pose, save-pose or export-keys"};
+    ui::openBrowser(ui_, it->second, ".");
   } else if (n == "save-settings") {
     saveSettings();  // scripted runs leave the settings alone unless told
   } else if (n == "real-input") {
@@ -583,6 +593,8 @@ std::string Viewer::state(const std::string& n) {
     glfwGetWindowSize(window_, &w, &h);
     return std::to_string(w) + "x" + std::to_string(h);
   }
+  if (n == "browser") return ui_.browser.purpose == BrowseFor::None ? "closed" : "open";
+  if (n == "browser_folder") return ui_.browser.folder;
   if (n == "recent") return s_.settings.recentFiles.empty() ? "none" : s_.settings.recentFiles.front();
   if (n == "differs") return s_.comparison.largest > 1e-4f * s_.modelSize ? "true" : "false";
   return "unknown state '" + n + "'";

@@ -68,8 +68,11 @@ void openBrowser(UiState& ui, BrowseFor purpose, const std::string& startFolder)
   b.purpose = purpose;
   b.justOpened = true;
   b.confirmOverwrite.clear();
-  if (b.folder.empty() || b.folder == ".") setFolder(b, startFolder);
-  else setFolder(b, b.folder);
+  // Absolute, so the folder field says where it is; the last folder used is kept.
+  std::error_code ec;
+  const std::string wanted = b.folder.empty() || b.folder == "." ? startFolder : b.folder;
+  const auto absolute = std::filesystem::absolute(wanted, ec);
+  setFolder(b, ec ? wanted : absolute.lexically_normal().string());
   if (isSave(purpose) && !b.fileName[0])
     std::snprintf(b.fileName, sizeof b.fileName, "%s", purpose == BrowseFor::SavePose ? "pose.json" : "keys.json");
 }
@@ -102,6 +105,7 @@ void fileBrowser(ViewerState& s, UiState& ui) {
   ImGui::SetNextItemWidth(-1);
   if (ImGui::InputText("##folder", b.folderText, sizeof b.folderText, ImGuiInputTextFlags_EnterReturnsTrue))
     setFolder(b, b.folderText);
+  rememberWidget(ui, "browser-folder");
   bool done = false;
   std::string chosen;
   const float footer = ImGui::GetFrameHeightWithSpacing() * (isSave(b.purpose) ? 2.2f : 1.2f);
@@ -124,6 +128,7 @@ void fileBrowser(ViewerState& s, UiState& ui) {
       std::snprintf(b.fileName, sizeof b.fileName, "%s", e.name.c_str());
       if (ImGui::IsMouseDoubleClicked(0)) chosen = joinPath(b.folder, e.name);
     }
+    rememberWidget(ui, "browser:" + e.name);
     if (!e.isFolder) {
       ImGui::SameLine(ImGui::GetWindowWidth() - 90 * ui.uiScale);
       ImGui::TextDisabled("%s", formatBytes(e.bytes).c_str());
@@ -136,12 +141,16 @@ void fileBrowser(ViewerState& s, UiState& ui) {
     ImGui::SetNextItemWidth(-1);
     if (ImGui::InputText("##name", b.fileName, sizeof b.fileName, ImGuiInputTextFlags_EnterReturnsTrue) && b.fileName[0])
       chosen = joinPath(b.folder, b.fileName);
+    rememberWidget(ui, "browser-name");
   }
   ImGui::BeginDisabled(!b.fileName[0]);
   if (ImGui::Button(isSave(b.purpose) ? "Save" : "Open", ImVec2(90 * ui.uiScale, 0))) chosen = joinPath(b.folder, b.fileName);
+  rememberWidget(ui, "browser-accept");
   ImGui::EndDisabled();
   ImGui::SameLine();
   if (ImGui::Button("Cancel", ImVec2(90 * ui.uiScale, 0))) done = true;
+  // Escape cancels, as in any dialog (unless the replace question is up: it answers that).
+  if (b.confirmOverwrite.empty() && ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape), false)) done = true;
   if (!chosen.empty()) done = accept(s, b, chosen, false);
 
   if (!b.confirmOverwrite.empty()) ImGui::OpenPopup("Replace file?");
@@ -153,6 +162,7 @@ void fileBrowser(ViewerState& s, UiState& ui) {
       b.confirmOverwrite.clear();
       ImGui::CloseCurrentPopup();
     }
+    rememberWidget(ui, "replace");
     ImGui::SameLine();
     if (ImGui::Button("Keep it")) {
       b.confirmOverwrite.clear();

@@ -104,7 +104,8 @@ void messagePopups(ViewerState& s, UiState& ui) {
     ImGui::PushTextWrapPos(ImGui::GetIO().DisplaySize.x * 0.75f);
     ImGui::TextUnformatted(s.error.c_str());
     ImGui::PopTextWrapPos();
-    if (ImGui::Button("OK", ImVec2(100, 0)) || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Enter))) {
+    if (ImGui::Button("OK", ImVec2(100, 0)) || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Enter), false) ||
+        ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape), false)) {
       s.error.clear();
       ImGui::CloseCurrentPopup();
     }
