@@ -57,8 +57,9 @@ glm::quat rotateInWorld(const glm::quat& parentWorld, const glm::quat& local, co
 }
 
 RotateGesture::RotateGesture(const Model& model, const Pose& pose, int node, const render::Camera& camera,
-                             glm::vec2 size, glm::vec2 cursor)
-    : start_(pose), node_(node), camera_(camera), size_(size), startCursor_(cursor), lastCursor_(cursor) {
+                             glm::vec2 size, glm::vec2 cursor, float leverPixels)
+    : start_(pose), node_(node), camera_(camera), size_(size), startCursor_(cursor), lastCursor_(cursor),
+      lever_(leverPixels) {
   const auto world = worldTransforms(model, pose);
   jointPosition_ = glm::vec3(world[node][3]);
   jointWorld_ = decompose(world[node]).rotation;
@@ -69,23 +70,25 @@ RotateGesture::RotateGesture(const Model& model, const Pose& pose, int node, con
 
 Pose RotateGesture::update(glm::vec2 cursor, RotateMode mode) {
   // The swept angle needs a lever: from (almost) the joint itself, horizontal motion turns.
-  if (glm::length(startCursor_ - jointPixel_) < 12.0f) angle_ = -(cursor.x - startCursor_.x) * 0.01f;
+  if (glm::length(startCursor_ - jointPixel_) < lever_) angle_ = -(cursor.x - startCursor_.x) * 0.01f;
   else angle_ += sweptAngle(jointPixel_, lastCursor_, cursor);
   lastCursor_ = cursor;
   mode_ = mode;
   const glm::vec3 toViewer = glm::normalize(camera_.eye() - jointPosition_);
   glm::quat delta(1, 0, 0, 0);
+  shown_ = angle_;
   if (mode == RotateMode::View) {
     delta = glm::angleAxis(angle_, toViewer);
   } else if (mode == RotateMode::Trackball) {
     // Drag right turns the front toward the right (about the view's up), drag down turns it
-    // down (about the view's right): about 0.6 degrees per pixel.
-    const glm::vec3 right = glm::normalize(glm::cross(glm::vec3(0, 1, 0), toViewer));
-    const glm::vec3 up = glm::cross(toViewer, right);
+    // down (about the view's right): about 0.6 degrees per pixel. The axes come from the view
+    // matrix, which stays defined looking straight down.
+    const glm::mat4 view = camera_.view();
+    const glm::vec3 right(view[0][0], view[1][0], view[2][0]), up(view[0][1], view[1][1], view[2][1]);
     const glm::vec2 d = cursor - startCursor_;
     const float length = glm::length(d);
-    angle_ = length * 0.01f;
-    if (length > 1e-3f) delta = glm::angleAxis(angle_, glm::normalize(up * d.x + right * d.y));
+    shown_ = length * 0.01f;
+    if (length > 1e-3f) delta = glm::angleAxis(shown_, glm::normalize(up * d.x + right * d.y));
   } else {
     const int i = mode == RotateMode::AxisX ? 0 : mode == RotateMode::AxisY ? 1 : 2;
     glm::vec3 e(0.0f);

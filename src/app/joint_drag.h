@@ -35,13 +35,15 @@ const char* rotateModeName(RotateMode m);
 
 class RotateGesture {
  public:
+  // `leverPixels`: a drag that starts this close to the joint turns by horizontal motion, since
+  // the swept angle needs a lever.
   RotateGesture(const Model& model, const Pose& pose, int node, const render::Camera& camera, glm::vec2 size,
-                glm::vec2 cursor);
+                glm::vec2 cursor, float leverPixels = 12.0f);
   // The pose for the cursor at `cursor`: the start pose with the joint's rotation changed.
   Pose update(glm::vec2 cursor, RotateMode mode);
   const Pose& startPose() const { return start_; }
   int node() const { return node_; }
-  float angleDegrees() const { return glm::degrees(angle_); }
+  float angleDegrees() const { return glm::degrees(shown_); }
   RotateMode lastMode() const { return mode_; }
 
  private:
@@ -52,6 +54,8 @@ class RotateGesture {
   glm::vec3 jointPosition_;
   glm::quat parentWorld_{1, 0, 0, 0}, jointWorld_{1, 0, 0, 0};
   float angle_ = 0;  // accumulated swept angle, so turning past 180 degrees keeps going
+  float shown_ = 0;  // the angle of the last update, whichever mode
+  float lever_ = 12.0f;
   RotateMode mode_ = RotateMode::View;
 };
 

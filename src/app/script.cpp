@@ -23,7 +23,8 @@ bool toButton(const std::string& s, Button& b) {
 
 bool knownKey(const std::string& k) {
   static const std::set<std::string> named = {"space", "enter", "escape", "delete", "tab", "backspace",
-                                              "left", "right", "up", "down", "home", "end"};
+                                              "left", "right", "up", "down", "home", "end",
+                                              "shift", "ctrl", "alt"};
   if (k.size() == 1 && (std::isalnum(static_cast<unsigned char>(k[0])))) return true;
   if (k.size() >= 2 && k[0] == 'f' && std::isdigit(static_cast<unsigned char>(k[1]))) {
     int n = std::atoi(k.c_str() + 1);
@@ -39,6 +40,7 @@ Result<std::vector<ScriptStep>> parseScript(const std::string& text, const std::
   std::istringstream in(text);
   std::string line;
   for (int lineNo = 1; std::getline(in, line); ++lineNo) {
+    const std::string raw = line;  // `type` keeps a '#' it types
     if (auto hash = line.find('#'); hash != std::string::npos) line.resize(hash);
     std::istringstream words(line);
     std::vector<std::string> w;
@@ -116,11 +118,11 @@ Result<std::vector<ScriptStep>> parseScript(const std::string& text, const std::
         else return Error{where + "unknown modifier '" + w[i] + "' (ctrl, shift, alt)"};
       }
     } else if (cmd == "type") {
-      if (w.size() < 2) return Error{where + "type needs TEXT"};
       st.kind = ScriptStep::Kind::Type;
-      st.argument = line.substr(line.find("type") + 4);
+      st.argument = raw.substr(raw.find("type") + 4);
       st.argument.erase(0, st.argument.find_first_not_of(" \t"));
       st.argument.erase(st.argument.find_last_not_of(" \t\r") + 1);
+      if (st.argument.empty()) return Error{where + "type needs TEXT"};
     } else if (cmd == "keydown" || cmd == "keyup") {
       if (w.size() != 2 || !knownKey(w[1])) return Error{where + cmd + " needs a key name"};
       st.kind = cmd == "keydown" ? ScriptStep::Kind::KeyDown : ScriptStep::Kind::KeyUp;
@@ -137,10 +139,11 @@ Result<std::vector<ScriptStep>> parseScript(const std::string& text, const std::
       st.kind = ScriptStep::Kind::Wait;
       st.count = static_cast<int>(f[0]);
     } else if (cmd == "command") {
-      if (w.size() < 2 || w.size() > 3) return Error{where + "command needs NAME [ARG]"};
+      if (w.size() < 2) return Error{where + "command needs NAME [ARG]"};
       st.kind = ScriptStep::Kind::Command;
       st.name = w[1];
-      if (w.size() == 3) st.argument = w[2];
+      // The argument is the rest of the line (paths may hold spaces).
+      for (size_t i = 2; i < w.size(); ++i) st.argument += (i > 2 ? " " : "") + w[i];
     } else if (cmd == "screenshot") {
       if (w.size() != 2 && !(w.size() == 3 && w[2] == "viewport"))
         return Error{where + "screenshot needs PATH [viewport]"};
@@ -154,10 +157,12 @@ Result<std::vector<ScriptStep>> parseScript(const std::string& text, const std::
       st.argument = w[2];  // the value is the rest of the line, single spaces between words
       for (size_t i = 3; i < w.size(); ++i) st.argument += " " + w[i];
     } else if (cmd == "waitfor") {
-      if (w.size() != 4 || !numbers(3, 1, f) || f[0] < 1) return Error{where + "waitfor needs NAME VALUE FRAMES"};
+      if (w.size() < 4 || !numbers(w.size() - 1, 1, f) || f[0] < 1)
+        return Error{where + "waitfor needs NAME VALUE FRAMES"};
       st.kind = ScriptStep::Kind::WaitFor;
       st.name = w[1];
-      st.argument = w[2];
+      st.argument = w[2];  // the value: every word between the name and the frame count
+      for (size_t i = 3; i + 1 < w.size(); ++i) st.argument += " " + w[i];
       st.count = static_cast<int>(f[0]);
     } else if (cmd == "quit") {
       st.kind = ScriptStep::Kind::Quit;

@@ -12,13 +12,16 @@
 //   drag BUTTON POS by DX DY [STEPS] the same, ending DX, DY pixels from the start
 //   scroll STEPS          wheel steps (positive: toward the scene)
 //   key NAME [ctrl] [shift] [alt]    a key press and release: a-z, 0-9, f1-f12, space, enter, escape, ...
-//   keydown NAME / keyup NAME        hold a key (X, Y, Z pick an axis during a rotate drag)
+//   keydown NAME / keyup NAME        hold a key (X, Y, Z pick an axis during a rotate drag; shift,
+//                                    ctrl, alt stay held through the steps that follow)
 //   type TEXT             characters typed into the focused text field (the rest of the line)
 //   wait FRAMES           let the viewer run that many frames
-//   command NAME [ARG]    a viewer command by name (e.g. `command select Tip`, `command method dqs`)
+//   command NAME [ARG]    a viewer command by name (e.g. `command select Tip`, `command method dqs`);
+//                         ARG is the rest of the line
 //   screenshot PATH [viewport]       the window's pixels as PNG (only the 3D viewports' area)
 //   expect NAME VALUE     fail the script unless the viewer's state NAME equals VALUE (rest of the line)
-//   waitfor NAME VALUE FRAMES        run frames until state NAME equals VALUE; fail after FRAMES
+//   waitfor NAME VALUE FRAMES        run frames until state NAME equals VALUE (may hold spaces); fail
+//                                    after FRAMES
 //   compare PATH PATH differ|same    fail unless two screenshots differ (or match)
 //   quit
 #include <string>

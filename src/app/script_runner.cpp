@@ -17,7 +17,7 @@ int keys::fromName(const std::string& k) {
   static const std::pair<const char*, int> named[] = {
       {"space", kSpace}, {"enter", kEnter}, {"escape", kEscape}, {"delete", kDelete}, {"tab", kTab},
       {"backspace", kBackspace}, {"left", kLeft}, {"right", kRight}, {"up", kUp}, {"down", kDown},
-      {"home", kHome}, {"end", kEnd}};
+      {"home", kHome}, {"end", kEnd}, {"shift", kLeftShift}, {"ctrl", kLeftControl}, {"alt", kLeftAlt}};
   for (auto& [name, code] : named)
     if (k == name) return code;
   return -1;
@@ -58,10 +58,16 @@ void ScriptRunner::beginFrame(const ScriptHooks& hooks) {
   input_.text.clear();
   screenshot_.clear();
   if (finished_) return;
-  auto refreshKeys = [&] { input_.keys = held_; };
+  // Held modifier keys (keydown shift) stay on through the steps that follow, drags included.
+  auto refreshKeys = [&] {
+    input_.keys = held_;
+    auto holding = [&](int k) { return std::find(held_.begin(), held_.end(), k) != held_.end(); };
+    input_.ctrl = holding(keys::kLeftControl);
+    input_.shift = holding(keys::kLeftShift);
+    input_.alt = holding(keys::kLeftAlt);
+  };
   if (releaseKey_ >= 0) {  // the frame after a key press releases it
     releaseKey_ = -1;
-    input_.ctrl = input_.shift = input_.alt = false;
     refreshKeys();
     return;
   }
@@ -122,9 +128,9 @@ void ScriptRunner::beginFrame(const ScriptHooks& hooks) {
         const int code = keys::fromName(st.name);
         refreshKeys();
         input_.keys.push_back(code);
-        input_.ctrl = st.ctrl;
-        input_.shift = st.shift;
-        input_.alt = st.alt;
+        input_.ctrl = input_.ctrl || st.ctrl;
+        input_.shift = input_.shift || st.shift;
+        input_.alt = input_.alt || st.alt;
         releaseKey_ = code;
         return;
       }

@@ -23,6 +23,8 @@ struct FileBrowserState {
   std::vector<FolderEntry> entries;
   std::string listError;
   std::string confirmOverwrite;  // a save target that exists, awaiting "Replace"
+  bool askReplace = false;       // open the "Replace file?" question (once)
+  BrowseFor lastPurpose = BrowseFor::None;  // the file name is kept only for the same purpose
   bool stale = true;             // re-list the folder
 };
 

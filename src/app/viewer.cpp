@@ -42,6 +42,14 @@ void onDrop(GLFWwindow*, int count, const char** paths) {
   for (int i = 0; i < count; ++i) g_dropped.emplace_back(paths[i]);
 }
 
+// Letter keys as pressed at their physical places (GLFW's codes follow the US layout); the frame
+// loop hands them to ImGui as the letters the user's layout prints on them, so Ctrl+Z is Z on
+// a QWERTZ or AZERTY keyboard too. ImGui's backend chains to this callback.
+bool g_letterDown[26] = {};
+void onKey(GLFWwindow*, int key, int, int action, int) {
+  if (key >= GLFW_KEY_A && key <= GLFW_KEY_Z) g_letterDown[key - GLFW_KEY_A] = action != GLFW_RELEASE;
+}
+
 std::string readText(const std::string& path, std::string& error) {
   std::ifstream in(path, std::ios::binary);
   if (!in) {
@@ -98,7 +106,9 @@ class Viewer {
   std::string settingsPath_, iniPath_;
   bool framedOnce_ = false;
   bool lastSplit_ = false;
-  bool realInput_ = false;  // a script that lets the devices through (tests driving X with xdotool)
+  bool realInput_ = false;
+  std::string lastRenderError_;
+  int letterAt_[512] = {};  // the letter a physical key gives in the user's layout (0: itself)  // a script that lets the devices through (tests driving X with xdotool)
   std::vector<double> frameTimes_;
 };
 
@@ -194,6 +204,11 @@ int Viewer::run() {
   window_ = static_cast<GLFWwindow*>(context_->nativeWindow());
   glfwSwapInterval(script_ ? 0 : 1);
   glfwSetDropCallback(window_, onDrop);
+  glfwSetKeyCallback(window_, onKey);  // before ImGui's backend, which calls it first
+  for (int k = GLFW_KEY_A; k <= GLFW_KEY_Z; ++k) {
+    const char* name = glfwGetKeyName(k, 0);
+    letterAt_[k] = name && name[0] >= 'a' && name[0] <= 'z' && name[1] == 0 ? keys::letter(name[0]) : k;
+  }
 
   IMGUI_CHECKVERSION();
   ImGui::CreateContext();
@@ -314,13 +329,20 @@ void Viewer::frame(float dt) {
 
   ImGui_ImplOpenGL3_NewFrame();
   ImGui_ImplGlfw_NewFrame();
-  if (script_ && !realInput_) applyScriptInput();
+  if (script_ && !realInput_) {
+    applyScriptInput();
+  } else {
+    ImGuiIO& io = ImGui::GetIO();
+    for (int k = GLFW_KEY_A; k <= GLFW_KEY_Z; ++k) io.KeysDown[k] = false;
+    for (int k = GLFW_KEY_A; k <= GLFW_KEY_Z; ++k)
+      if (g_letterDown[k - GLFW_KEY_A]) io.KeysDown[letterAt_[k]] = true;
+  }
   ImGui::NewFrame();
   viewports_ = ui::drawPanels(s_, ui_);
   handleViewportMouse(s_, viewports_);
   handleShortcuts(s_, ui_);
 
-  if (s_.player.playing() && s_.gesture.kind != Gesture::Kind::Rotate && s_.gesture.kind != Gesture::Kind::Ik) {
+  if (s_.player.playing() && !gestureActive(s_)) {
     s_.player.advance(dt);
     evaluateAnimation(s_);
   }
@@ -390,8 +412,12 @@ void Viewer::renderViewports(const std::vector<ui::ViewportRect>& viewports) {
     const int w = static_cast<int>(std::lround(v.size.x * sx)), h = static_cast<int>(std::lround(v.size.y * sy));
     const int y = fbH - static_cast<int>(std::lround(v.pos.y * sy)) - h;
     render::Camera cam = s_.camera.camera();
-    if (Status st = renderer_->drawToWindow(s_.doc.model, *gpu_, s_.doc.pose, cam, d, x, y, w, h); !st && s_.error.empty())
-      s_.error = st.error().message;
+    // A drawing problem goes to the status bar and the terminal once, not a popup every frame.
+    if (Status st = renderer_->drawToWindow(s_.doc.model, *gpu_, s_.doc.pose, cam, d, x, y, w, h); !st) {
+      if (st.error().message != lastRenderError_) std::cerr << "skinlab: " << st.error().message << "\n";
+      lastRenderError_ = st.error().message;
+      s_.info = lastRenderError_;
+    }
   }
 }
 
@@ -518,6 +544,9 @@ Status Viewer::command(const std::string& n, const std::string& a) {
     return loadPoseFile(s_, a);
   } else if (n == "key") {
     setKeyNow(s_);
+  } else if (n == "keytime") {
+    if (!number(f) || f < 0) return Error{"keytime needs seconds"};
+    s_.keyTime = f;
   } else if (n == "exportkeys") {
     return exportKeys(s_, a);
   } else if (n == "exposure") {

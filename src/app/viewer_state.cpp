@@ -68,12 +68,36 @@ void adoptModel(ViewerState& s, LoadedModel loaded, const std::string& path) {
 
 void poseChanged(ViewerState& s) { ++s.poseVersion; }
 
-void applyPose(ViewerState& s, const std::string& label, const Pose& target) {
-  auto edit = PoseEdit::between(label, s.doc.pose, target);
-  if (!edit) return;
-  s.history.perform(s.doc, std::move(edit));
+namespace {
+
+// A pose change the user made: playback stops (it would replace the edit at once) and the next
+// time change keeps the edit reachable by undo.
+void userEdited(ViewerState& s) {
   s.editedSinceSample = true;
+  s.player.pause();
+}
+
+bool recordPose(ViewerState& s, const std::string& label, const Pose& target) {
+  auto edit = PoseEdit::between(label, s.doc.pose, target);
+  if (!edit) return false;
+  s.history.perform(s.doc, std::move(edit));
   poseChanged(s);
+  return true;
+}
+
+}  // namespace
+
+void applyPose(ViewerState& s, const std::string& label, const Pose& target) {
+  if (recordPose(s, label, target)) userEdited(s);
+}
+
+bool gestureActive(const ViewerState& s) { return s.gesture.kind != Gesture::Kind::None || s.panelGesture; }
+
+void recordGesture(ViewerState& s, const std::string& label, const Pose& start) {
+  auto edit = PoseEdit::between(label, start, s.doc.pose);
+  if (!edit) return;
+  s.history.record(std::move(edit));
+  userEdited(s);
 }
 
 void setJointTrs(ViewerState& s, int node, const Trs& trs, const std::string& label) {
@@ -103,21 +127,22 @@ void resetToBind(ViewerState& s) {
   applyPose(s, "Reset to bind pose", target);
 }
 
+// Undo and redo wait for a drag to end: the drag rebuilds the pose from its start, which would
+// bring an undone edit back without a way to undo it again.
 bool undo(ViewerState& s) {
-  if (!s.history.undo(s.doc)) return false;
-  s.editedSinceSample = true;
+  if (gestureActive(s) || !s.history.undo(s.doc)) return false;
   poseChanged(s);
   return true;
 }
 
 bool redo(ViewerState& s) {
-  if (!s.history.redo(s.doc)) return false;
-  s.editedSinceSample = true;
+  if (gestureActive(s) || !s.history.redo(s.doc)) return false;
   poseChanged(s);
   return true;
 }
 
 void beginPoseGesture(ViewerState& s) {
+  if (s.panelGesture) endPoseGesture(s, "Edit " + nodeName(s.doc.model, s.selected));
   s.gestureStart = s.doc.pose;
   s.panelGesture = true;
 }
@@ -125,9 +150,7 @@ void beginPoseGesture(ViewerState& s) {
 void endPoseGesture(ViewerState& s, const std::string& label) {
   if (!s.panelGesture) return;
   s.panelGesture = false;
-  auto edit = PoseEdit::between(label, s.gestureStart, s.doc.pose);
-  if (edit) s.editedSinceSample = true;
-  s.history.record(std::move(edit));
+  recordGesture(s, label, s.gestureStart);
 }
 
 void select(ViewerState& s, int node) {
@@ -189,7 +212,7 @@ void evaluateAnimation(ViewerState& s) {
   s.sampledTime = s.player.time();
   // An edit made over the clip is about to be replaced: keep it reachable by undo.
   if (s.editedSinceSample) {
-    applyPose(s, "Animation time (drops unkeyed edits)", sampled);
+    recordPose(s, "Animation time (drops unkeyed edits)", sampled);
   } else {
     s.doc.pose = std::move(sampled);
     poseChanged(s);
@@ -198,8 +221,13 @@ void evaluateAnimation(ViewerState& s) {
 }
 
 void setKeyNow(ViewerState& s) {
-  const float t = currentAnimation(s) ? s.player.time() : 0.0f;
+  // On a clip's timeline the key goes at the current time; without a clip, at the key time the
+  // animation panel offers (so a pose sequence can be built on a model without animations).
+  const float t = currentAnimation(s) && s.animation != static_cast<int>(s.doc.model.animations.size())
+                      ? s.player.time()
+                      : s.keyTime;
   setKey(s.doc.model, s.doc.pose, t, s.recorded);
+  if (t == s.keyTime) s.keyTime += 0.5f;  // the next key half a second later, as a start
   s.info = "Key set at " + std::to_string(t).substr(0, std::to_string(t).find('.') + 3) + " s (" +
            std::to_string(s.recorded.samplers.empty() ? 0 : s.recorded.samplers[0].times.size()) + " keys)";
 }

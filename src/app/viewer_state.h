@@ -60,6 +60,8 @@ struct Gesture {
   int pressedJoint = -1;  // the joint under the cursor at press
   int button = 0;         // ImGui's: 0 left, 2 middle
   RotateMode startMode = RotateMode::View;  // from where the press hit the gizmo
+  RotateMode lastMode = RotateMode::View;
+  bool updated = false;  // the drag has posed the joint at least once
   bool moved = false;
 };
 
@@ -88,6 +90,7 @@ struct ViewerState {
   int animation = -1;
   AnimationPlayer player;
   Animation recorded;
+  float keyTime = 0;  // where Set key puts a key when no clip is playing (the recorded keys' own time)
   float sampledTime = -1e30f;  // the time the pose last came from the animation
   bool editedSinceSample = false;  // a pose edit since then, which a time change would replace
 
@@ -134,6 +137,10 @@ void poseChanged(ViewerState& s);
 // pose freely, end records one edit from the start.
 void beginPoseGesture(ViewerState& s);
 void endPoseGesture(ViewerState& s, const std::string& label);
+// The end of a viewport drag: one step from `start` to the current pose.
+void recordGesture(ViewerState& s, const std::string& label, const Pose& start);
+// A viewport drag or a panel gesture is in progress (undo, redo and shortcuts wait).
+bool gestureActive(const ViewerState& s);
 
 void select(ViewerState& s, int node);
 int findNode(const ViewerState& s, const std::string& name);

@@ -29,10 +29,11 @@ void finishGesture(ViewerState& s) {
   const Pose* start = g.rotate ? &g.rotate->startPose() : g.ik ? &g.ik->startPose() : nullptr;
   if (start) {
     const std::string what = g.kind == Gesture::Kind::Ik ? "IK drag " : "Rotate ";
-    auto edit = PoseEdit::between(what + nodeName(s.doc.model, g.rotate ? g.rotate->node() : g.ik->node()), *start,
-                                  s.doc.pose);
-    if (edit) s.editedSinceSample = true;
-    s.history.record(std::move(edit));
+    const Pose startPose = *start;
+    const std::string label = what + nodeName(s.doc.model, g.rotate ? g.rotate->node() : g.ik->node());
+    g = Gesture{};  // ended before recording, so the step counts as a finished gesture
+    recordGesture(s, label, startPose);
+    return;
   } else if (g.kind == Gesture::Kind::Click && !g.moved && g.pressedJoint < 0) {
     select(s, -1);  // a click on empty space clears the selection, as in Blender
   }
@@ -150,7 +151,8 @@ void handleViewportMouse(ViewerState& s, const std::vector<ui::ViewportRect>& vi
         s.camera.orbit(cursor - g.pressAt);
       } else if (s.tool == DragTool::Rotate) {
         g.kind = Gesture::Kind::Rotate;
-        g.rotate.emplace(s.doc.model, s.doc.pose, g.pressedJoint, s.camera.camera(), v.size, g.pressAt - v.pos);
+        g.rotate.emplace(s.doc.model, s.doc.pose, g.pressedJoint, s.camera.camera(), v.size, g.pressAt - v.pos,
+                         12.0f * g_gizmoScale);
       } else {
         g.kind = Gesture::Kind::Ik;
         g.ik.emplace(s.doc.model, s.doc.pose, g.pressedJoint, s.camera.camera(), v.size);
@@ -160,14 +162,19 @@ void handleViewportMouse(ViewerState& s, const std::vector<ui::ViewportRect>& vi
     case Gesture::Kind::Pan: s.camera.pan(delta, v.size); break;
     default: break;
   }
-  // Every frame, not only on motion: pressing X mid-drag switches the axis at once.
-  if (g.kind == Gesture::Kind::Rotate && g.rotate) {
-    s.doc.pose = g.rotate->update(local, rotateModeNow(s));
+  // On motion, and when the mode changes (pressing X mid-drag switches the axis at once).
+  const RotateMode mode = rotateModeNow(s);
+  const bool changed = delta != glm::vec2(0.0f) || mode != g.lastMode || !g.updated;
+  if (g.kind == Gesture::Kind::Rotate && g.rotate && changed) {
+    s.doc.pose = g.rotate->update(local, mode);
     poseChanged(s);
-  } else if (g.kind == Gesture::Kind::Ik && g.ik) {
+    g.updated = true;
+  } else if (g.kind == Gesture::Kind::Ik && g.ik && changed) {
     s.doc.pose = g.ik->update(s.doc.model, local, s.ikChain);
     poseChanged(s);
+    g.updated = true;
   }
+  g.lastMode = mode;
   g.last = cursor;
   if (!held) finishGesture(s);
 }
@@ -175,6 +182,7 @@ void handleViewportMouse(ViewerState& s, const std::vector<ui::ViewportRect>& vi
 void handleShortcuts(ViewerState& s, UiState& ui) {
   const ImGuiIO& io = ImGui::GetIO();
   if (io.WantCaptureKeyboard || io.WantTextInput) return;
+  if (gestureActive(s)) return;  // mid-drag, keys change nothing (X/Y/Z pick the rotate axis)
   const bool ctrl = io.KeyCtrl, shift = io.KeyShift;
   if (ctrl && keyPressed(keys::letter('z'))) {
     if (shift) redo(s);
@@ -193,7 +201,7 @@ void handleShortcuts(ViewerState& s, UiState& ui) {
     s.quitRequested = true;
     return;
   }
-  if (ctrl || s.gesture.kind == Gesture::Kind::Rotate) return;  // X/Y/Z pick an axis during a drag
+  if (ctrl) return;
   if (keyPressed(keys::letter('f'))) s.frameRequested = true;
   if (keyPressed(keys::letter('r'))) s.tool = DragTool::Rotate;
   if (keyPressed(keys::letter('i'))) s.tool = DragTool::Ik;

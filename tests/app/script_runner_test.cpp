@@ -105,6 +105,24 @@ TEST(ScriptRunner, KeysLastOneFrameAndHoldsStay) {
   EXPECT_TRUE(r.input().keys.empty());
 }
 
+TEST(ScriptRunner, HeldModifiersLastThroughADrag) {
+  app::ScriptRunner r(parse("keydown shift\ndrag left 10 10 by 30 0 3\nkeyup shift\nwait 1\n"), "t.txt");
+  Recorder rec;
+  const auto hooks = rec.hooks();
+  r.beginFrame(hooks);  // keydown
+  for (int i = 0; i < 5; ++i) {  // the drag's press, moves and release
+    r.beginFrame(hooks);
+    EXPECT_TRUE(r.input().shift) << i;
+  }
+  r.beginFrame(hooks);  // keyup
+  EXPECT_FALSE(r.input().shift);
+  const auto v = parse("waitfor model Fox walk.glb 30\ncommand open /a folder/b.glb\ntype #1 bone\n");
+  EXPECT_EQ(v[0].argument, "Fox walk.glb");
+  EXPECT_EQ(v[0].count, 30);
+  EXPECT_EQ(v[1].argument, "/a folder/b.glb");
+  EXPECT_EQ(v[2].argument, "#1 bone");
+}
+
 TEST(ScriptRunner, CommandsExpectationsAndFailuresNameTheLine) {
   {
     app::ScriptRunner r(parse("command select Tip\nexpect selected Tip\nwaitfor selected Tip 5\nquit\n"), "t.txt");

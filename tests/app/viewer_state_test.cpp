@@ -99,10 +99,73 @@ TEST(ViewerState, ScrubbingReplacesAnimatedJointsAndAnUnkeyedEditCanBeUndone) {
   EXPECT_EQ(s.history.undoCount(), 2u);  // the edit, and the time change that dropped it
   app::undo(s);
   EXPECT_NEAR(glm::degrees(glm::angle(s.doc.pose.local[tip].rotation)), 10.0f, 0.01f);
-  // Without an edit in between, scrubbing adds no steps.
+  // Undo is not an edit, and without an edit in between scrubbing adds no steps.
   app::setTime(s, 0.5f);
   app::setTime(s, 0.7f);
+  EXPECT_EQ(s.history.undoCount(), 1u);
+  EXPECT_TRUE(s.history.canRedo());
+}
+
+TEST(ViewerState, AnEditPausesPlaybackAndUndoDuringPlaybackGoesBack) {
+  app::ViewerState s = candy();
+  const int tip = app::findNode(s, "Tip");
+  s.player.play();
+  s.player.advance(0.5f);
+  app::evaluateAnimation(s);
+  Trs t = s.doc.pose.local[tip];
+  t.rotation = turn(10);
+  app::setJointTrs(s, tip, t, "Rotate Tip");
+  EXPECT_FALSE(s.player.playing());  // the clip would replace the edit at once
+  s.player.play();
+  s.player.advance(0.1f);
+  app::evaluateAnimation(s);  // drops the edit: one step
   EXPECT_EQ(s.history.undoCount(), 2u);
+  ASSERT_TRUE(app::undo(s));
+  for (int i = 0; i < 10; ++i) {  // playing on after an undo records nothing
+    s.player.advance(1.0f / 60.0f);
+    app::evaluateAnimation(s);
+  }
+  EXPECT_EQ(s.history.undoCount(), 1u);
+  ASSERT_TRUE(app::undo(s));
+  EXPECT_EQ(s.history.undoCount(), 0u);
+}
+
+TEST(ViewerState, UndoWaitsForTheGestureToEnd) {
+  app::ViewerState s = candy();
+  const int tip = app::findNode(s, "Tip");
+  Trs t = s.doc.pose.local[tip];
+  t.rotation = turn(20);
+  app::setJointTrs(s, tip, t, "first");
+  app::beginPoseGesture(s);
+  EXPECT_FALSE(app::undo(s));  // mid-gesture: the gesture's start still holds "first"
+  setRotation(s.doc.pose, tip, turn(40));
+  // A second gesture begun before the first ended (tabbing between fields) closes the first.
+  app::beginPoseGesture(s);
+  setRotation(s.doc.pose, tip, turn(60));
+  app::endPoseGesture(s, "second");
+  EXPECT_EQ(s.history.undoCount(), 3u);
+  app::undo(s);
+  EXPECT_NEAR(std::abs(glm::dot(s.doc.pose.local[tip].rotation, turn(40))), 1.0f, 1e-6f);
+  app::undo(s);
+  app::undo(s);
+  EXPECT_FALSE(app::poseModified(s));
+}
+
+TEST(ViewerState, KeysWithoutAClipGoAtTheKeyTime) {
+  app::ViewerState s = candy();
+  app::setAnimation(s, -1);
+  const int tip = app::findNode(s, "Tip");
+  app::setKeyNow(s);  // at 0, and the key time moves on by half a second
+  EXPECT_FLOAT_EQ(s.keyTime, 0.5f);
+  Trs t = s.doc.pose.local[tip];
+  t.rotation = turn(90);
+  app::setJointTrs(s, tip, t, "Rotate Tip");
+  app::setKeyNow(s);
+  ASSERT_FALSE(s.recorded.samplers.empty());
+  EXPECT_EQ(s.recorded.samplers[0].times, (std::vector<float>{0.0f, 0.5f}));
+  app::setAnimation(s, static_cast<int>(s.doc.model.animations.size()));
+  app::setTime(s, 0.25f);  // the recorded keys play back: halfway, 45 degrees
+  EXPECT_NEAR(glm::degrees(glm::angle(s.doc.pose.local[tip].rotation)), 45.0f, 0.1f);
 }
 
 TEST(ViewerState, PlayingAdvancesAndLoops) {

@@ -46,9 +46,19 @@ bool accept(ViewerState& s, FileBrowserState& b, const std::string& path, bool c
       return true;
     case BrowseFor::SavePose:
     case BrowseFor::ExportKeys: {
+      if (std::filesystem::path(path).extension() != ".json") {
+        // Poses and keys are JSON: a name without the extension gets it, nothing else is written.
+        const std::string withJson = std::filesystem::path(path).extension().empty() ? path + ".json" : "";
+        if (withJson.empty()) {
+          s.error = path + ": poses and keys are saved as .json files";
+          return true;
+        }
+        return accept(s, b, withJson, confirmed);
+      }
       std::error_code ec;
       if (!confirmed && std::filesystem::exists(path, ec)) {
         b.confirmOverwrite = path;
+        b.askReplace = true;
         return false;
       }
       Status st = b.purpose == BrowseFor::SavePose ? savePoseFile(s, path, true) : exportKeys(s, path);
@@ -73,8 +83,14 @@ void openBrowser(UiState& ui, BrowseFor purpose, const std::string& startFolder)
   const std::string wanted = b.folder.empty() || b.folder == "." ? startFolder : b.folder;
   const auto absolute = std::filesystem::absolute(wanted, ec);
   setFolder(b, ec ? wanted : absolute.lexically_normal().string());
-  if (isSave(purpose) && !b.fileName[0])
-    std::snprintf(b.fileName, sizeof b.fileName, "%s", purpose == BrowseFor::SavePose ? "pose.json" : "keys.json");
+  // A name typed for one purpose never carries over to another (a model's name offered to
+  // Save Pose would replace the model with JSON).
+  if (purpose != b.lastPurpose) {
+    b.fileName[0] = 0;
+    if (isSave(purpose))
+      std::snprintf(b.fileName, sizeof b.fileName, "%s", purpose == BrowseFor::SavePose ? "pose.json" : "keys.json");
+  }
+  b.lastPurpose = purpose;
 }
 
 void fileBrowser(ViewerState& s, UiState& ui) {
@@ -121,9 +137,14 @@ void fileBrowser(ViewerState& s, UiState& ui) {
   for (const auto& e : b.entries) {
     const std::string label = e.isFolder ? "[" + e.name + "]" : e.name;
     if (ImGui::Selectable(label.c_str(), !e.isFolder && e.name == b.fileName, ImGuiSelectableFlags_AllowDoubleClick)) {
+      // Folders open on a double click, like files, so the click after it never lands on an
+      // entry of the folder just opened.
       if (e.isFolder) {
-        setFolder(b, joinPath(b.folder, e.name));
-        break;  // the list is re-read next frame
+        if (ImGui::IsMouseDoubleClicked(0)) {
+          setFolder(b, joinPath(b.folder, e.name));
+          break;  // the list is re-read next frame
+        }
+        continue;
       }
       std::snprintf(b.fileName, sizeof b.fileName, "%s", e.name.c_str());
       if (ImGui::IsMouseDoubleClicked(0)) chosen = joinPath(b.folder, e.name);
@@ -153,7 +174,10 @@ void fileBrowser(ViewerState& s, UiState& ui) {
   if (b.confirmOverwrite.empty() && ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape), false)) done = true;
   if (!chosen.empty()) done = accept(s, b, chosen, false);
 
-  if (!b.confirmOverwrite.empty()) ImGui::OpenPopup("Replace file?");
+  if (b.askReplace) {
+    ImGui::OpenPopup("Replace file?");
+    b.askReplace = false;
+  }
   if (ImGui::BeginPopupModal("Replace file?", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
     ImGui::Text("%s already exists.", b.confirmOverwrite.c_str());
     ImGui::Text("Replace it?");

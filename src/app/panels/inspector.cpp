@@ -12,9 +12,10 @@ namespace skin::app::ui {
 namespace {
 
 // One undo step per widget gesture: the drag (or typed value) from activation to release.
+// Deactivation first: tabbing from one field of a group to the next reports both in one frame.
 void trackGesture(ViewerState& s, const std::string& label) {
-  if (ImGui::IsItemActivated()) beginPoseGesture(s);
   if (ImGui::IsItemDeactivated()) endPoseGesture(s, label);
+  if (ImGui::IsItemActivated()) beginPoseGesture(s);
 }
 
 void setLive(ViewerState& s, int node, const Trs& trs) {
@@ -37,6 +38,7 @@ void jointSection(ViewerState& s, UiState& ui) {
     ImGui::SameLine();
     ImGui::TextDisabled("child of %s", nodeName(m, m.nodes[n].parent).c_str());
   }
+  ImGui::PushID(n);  // widget state belongs to this joint, not to whichever is selected next
   Trs trs = s.doc.pose.local[n];
   const float step = std::max(s.modelSize * 0.001f, 1e-5f);
   if (ImGui::DragFloat3("Translation", &trs.translation.x, step, 0, 0, "%.4f")) setLive(s, n, trs);
@@ -73,6 +75,7 @@ void jointSection(ViewerState& s, UiState& ui) {
   ImGui::BeginDisabled(m.skins.empty());
   if (ImGui::Button("Bind pose")) resetToBind(s);
   ImGui::EndDisabled();
+  ImGui::PopID();
 }
 
 void toolSection(ViewerState& s) {
@@ -141,6 +144,11 @@ void animationSection(ViewerState& s, UiState& ui) {
   ImGui::EndDisabled();
   ImGui::Separator();
   const size_t keys = s.recorded.samplers.empty() ? 0 : s.recorded.samplers[0].times.size();
+  if (!a || s.animation == n) {
+    // No clip to take the time from: keys go where this says.
+    ImGui::SetNextItemWidth(100 * (ImGui::GetFontSize() / 13.0f));
+    ImGui::DragFloat("Key time", &s.keyTime, 0.02f, 0.0f, 3600.0f, "%.2f s");
+  }
   if (ImGui::Button("Set key (K)")) setKeyNow(s);
   ImGui::SameLine();
   ImGui::Text("%zu key%s recorded", keys, keys == 1 ? "" : "s");

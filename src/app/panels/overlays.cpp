@@ -98,7 +98,10 @@ void viewportOverlays(ViewerState& s, const std::vector<ViewportRect>& viewports
 }
 
 void messagePopups(ViewerState& s, UiState& ui) {
-  if (!s.error.empty() && !ImGui::IsPopupOpen("Error")) ImGui::OpenPopup("Error");
+  // One popup at a time: opening one closes any other at the same level, so a message waits
+  // until nothing else is asking the user something.
+  const bool anyOpen = ImGui::IsPopupOpen(nullptr, ImGuiPopupFlags_AnyPopupId | ImGuiPopupFlags_AnyPopupLevel);
+  if (!s.error.empty() && !anyOpen) ImGui::OpenPopup("Error");
   ImGui::SetNextWindowSizeConstraints(ImVec2(300, 0), ImVec2(ImGui::GetIO().DisplaySize.x * 0.8f, FLT_MAX));
   if (ImGui::BeginPopupModal("Error", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
     ImGui::PushTextWrapPos(ImGui::GetIO().DisplaySize.x * 0.75f);
@@ -111,9 +114,11 @@ void messagePopups(ViewerState& s, UiState& ui) {
     }
     ImGui::EndPopup();
   }
-  if (ui.confirmQuit) ImGui::OpenPopup("Discard pose edits?");
-  if (ImGui::BeginPopupModal("Discard pose edits?", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+  if (ui.confirmQuit && !anyOpen && s.error.empty()) {
+    ImGui::OpenPopup("Discard pose edits?");
     ui.confirmQuit = false;
+  }
+  if (ImGui::BeginPopupModal("Discard pose edits?", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
     ImGui::Text("The pose has edits that are not saved (File > Save Pose).");
     const bool opening = !s.openAfterConfirm.empty();
     if (opening) ImGui::Text("Open %s and drop them?", s.openAfterConfirm.c_str());
