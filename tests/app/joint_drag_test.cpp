@@ -84,7 +84,8 @@ TEST(JointDrag, RingDragTurnsAboutTheViewAxisByTheSweptAngle) {
   // Only the dragged joint changed, and the start pose is kept for cancel and undo.
   EXPECT_EQ(g.startPose().local[tip], rest.local[tip]);
   for (size_t n = 0; n < m.nodes.size(); ++n) {
-    if (static_cast<int>(n) != tip) EXPECT_EQ(p.local[n], rest.local[n]);
+    if (static_cast<int>(n) == tip) continue;
+    EXPECT_EQ(p.local[n], rest.local[n]);
   }
 }
 
