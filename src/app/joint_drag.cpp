@@ -102,6 +102,15 @@ Pose RotateGesture::update(glm::vec2 cursor, RotateMode mode) {
   return p;
 }
 
+glm::vec3 RotateGesture::axis(RotateMode mode) const {
+  if (mode == RotateMode::AxisX || mode == RotateMode::AxisY || mode == RotateMode::AxisZ) {
+    glm::vec3 e(0.0f);
+    e[mode == RotateMode::AxisX ? 0 : mode == RotateMode::AxisY ? 1 : 2] = 1.0f;
+    return glm::normalize(jointWorld_ * e);
+  }
+  return glm::normalize(camera_.eye() - jointPosition_);
+}
+
 IkGesture::IkGesture(const Model& model, const Pose& pose, int node, const render::Camera& camera, glm::vec2 size)
     : start_(pose), node_(node), camera_(camera), size_(size) {
   jointPosition_ = glm::vec3(worldTransforms(model, pose)[node][3]);

@@ -45,6 +45,9 @@ class RotateGesture {
   int node() const { return node_; }
   float angleDegrees() const { return glm::degrees(shown_); }
   RotateMode lastMode() const { return mode_; }
+  // The world axis a mode turns about (the joint's own axes at the start, or the line of sight).
+  glm::vec3 axis(RotateMode mode) const;
+  glm::vec3 jointPosition() const { return jointPosition_; }
 
  private:
   Pose start_;

@@ -107,6 +107,7 @@ class Viewer {
   bool framedOnce_ = false;
   bool lastSplit_ = false;
   bool realInput_ = false;
+  bool closeRequested_ = false;  // the script asked to close the window as a user would
   std::string lastRenderError_;
   int letterAt_[512] = {};  // the letter a physical key gives in the user's layout (0: itself)  // a script that lets the devices through (tests driving X with xdotool)
   std::vector<double> frameTimes_;
@@ -254,7 +255,10 @@ int Viewer::run() {
     }
     if (s_.quitRequested) {
       s_.quitRequested = false;
-      if (script_ || s_.discardConfirmed || !s_.history.modified()) break;
+      // A script's `quit` ends the run; a window close (real, or a script's close-window)
+      // with unsaved pose edits asks first.
+      const bool asked = script_ && !closeRequested_;
+      if (asked || s_.discardConfirmed || !s_.history.modified()) break;
       ui_.confirmQuit = true;
     }
     const auto now = std::chrono::steady_clock::now();
@@ -342,7 +346,7 @@ void Viewer::frame(float dt) {
   handleViewportMouse(s_, viewports_);
   handleShortcuts(s_, ui_);
 
-  if (s_.player.playing() && !gestureActive(s_)) {
+  if (s_.player.playing() && !gestureActive(s_) && !s_.scrubbing) {
     s_.player.advance(dt);
     evaluateAnimation(s_);
   }
@@ -358,7 +362,8 @@ void Viewer::frame(float dt) {
   if (!s_.pendingOpen.empty()) {
     const std::string path = s_.pendingOpen;
     s_.pendingOpen.clear();
-    if (s_.history.modified() && !s_.discardConfirmed && !script_) {
+    // Unsaved pose edits: ask first (scripts meet the same question; `command open` skips it).
+    if (s_.history.modified() && !s_.discardConfirmed) {
       s_.openAfterConfirm = path;
       ui_.confirmQuit = true;
     } else {
@@ -564,6 +569,11 @@ Status Viewer::command(const std::string& n, const std::string& a) {
     auto it = purposes.find(a);
     if (it == purposes.end()) return Error{"browse needs open, load-pose, save-pose or export-keys"};
     ui::openBrowser(ui_, it->second, ".");
+  } else if (n == "drop") {
+    g_dropped.push_back(a);  // what GLFW's drop callback does when a file lands on the window
+  } else if (n == "close-window") {
+    closeRequested_ = true;
+    glfwSetWindowShouldClose(window_, GLFW_TRUE);
   } else if (n == "save-settings") {
     saveSettings();  // scripted runs leave the settings alone unless told
   } else if (n == "real-input") {
@@ -621,6 +631,11 @@ std::string Viewer::state(const std::string& n) {
     int w = 0, h = 0;
     glfwGetWindowSize(window_, &w, &h);
     return std::to_string(w) + "x" + std::to_string(h);
+  }
+  if (n == "prompt") return ui_.prompt;
+  if (n.rfind("widget:", 0) == 0) {  // where a widget was drawn, for debugging scripts
+    auto it = ui_.widgets.find(n.substr(7));
+    return it == ui_.widgets.end() ? "none" : std::to_string(std::lround(it->second.x)) + " " + std::to_string(std::lround(it->second.y));
   }
   if (n == "browser") return ui_.browser.purpose == BrowseFor::None ? "closed" : "open";
   if (n == "browser_folder") return ui_.browser.folder;

@@ -92,6 +92,7 @@ struct ViewerState {
   Animation recorded;
   float keyTime = 0;  // where Set key puts a key when no clip is playing (the recorded keys' own time)
   float sampledTime = -1e30f;  // the time the pose last came from the animation
+  bool scrubbing = false;      // the timeline is held: playback waits
   bool editedSinceSample = false;  // a pose edit since then, which a time change would replace
 
   ViewOptions view;

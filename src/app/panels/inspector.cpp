@@ -140,6 +140,7 @@ void animationSection(ViewerState& s, UiState& ui) {
   if (ImGui::SliderFloat("##timeline", &t, s.player.start(), std::max(s.player.end(), s.player.start() + 1e-3f),
                          "%.3f s"))
     setTime(s, t);
+  s.scrubbing = ImGui::IsItemActive();
   rememberWidget(ui, "timeline");
   ImGui::EndDisabled();
   ImGui::Separator();

@@ -42,6 +42,18 @@ void nodeRow(TreeContext& t, int node, int depth) {
   const bool open = ImGui::TreeNodeEx(reinterpret_cast<void*>(static_cast<intptr_t>(node)), flags, "%s", label.c_str());
   if (!isJoint) ImGui::PopStyleColor();
   if (ImGui::IsItemClicked() && !ImGui::IsItemToggledOpen()) select(t.s, node);
+  if (ImGui::BeginPopupContextItem()) {  // right click: what a rigger does next with a joint
+    if (ImGui::MenuItem("Select")) select(t.s, node);
+    if (ImGui::MenuItem("Frame", "F")) {
+      select(t.s, node);
+      t.s.frameRequested = true;
+    }
+    if (ImGui::MenuItem("Reset joint")) {
+      select(t.s, node);
+      resetJoint(t.s);
+    }
+    ImGui::EndPopup();
+  }
   if (node == t.s.selected && t.ui.scrollTreeToSelection) {
     ImGui::SetScrollHereY(0.4f);
     t.ui.scrollTreeToSelection = false;

@@ -95,6 +95,21 @@ void viewportOverlays(ViewerState& s, const std::vector<ViewportRect>& viewports
                   nodeName(s.doc.model, s.gesture.ik->node()).c_str(), s.ikChain);
   }
   if (hint[0]) outlinedText(dl, ImVec2(v.pos.x + 10, v.pos.y + 28), IM_COL32(140, 220, 255, 255), hint);
+  // Turning about one of the joint's axes: that axis through the joint, in its colour.
+  if (s.gesture.kind == Gesture::Kind::Rotate && s.gesture.rotate) {
+    const RotateMode m = s.gesture.rotate->lastMode();
+    if (m == RotateMode::AxisX || m == RotateMode::AxisY || m == RotateMode::AxisZ) {
+      const ImU32 color = m == RotateMode::AxisX ? IM_COL32(235, 80, 80, 255)
+                          : m == RotateMode::AxisY ? IM_COL32(110, 220, 90, 255)
+                                                   : IM_COL32(90, 140, 255, 255);
+      const glm::vec3 p = s.gesture.rotate->jointPosition(), a = s.gesture.rotate->axis(m) * (0.5f * s.modelSize);
+      const glm::vec2 p0 = v.pos + projectToPixel(s.camera.camera(), v.size, p - a);
+      const glm::vec2 p1 = v.pos + projectToPixel(s.camera.camera(), v.size, p + a);
+      dl->PushClipRect(ImVec2(v.pos.x, v.pos.y), ImVec2(v.pos.x + v.size.x, v.pos.y + v.size.y), true);
+      dl->AddLine(ImVec2(p0.x, p0.y), ImVec2(p1.x, p1.y), color, 2.0f * gizmoScale());
+      dl->PopClipRect();
+    }
+  }
 }
 
 void messagePopups(ViewerState& s, UiState& ui) {
@@ -103,7 +118,10 @@ void messagePopups(ViewerState& s, UiState& ui) {
   const bool anyOpen = ImGui::IsPopupOpen(nullptr, ImGuiPopupFlags_AnyPopupId | ImGuiPopupFlags_AnyPopupLevel);
   if (!s.error.empty() && !anyOpen) ImGui::OpenPopup("Error");
   ImGui::SetNextWindowSizeConstraints(ImVec2(300, 0), ImVec2(ImGui::GetIO().DisplaySize.x * 0.8f, FLT_MAX));
+  ui.prompt = "none";
   if (ImGui::BeginPopupModal("Error", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    ui.prompt = "error";
+    if (s.error.empty()) ImGui::CloseCurrentPopup();  // dismissed elsewhere (a script, a new model)
     ImGui::PushTextWrapPos(ImGui::GetIO().DisplaySize.x * 0.75f);
     ImGui::TextUnformatted(s.error.c_str());
     ImGui::PopTextWrapPos();
@@ -123,6 +141,7 @@ void messagePopups(ViewerState& s, UiState& ui) {
     const bool opening = !s.openAfterConfirm.empty();
     if (opening) ImGui::Text("Open %s and drop them?", s.openAfterConfirm.c_str());
     else ImGui::Text("Quit and drop them?");
+    ui.prompt = "discard";
     if (ImGui::Button(opening ? "Open" : "Quit")) {
       s.discardConfirmed = true;
       if (opening) s.pendingOpen = s.openAfterConfirm;
@@ -130,11 +149,13 @@ void messagePopups(ViewerState& s, UiState& ui) {
       s.openAfterConfirm.clear();
       ImGui::CloseCurrentPopup();
     }
+    rememberWidget(ui, "discard");
     ImGui::SameLine();
-    if (ImGui::Button("Cancel")) {
+    if (ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape), false)) {
       s.openAfterConfirm.clear();
       ImGui::CloseCurrentPopup();
     }
+    rememberWidget(ui, "keep");
     ImGui::EndPopup();
   }
 }
