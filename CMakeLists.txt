@@ -44,6 +44,11 @@ add_library(skin_core STATIC
   src/core/rig/ik.cpp
   src/core/rig/pose_file.cpp
   src/core/doc/document.cpp
+  src/core/paint/influences.cpp
+  src/core/paint/topology.cpp
+  src/core/paint/brush.cpp
+  src/core/paint/mesh_ops.cpp
+  src/core/paint/mirror.cpp
   src/core/anim/sample.cpp
   src/core/anim/record.cpp
   src/core/skinning/reference.cpp

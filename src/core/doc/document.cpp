@@ -1,5 +1,6 @@
 #include "core/doc/document.h"
 
+#include <algorithm>
 #include <cstdint>
 
 namespace skin {
@@ -26,6 +27,37 @@ void PoseEdit::redo(Document& doc) const {
 
 void PoseEdit::undo(Document& doc) const {
   for (size_t i = 0; i < nodes_.size(); ++i) doc.pose.local[nodes_[i]] = before_[i];
+}
+
+WeightEdit::WeightEdit(std::string label, std::vector<Part> parts) : label_(std::move(label)), parts_(std::move(parts)) {}
+
+size_t WeightEdit::vertexCount() const {
+  size_t n = 0;
+  for (const auto& p : parts_) n += p.changes.size();
+  return n;
+}
+
+void WeightEdit::apply(Document& doc, bool undo) const {
+  for (const auto& part : parts_) {
+    Primitive& prim = doc.model.meshes[part.mesh].primitives[part.primitive];
+    const int slots = prim.influences;
+    paint::applyChanges(prim, part.changes, undo);
+    touch(doc, part.mesh, part.primitive, part.changes, slots);
+  }
+}
+
+void touch(Document& doc, int mesh, int primitive, const std::vector<paint::VertexChange>& changes, int slotsBefore) {
+  if (changes.empty()) return;
+  WeightTouch t;
+  t.mesh = mesh;
+  t.primitive = primitive;
+  t.first = UINT32_MAX;
+  for (const auto& c : changes) {
+    t.first = std::min(t.first, c.vertex);
+    t.last = std::max(t.last, c.vertex);
+  }
+  t.layoutChanged = doc.model.meshes[mesh].primitives[primitive].influences != slotsBefore;
+  doc.touched.push_back(t);
 }
 
 void History::record(std::unique_ptr<Edit> edit) {

@@ -6,13 +6,22 @@
 #include <vector>
 
 #include "core/model.h"
+#include "core/paint/brush.h"
 #include "core/rig/pose.h"
 
 namespace skin {
 
+// Vertices of one mesh primitive whose influences changed: the GPU re-uploads only these.
+struct WeightTouch {
+  int mesh = -1, primitive = -1;
+  uint32_t first = 0, last = 0;  // inclusive range of vertex indices
+  bool layoutChanged = false;    // the primitive's slot count grew: upload it whole
+};
+
 struct Document {
   Model model;
   Pose pose;
+  std::vector<WeightTouch> touched;  // drained by whoever mirrors the weights (the GPU model)
 };
 
 // One undoable change. Edits keep what they need to go both ways (before and after values),
@@ -42,6 +51,29 @@ class PoseEdit final : public Edit {
   std::vector<int> nodes_;
   std::vector<Trs> before_, after_;
 };
+
+// Influences of some vertices of one primitive, before and after: a brush stroke, a flood fill,
+// a whole-mesh operation. Several primitives: several edits in a group.
+class WeightEdit final : public Edit {
+ public:
+  struct Part {
+    int mesh = -1, primitive = -1;
+    std::vector<paint::VertexChange> changes;
+  };
+  WeightEdit(std::string label, std::vector<Part> parts);
+  const std::string& label() const override { return label_; }
+  void redo(Document& doc) const override { apply(doc, false); }
+  void undo(Document& doc) const override { apply(doc, true); }
+  size_t vertexCount() const;
+
+ private:
+  void apply(Document& doc, bool undo) const;
+  std::string label_;
+  std::vector<Part> parts_;
+};
+
+// Records where changes land, for the GPU (used by WeightEdit and by live painting).
+void touch(Document& doc, int mesh, int primitive, const std::vector<paint::VertexChange>& changes, int slotsBefore);
 
 // Undo and redo over edits. A drag gesture is one step: begin it, let the tool change the pose
 // freely while dragging, and commit once at release.

@@ -1,0 +1,124 @@
+#include "core/paint/brush.h"
+
+#include <algorithm>
+#include <cmath>
+#include <unordered_map>
+
+namespace skin::paint {
+
+const char* brushModeName(BrushMode m) {
+  switch (m) {
+    case BrushMode::Add: return "Add";
+    case BrushMode::Subtract: return "Subtract";
+    case BrushMode::Set: return "Set";
+    case BrushMode::Smooth: return "Smooth";
+  }
+  return "";
+}
+
+const char* falloffName(Falloff f) {
+  switch (f) {
+    case Falloff::Smooth: return "Smooth";
+    case Falloff::Linear: return "Linear";
+    case Falloff::Constant: return "Constant";
+  }
+  return "";
+}
+
+float falloff(float t, Falloff f) {
+  if (!(t < 1.0f)) return 0.0f;
+  t = std::max(t, 0.0f);
+  switch (f) {
+    case Falloff::Constant: return 1.0f;
+    case Falloff::Linear: return 1.0f - t;
+    case Falloff::Smooth: {
+      const float u = 1.0f - t;
+      return u * u * (3.0f - 2.0f * u);
+    }
+  }
+  return 0.0f;
+}
+
+Footprint footprint(const Topology& topology, const std::vector<glm::vec3>& posed, const glm::vec3& center,
+                    float radius, const Brush& brush) {
+  Footprint fp;
+  if (!(radius > 0.0f)) return fp;
+  const float r2 = radius * radius;
+  for (uint32_t p = 0; p < topology.points(); ++p) {
+    // A welded point's vertices share a bind position and so a posed one; the first stands for all.
+    const glm::vec3 d = posed[topology.members[p][0]] - center;
+    const float d2 = glm::dot(d, d);
+    if (d2 >= r2) continue;
+    const float f = falloff(std::sqrt(d2) / radius, brush.falloff) * std::clamp(brush.strength, 0.0f, 1.0f);
+    if (f <= 0.0f) continue;
+    fp.points.push_back(p);
+    fp.factor.push_back(f);
+  }
+  return fp;
+}
+
+std::vector<VertexChange> applyBrush(const Primitive& prim, const Topology& topology, const Footprint& fp,
+                                     const Brush& brush, uint16_t joint, const Rules& rules) {
+  std::vector<VertexChange> changes;
+  if (prim.influences == 0 || fp.points.empty()) return changes;
+  // The weight of `joint` at each footprint point after the brush.
+  std::vector<float> target(fp.points.size());
+  if (brush.mode == BrushMode::Smooth) {
+    // Averages over neighbours, iterated on a working copy of the joint's weight field so that
+    // several iterations spread as far as they would on the whole mesh.
+    std::unordered_map<uint32_t, float> field;
+    auto weightAt = [&](uint32_t point) {
+      auto it = field.find(point);
+      if (it != field.end()) return it->second;
+      const float w = weightOf(read(prim, topology.members[point][0]), joint);
+      field.emplace(point, w);
+      return w;
+    };
+    const int iterations = std::max(brush.smoothIterations, 1);
+    for (int it = 0; it < iterations; ++it) {
+      std::vector<float> next(fp.points.size());
+      for (size_t i = 0; i < fp.points.size(); ++i) {
+        const uint32_t p = fp.points[i];
+        const float w = weightAt(p);
+        const auto& nb = topology.neighbours[p];
+        if (nb.empty()) {
+          next[i] = w;
+          continue;
+        }
+        float avg = 0;
+        for (uint32_t q : nb) avg += weightAt(q);
+        avg /= static_cast<float>(nb.size());
+        next[i] = w + (avg - w) * fp.factor[i];
+      }
+      for (size_t i = 0; i < fp.points.size(); ++i) field[fp.points[i]] = next[i];
+    }
+    for (size_t i = 0; i < fp.points.size(); ++i) target[i] = field[fp.points[i]];
+  } else {
+    for (size_t i = 0; i < fp.points.size(); ++i) {
+      const float w = weightOf(read(prim, topology.members[fp.points[i]][0]), joint);
+      const float f = fp.factor[i];
+      switch (brush.mode) {
+        case BrushMode::Add: target[i] = w + f; break;
+        case BrushMode::Subtract: target[i] = w - f; break;
+        case BrushMode::Set: target[i] = w + (std::clamp(brush.value, 0.0f, 1.0f) - w) * f; break;
+        case BrushMode::Smooth: break;
+      }
+    }
+  }
+  for (size_t i = 0; i < fp.points.size(); ++i)
+    for (uint32_t v : topology.members[fp.points[i]]) {
+      VertexChange c;
+      c.vertex = v;
+      c.before = read(prim, v);
+      c.after = c.before;
+      setWeight(c.after, joint, target[i], rules);
+      if (c.after != c.before) changes.push_back(std::move(c));
+    }
+  return changes;
+}
+
+void applyChanges(Primitive& prim, const std::vector<VertexChange>& changes, bool undo) {
+  for (const auto& c : changes) write(prim, c.vertex, undo ? c.before : c.after);
+}
+
+}  // namespace skin::paint

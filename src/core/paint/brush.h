@@ -1,0 +1,53 @@
+#pragma once
+// Weight-paint brushes as pure functions: which surface points a dab reaches and how strongly
+// (the footprint, measured on the posed mesh the user sees), and what each brush does to the
+// selected joint's weight there. The caller turns the changes into one undoable edit per stroke.
+#include <cstdint>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "core/paint/influences.h"
+#include "core/paint/topology.h"
+
+namespace skin::paint {
+
+enum class BrushMode { Add, Subtract, Set, Smooth };
+enum class Falloff { Smooth, Linear, Constant };
+const char* brushModeName(BrushMode m);
+const char* falloffName(Falloff f);
+
+struct Brush {
+  BrushMode mode = BrushMode::Add;
+  Falloff falloff = Falloff::Smooth;
+  float strength = 0.5f;   // 0..1, per dab
+  float value = 1.0f;      // the weight Set moves toward
+  int smoothIterations = 1;
+};
+
+// 1 at the centre, 0 at the rim: smooth (smoothstep), linear, or constant (1 inside).
+float falloff(float distanceOverRadius, Falloff f);
+
+// Welded points within `radius` of `center` (world) on `posed` (per vertex, world), each with
+// strength x falloff. Sorted by point.
+struct Footprint {
+  std::vector<uint32_t> points;
+  std::vector<float> factor;
+};
+Footprint footprint(const Topology& topology, const std::vector<glm::vec3>& posed, const glm::vec3& center,
+                    float radius, const Brush& brush);
+
+struct VertexChange {
+  uint32_t vertex = 0;
+  Influences before, after;
+};
+
+// The changes a brush makes over a footprint to `joint`'s weight, for every vertex of each
+// point (seams stay welded). Vertices whose influences do not change are left out.
+std::vector<VertexChange> applyBrush(const Primitive& prim, const Topology& topology, const Footprint& footprint,
+                                     const Brush& brush, uint16_t joint, const Rules& rules);
+
+// Writes changes into the primitive (after, or before when undoing).
+void applyChanges(Primitive& prim, const std::vector<VertexChange>& changes, bool undo = false);
+
+}  // namespace skin::paint
