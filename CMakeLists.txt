@@ -40,6 +40,7 @@ add_library(skin_core STATIC
   src/core/gltf/document_check.cpp
   src/core/gltf/import.cpp
   src/core/gltf/export.cpp
+  src/core/gltf/save_edited.cpp
   src/core/rig/pose.cpp
   src/core/rig/ik.cpp
   src/core/rig/pose_file.cpp
@@ -76,7 +77,7 @@ set_source_files_properties(src/core/skinning/fast.cpp PROPERTIES COMPILE_OPTION
 add_subdirectory(src/render)
 add_subdirectory(src/app)
 
-add_executable(skinlab src/main.cpp src/cli/commands.cpp src/cli/render_command.cpp src/cli/view_command.cpp src/cli/args.cpp)
+add_executable(skinlab src/main.cpp src/cli/commands.cpp src/cli/render_command.cpp src/cli/view_command.cpp src/cli/weights_command.cpp src/cli/args.cpp)
 target_link_libraries(skinlab PRIVATE skin_core skin_render skin_viewer)
 
 if(SKINLAB_TESTS)

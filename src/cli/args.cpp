@@ -1,6 +1,7 @@
 #include "cli/args.h"
 
 #include <cctype>
+#include <iostream>
 
 namespace skin::cli {
 
@@ -46,6 +47,21 @@ std::optional<ParsedArgs> parseArgs(int argc, char** argv, int first, const std:
     }
   }
   return out;
+}
+
+bool wantsHelp(int argc, char** argv) {
+  for (int i = 2; i < argc; ++i)
+    if (std::string(argv[i]) == "--help" || std::string(argv[i]) == "-h") return true;
+  return false;
+}
+
+int usageError(const std::string& command, const std::string& message, const char* help) {
+  std::cerr << "skinlab " << command << ": " << message << "\n" << help;
+  return 2;
+}
+
+void printWarningLines(const std::vector<std::string>& lines) {
+  for (const auto& line : lines) std::cerr << "warning: " << line << "\n";
 }
 
 }  // namespace skin::cli

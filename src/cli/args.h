@@ -30,4 +30,10 @@ struct ParsedArgs {
 std::optional<ParsedArgs> parseArgs(int argc, char** argv, int first, const std::vector<OptionSpec>& specs,
                                     std::string& error);
 
+// Shared by the commands: `--help` anywhere after the command, a usage error (exit 2) with the
+// command's help, warnings on stderr.
+bool wantsHelp(int argc, char** argv);
+int usageError(const std::string& command, const std::string& message, const char* help);
+void printWarningLines(const std::vector<std::string>& lines);
+
 }  // namespace skin::cli

@@ -43,20 +43,6 @@ const char* kMakeRigsHelp =
     "  cylinder; animation 0 'twist' 0-180 degrees, 1 'bend' 0-150 degrees) and\n"
     "  eight_influences.glb (8 influences per vertex over JOINTS_0 and JOINTS_1).\n";
 
-bool wantsHelp(int argc, char** argv) {
-  for (int i = 2; i < argc; ++i)
-    if (std::string(argv[i]) == "--help" || std::string(argv[i]) == "-h") return true;
-  return false;
-}
-
-int usageError(const std::string& command, const std::string& message, const char* help) {
-  std::cerr << "skinlab " << command << ": " << message << "\n" << help;
-  return 2;
-}
-
-void printWarnings(const Warnings& w) {
-  for (const auto& line : w.items) std::cerr << "warning: " << line << "\n";
-}
 
 }  // namespace
 
@@ -85,6 +71,7 @@ void printUsage() {
                "  info MODEL                 what the model holds, and the importer's warnings\n"
                "  bake MODEL -o OUT.obj      the skinned mesh at a pose, as OBJ (see bake --help)\n"
                "  render MODEL -o OUT.png    a GPU-skinned picture, headless (see render --help)\n"
+               "  weights MODEL -o OUT.glb   smooth, normalize, prune, limit weights (see weights --help)\n"
                "  make-rigs [--output-dir D] write the project's own test rigs\n";
 }
 
@@ -97,7 +84,7 @@ int runInfo(int argc, char** argv) {
   Warnings warnings;
   auto model = importGltf(args->positional[0], warnings);
   if (!model) {
-    printWarnings(warnings);
+    printWarningLines(warnings.items);
     std::cerr << "error: " << model.error().message << "\n";
     return 1;
   }
@@ -141,7 +128,7 @@ int runBake(int argc, char** argv) {
   }
   Warnings warnings;
   auto model = importGltf(args->positional[0], warnings);
-  printWarnings(warnings);
+  printWarningLines(warnings.items);
   if (!model) return std::cerr << "error: " << model.error().message << "\n", 1;
   Pose pose = restPose(*model);
   if (auto a = args->get("--animation")) {

@@ -1,0 +1,102 @@
+// `skinlab weights MODEL [--smooth N] [--normalize] [--prune T] [--max-influences K] -o OUT`:
+// the viewer's whole-mesh weight operations, headless, saved with everything else kept.
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+
+#include "cli/args.h"
+#include "cli/commands.h"
+#include "core/gltf/import.h"
+#include "core/gltf/save_edited.h"
+#include "core/paint/mesh_ops.h"
+#include "core/util/text.h"
+
+namespace skin::cli {
+namespace {
+
+const char* kWeightsHelp =
+    "usage: skinlab weights MODEL [--smooth N] [--normalize] [--prune T] [--max-influences K]\n"
+    "                       [--force] -o OUT.glb|OUT.gltf\n"
+    "  Runs whole-mesh weight operations on every skinned primitive, in this order: smooth N\n"
+    "  iterations, normalize, prune weights below T (0..1), keep the K largest influences (1..32),\n"
+    "  then writes OUT with everything but the skin attributes as MODEL had it. OUT is never\n"
+    "  replaced unless --force is given, and never MODEL itself.\n";
+
+}  // namespace
+
+int runWeights(int argc, char** argv) {
+  if (wantsHelp(argc, argv)) return std::cout << kWeightsHelp, 0;
+  std::string error;
+  auto args = parseArgs(argc, argv, 2,
+                        {{"--smooth", true, "N"},
+                         {"--normalize", false, ""},
+                         {"--prune", true, "T"},
+                         {"--max-influences", true, "K"},
+                         {"--force", false, ""},
+                         {"--output", true, "OUT"}},
+                        error);
+  if (!args) return usageError("weights", error, kWeightsHelp);
+  if (args->positional.size() != 1) return usageError("weights", "expected one MODEL (.gltf or .glb)", kWeightsHelp);
+  if (!args->has("--output")) return usageError("weights", "missing -o OUT.glb", kWeightsHelp);
+  const std::string in = args->positional[0], out = *args->get("--output");
+  const auto ext = std::filesystem::path(out).extension();
+  if (ext != ".glb" && ext != ".gltf") return usageError("weights", "-o '" + out + "': expected a .glb or .gltf name", kWeightsHelp);
+  int smooth = 0, limitTo = 0;
+  float prune = -1;
+  if (auto v = args->get("--smooth"); v && (!parseIndex(*v, smooth) || smooth > 10000))
+    return usageError("weights", "--smooth '" + *v + "': expected a whole number of iterations", kWeightsHelp);
+  if (auto v = args->get("--max-influences"); v && (!parseIndex(*v, limitTo) || limitTo < 1 || limitTo > 32))
+    return usageError("weights", "--max-influences '" + *v + "': expected 1 to 32", kWeightsHelp);
+  if (auto v = args->get("--prune")) {
+    char* end = nullptr;
+    prune = std::strtof(v->c_str(), &end);
+    if (v->empty() || *end || !(prune >= 0.0f && prune <= 1.0f))
+      return usageError("weights", "--prune '" + *v + "': expected a weight from 0 to 1", kWeightsHelp);
+  }
+  std::error_code ec;
+  if (std::filesystem::equivalent(in, out, ec))
+    return std::cerr << "error: " << out << ": that is the model itself; write a new file (the viewer's Save replaces it)\n", 1;
+  if (std::filesystem::exists(out, ec) && !args->has("--force"))
+    return std::cerr << "error: " << out << ": the file exists; add --force to replace it\n", 1;
+
+  Warnings warnings;
+  auto model = importGltf(in, warnings);
+  printWarningLines(warnings.items);
+  if (!model) return std::cerr << "error: " << model.error().message << "\n", 1;
+  paint::Rules rules;
+  rules.maxInfluences = 0;  // no limit unless asked
+  size_t primitives = 0, changed[4] = {0, 0, 0, 0};
+  for (auto& mesh : model->meshes)
+    for (auto& prim : mesh.primitives) {
+      if (prim.influences == 0) continue;
+      ++primitives;
+      if (smooth > 0) {
+        const auto c = paint::smoothAll(prim, paint::buildTopology(prim), smooth, rules);
+        changed[0] += c.size();
+        paint::applyChanges(prim, c);
+      }
+      if (args->has("--normalize")) {
+        const auto c = paint::normalizeAll(prim, rules);
+        changed[1] += c.size();
+        paint::applyChanges(prim, c);
+      }
+      if (prune >= 0) {
+        const auto c = paint::pruneAll(prim, prune, rules);
+        changed[2] += c.size();
+        paint::applyChanges(prim, c);
+      }
+      if (limitTo > 0) {
+        const auto c = paint::limitAll(prim, limitTo, rules);
+        changed[3] += c.size();
+        paint::applyChanges(prim, c);
+      }
+    }
+  if (primitives == 0) std::cerr << "warning: " << in << ": no skinned primitive; the file is written unchanged\n";
+  if (Status s = saveEdited(in, *model, out); !s) return std::cerr << "error: " << s.error().message << "\n", 1;
+  std::cout << out << ": " << primitives << " skinned primitive(s); vertices changed: smooth " << changed[0]
+            << ", normalize " << changed[1] << ", prune " << changed[2] << ", limit " << changed[3] << "\n";
+  return 0;
+}
+
+}  // namespace skin::cli

@@ -1,0 +1,302 @@
+#include "core/gltf/save_edited.h"
+
+#include <algorithm>
+#include <cstring>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "core/gltf/safe_fs.h"
+#include "core/mesh/obj_writer.h"
+#include "core/paint/influences.h"
+
+namespace skin {
+namespace {
+
+namespace fs = std::filesystem;
+using Json = nlohmann::ordered_json;
+using Bytes = std::vector<unsigned char>;
+
+const char* kB64 = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+
+std::string base64(const Bytes& b) {
+  std::string out;
+  out.reserve((b.size() + 2) / 3 * 4);
+  for (size_t i = 0; i < b.size(); i += 3) {
+    const uint32_t v = (uint32_t(b[i]) << 16) | (i + 1 < b.size() ? uint32_t(b[i + 1]) << 8 : 0) |
+                       (i + 2 < b.size() ? uint32_t(b[i + 2]) : 0);
+    out += kB64[(v >> 18) & 63];
+    out += kB64[(v >> 12) & 63];
+    out += i + 1 < b.size() ? kB64[(v >> 6) & 63] : '=';
+    out += i + 2 < b.size() ? kB64[v & 63] : '=';
+  }
+  return out;
+}
+
+bool unbase64(const std::string& s, Bytes& out) {
+  int value[256];
+  std::fill(std::begin(value), std::end(value), -1);
+  for (int i = 0; i < 64; ++i) value[static_cast<unsigned char>(kB64[i])] = i;
+  uint32_t acc = 0;
+  int bits = 0;
+  for (char c : s) {
+    if (c == '=') break;
+    const int v = value[static_cast<unsigned char>(c)];
+    if (v < 0) return false;
+    acc = (acc << 6) | static_cast<uint32_t>(v);
+    bits += 6;
+    if (bits >= 8) {
+      bits -= 8;
+      out.push_back(static_cast<unsigned char>((acc >> bits) & 0xFF));
+    }
+  }
+  return true;
+}
+
+bool isDataUri(const std::string& u) { return u.rfind("data:", 0) == 0; }
+
+void pad4(Bytes& b, unsigned char with = 0) {
+  while (b.size() % 4) b.push_back(with);
+}
+
+std::string mimeOf(const std::string& uri) {
+  std::string ext = fs::path(uri).extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (ext == ".png") return "image/png";
+  if (ext == ".jpg" || ext == ".jpeg") return "image/jpeg";
+  if (ext == ".webp") return "image/webp";
+  if (ext == ".ktx2") return "image/ktx2";
+  return "application/octet-stream";
+}
+
+struct Source {
+  Json json;
+  Bytes bin;          // the GLB's BIN chunk (empty for .gltf)
+  bool glb = false;
+  ResourceRoot root;  // the source's folder
+};
+
+Result<Source> readSource(const std::string& path) {
+  Source s;
+  const std::string name = fs::path(path).filename().string();
+  Bytes bytes;
+  if (auto e = readWholeFile(path, bytes); !e.empty()) return Error{name + ": " + e};
+  std::error_code ec;
+  s.root.folder = fs::weakly_canonical(fs::absolute(path, ec).parent_path(), ec).string();
+  std::string text;
+  s.glb = bytes.size() >= 12 && std::memcmp(bytes.data(), "glTF", 4) == 0;
+  if (s.glb) {
+    auto u32 = [&](size_t at) {
+      uint32_t v;
+      std::memcpy(&v, bytes.data() + at, 4);
+      return v;
+    };
+    size_t at = 12;
+    while (at + 8 <= bytes.size()) {
+      const uint32_t len = u32(at), type = u32(at + 4);
+      if (at + 8 + len > bytes.size()) return Error{name + ": a GLB chunk runs past the end of the file"};
+      if (type == 0x4E4F534Au) text.assign(reinterpret_cast<const char*>(bytes.data() + at + 8), len);
+      else if (type == 0x004E4942u && s.bin.empty()) s.bin.assign(bytes.begin() + at + 8, bytes.begin() + at + 8 + len);
+      at += 8 + len;
+    }
+  } else {
+    text.assign(bytes.begin(), bytes.end());
+  }
+  s.json = Json::parse(text, nullptr, false);
+  if (s.json.is_discarded() || !s.json.is_object()) return Error{name + ": the JSON cannot be read again"};
+  return s;
+}
+
+// A buffer's or image's bytes from wherever the source keeps them.
+Result<Bytes> resolve(const Source& s, const Json& object, bool isGlbBuffer0, const std::string& where) {
+  if (isGlbBuffer0) return s.bin;
+  const std::string uri = object.value("uri", std::string());
+  Bytes out;
+  if (isDataUri(uri)) {
+    const auto comma = uri.find(',');
+    if (comma == std::string::npos || !unbase64(uri.substr(comma + 1), out)) return Error{where + ": the data URI cannot be decoded"};
+    return out;
+  }
+  if (auto e = readResource(s.root, (fs::path(s.root.folder) / uri).string(), out); !e.empty())
+    return Error{where + ": " + e};
+  return out;
+}
+
+}  // namespace
+
+Status saveEdited(const std::string& sourcePath, const Model& model, const std::string& out) {
+  auto src = readSource(sourcePath);
+  if (!src) return src.error();
+  Source& s = *src;
+  Json& j = s.json;
+  const std::string outName = fs::path(out).filename().string();
+  const bool toGlb = fs::path(out).extension() == ".glb";
+  std::error_code ec;
+  const std::string outFolder = fs::weakly_canonical(fs::absolute(out, ec).parent_path(), ec).string();
+  const bool sameFolder = outFolder == s.root.folder;
+
+  if (!j.contains("buffers") || !j["buffers"].is_array()) j["buffers"] = Json::array();
+  if (!j.contains("bufferViews") || !j["bufferViews"].is_array()) j["bufferViews"] = Json::array();
+  if (!j.contains("accessors") || !j["accessors"].is_array()) j["accessors"] = Json::array();
+  Json& buffers = j["buffers"];
+
+  // The new skin data, in one blob that becomes its own buffer (or the tail of the BIN chunk).
+  Bytes blob;
+  struct View {
+    size_t offset, length;
+  };
+  std::vector<View> views;
+  auto addView = [&](const void* data, size_t length) {
+    pad4(blob);
+    views.push_back({blob.size(), length});
+    const auto* p = static_cast<const unsigned char*>(data);
+    blob.insert(blob.end(), p, p + length);
+    return views.size() - 1;
+  };
+  // Accessors are added after we know which buffer the blob lands in; remember them.
+  struct NewAccessor {
+    size_t view;
+    int componentType;
+    size_t count;
+  };
+  std::vector<NewAccessor> accessors;
+  struct Attribute {
+    size_t mesh, primitive;
+    std::string name;
+    size_t accessor;  // index into `accessors`
+  };
+  std::vector<Attribute> attributes;
+
+  if (j.contains("meshes") && j["meshes"].is_array()) {
+    for (size_t m = 0; m < model.meshes.size() && m < j["meshes"].size(); ++m) {
+      Json& jm = j["meshes"][m];
+      if (!jm.contains("primitives")) continue;
+      for (size_t p = 0; p < model.meshes[m].primitives.size() && p < jm["primitives"].size(); ++p) {
+        const Primitive& prim = model.meshes[m].primitives[p];
+        Json& attrs = jm["primitives"][p]["attributes"];
+        if (prim.influences == 0 || !attrs.is_object() || !attrs.contains("JOINTS_0")) continue;
+        const size_t n = prim.vertexCount();
+        size_t most = 1;
+        for (size_t v = 0; v < n; ++v) most = std::max(most, paint::read(prim, v).size());
+        const size_t sets = (most + 3) / 4;
+        std::vector<std::vector<uint16_t>> js(sets, std::vector<uint16_t>(n * 4, 0));
+        std::vector<std::vector<float>> ws(sets, std::vector<float>(n * 4, 0.0f));
+        for (size_t v = 0; v < n; ++v) {
+          const auto list = paint::read(prim, v);  // largest first; a vertex following the root: zeros
+          for (size_t k = 0; k < list.size(); ++k) {
+            js[k / 4][v * 4 + k % 4] = list[k].joint;
+            ws[k / 4][v * 4 + k % 4] = list[k].weight;
+          }
+        }
+        for (int k = 0; attrs.contains("JOINTS_" + std::to_string(k)) || attrs.contains("WEIGHTS_" + std::to_string(k)); ++k) {
+          attrs.erase("JOINTS_" + std::to_string(k));
+          attrs.erase("WEIGHTS_" + std::to_string(k));
+        }
+        for (size_t k = 0; k < sets; ++k) {
+          accessors.push_back({addView(js[k].data(), js[k].size() * 2), 5123, n});
+          attributes.push_back({m, p, "JOINTS_" + std::to_string(k), accessors.size() - 1});
+          accessors.push_back({addView(ws[k].data(), ws[k].size() * 4), 5126, n});
+          attributes.push_back({m, p, "WEIGHTS_" + std::to_string(k), accessors.size() - 1});
+        }
+      }
+    }
+  }
+
+  Bytes bin;  // the output's BIN chunk (.glb)
+  size_t blobBuffer = 0, blobBase = 0;
+  if (toGlb) {
+    // Every buffer into one BIN chunk, in order; bufferViews move with their buffer.
+    std::vector<size_t> base(buffers.size(), 0);
+    for (size_t b = 0; b < buffers.size(); ++b) {
+      auto bytes = resolve(s, buffers[b], s.glb && b == 0 && !buffers[b].contains("uri"), "buffers[" + std::to_string(b) + "]");
+      if (!bytes) return bytes.error();
+      pad4(bin);
+      base[b] = bin.size();
+      bin.insert(bin.end(), bytes->begin(), bytes->end());
+    }
+    for (auto& bv : j["bufferViews"]) {
+      const size_t b = bv.value("buffer", 0);
+      bv["buffer"] = 0;
+      bv["byteOffset"] = bv.value("byteOffset", size_t(0)) + (b < base.size() ? base[b] : 0);
+    }
+    // External or data-URI images go into the chunk too.
+    if (j.contains("images") && j["images"].is_array())
+      for (size_t i = 0; i < j["images"].size(); ++i) {
+        Json& im = j["images"][i];
+        if (!im.contains("uri")) continue;
+        auto bytes = resolve(s, im, false, "images[" + std::to_string(i) + "]");
+        if (!bytes) return bytes.error();
+        pad4(bin);
+        Json view = {{"buffer", 0}, {"byteOffset", bin.size()}, {"byteLength", bytes->size()}};
+        bin.insert(bin.end(), bytes->begin(), bytes->end());
+        const std::string uri = im["uri"];
+        im["mimeType"] = isDataUri(uri) ? uri.substr(5, uri.find(';') - 5) : mimeOf(uri);
+        im.erase("uri");
+        im["bufferView"] = j["bufferViews"].size();
+        j["bufferViews"].push_back(view);
+      }
+    pad4(bin);
+    blobBase = bin.size();
+    bin.insert(bin.end(), blob.begin(), blob.end());
+    pad4(bin);
+    buffers = Json::array({Json{{"byteLength", bin.size()}}});
+    blobBuffer = 0;
+  } else {
+    for (size_t b = 0; b < buffers.size(); ++b) {
+      Json& buf = buffers[b];
+      const bool glbBin = s.glb && b == 0 && !buf.contains("uri");
+      const std::string uri = buf.value("uri", std::string());
+      if (!glbBin && (isDataUri(uri) || sameFolder)) continue;  // stays as the file had it
+      auto bytes = resolve(s, buf, glbBin, "buffers[" + std::to_string(b) + "]");
+      if (!bytes) return bytes.error();
+      buf["uri"] = "data:application/octet-stream;base64," + base64(*bytes);
+    }
+    if (!sameFolder && j.contains("images") && j["images"].is_array())
+      for (size_t i = 0; i < j["images"].size(); ++i) {
+        Json& im = j["images"][i];
+        if (!im.contains("uri") || isDataUri(im["uri"])) continue;
+        auto bytes = resolve(s, im, false, "images[" + std::to_string(i) + "]");
+        if (!bytes) return bytes.error();
+        im["uri"] = "data:" + mimeOf(im["uri"]) + ";base64," + base64(*bytes);
+      }
+    if (!blob.empty()) {
+      blobBuffer = buffers.size();
+      buffers.push_back(Json{{"byteLength", blob.size()}, {"uri", "data:application/octet-stream;base64," + base64(blob)}});
+    }
+  }
+  // The new bufferViews and accessors, then the attributes that name them.
+  const size_t firstView = j["bufferViews"].size();
+  for (const auto& v : views)
+    j["bufferViews"].push_back(Json{{"buffer", blobBuffer}, {"byteOffset", blobBase + v.offset}, {"byteLength", v.length},
+                                    {"target", 34962}});
+  const size_t firstAccessor = j["accessors"].size();
+  for (const auto& a : accessors)
+    j["accessors"].push_back(Json{{"bufferView", firstView + a.view}, {"componentType", a.componentType},
+                                  {"count", a.count}, {"type", "VEC4"}});
+  for (const auto& at : attributes)
+    j["meshes"][at.mesh]["primitives"][at.primitive]["attributes"][at.name] = firstAccessor + at.accessor;
+
+  std::string text = j.dump();
+  std::string file;
+  if (toGlb) {
+    while (text.size() % 4) text += ' ';
+    const uint32_t total = static_cast<uint32_t>(12 + 8 + text.size() + (bin.empty() ? 0 : 8 + bin.size()));
+    auto put = [&](uint32_t v) { file.append(reinterpret_cast<const char*>(&v), 4); };
+    file.append("glTF", 4);
+    put(2);
+    put(total);
+    put(static_cast<uint32_t>(text.size()));
+    put(0x4E4F534Au);
+    file += text;
+    if (!bin.empty()) {
+      put(static_cast<uint32_t>(bin.size()));
+      put(0x004E4942u);
+      file.append(reinterpret_cast<const char*>(bin.data()), bin.size());
+    }
+  } else {
+    file = j.dump(2) + "\n";
+  }
+  if (Status st = writeFileAtomic(out, file); !st) return Error{outName + ": " + st.error().message};
+  return Ok{};
+}
+
+}  // namespace skin
