@@ -258,7 +258,10 @@ struct Converter {
         ++renormalized;
         if (std::abs(sum - 1.0) > std::abs(worst - 1.0)) worst = static_cast<float>(sum);
       }
-      for (int s = 0; s < k; ++s) w[s] = static_cast<float>(w[s] / sum);
+      // Rows already at 1 within float rounding stay as written, so that weights saved by
+      // skinlab (or any tool) load back bit for bit.
+      if (std::abs(sum - 1.0) > 1e-6)
+        for (int s = 0; s < k; ++s) w[s] = static_cast<float>(w[s] / sum);
     }
     if (negative) warn(pw + ": " + std::to_string(negative) + " negative weights set to 0");
     if (renormalized)

@@ -2,6 +2,7 @@
 
 #include <cerrno>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <sys/stat.h>
@@ -69,6 +70,8 @@ Status writeFileAtomic(const std::string& path, const std::string& contents) {
   }
   // The temporary file is created 0600; give it the usual permissions before it appears.
   ::chmod(name.data(), 0644);
+  // For the test that a process killed between writing and renaming leaves the target intact.
+  if (const char* crash = std::getenv("SKINLAB_TEST_DIE_BEFORE_RENAME"); crash && *crash == '1') ::_exit(86);
   if (std::rename(name.data(), path.c_str()) != 0) {
     int e = errno;
     ::unlink(name.data());
