@@ -62,6 +62,7 @@ add_library(skin_core STATIC
   src/core/mesh/obj_writer.cpp
   src/core/mesh/measure.cpp
   src/core/mesh/bounds.cpp
+  src/core/mesh/raycast.cpp
   src/core/rig/generate.cpp
   src/core/model_info.cpp
 )

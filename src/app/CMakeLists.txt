@@ -27,11 +27,13 @@ add_library(skin_app STATIC
   settings.cpp
   file_listing.cpp
   viewer_state.cpp
+  paint_session.cpp
   viewport_input.cpp
   panels/layout.cpp
   panels/menu_bar.cpp
   panels/joint_tree.cpp
   panels/inspector.cpp
+  panels/paint_panel.cpp
   panels/status_bar.cpp
   panels/file_browser.cpp
   panels/overlays.cpp

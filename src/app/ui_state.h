@@ -12,7 +12,7 @@
 
 namespace skin::app {
 
-enum class BrowseFor { None, OpenModel, LoadPose, SavePose, ExportKeys };
+enum class BrowseFor { None, OpenModel, LoadPose, SavePose, ExportKeys, SaveModel };
 
 struct FileBrowserState {
   BrowseFor purpose = BrowseFor::None;

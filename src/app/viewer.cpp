@@ -109,6 +109,7 @@ class Viewer {
   bool realInput_ = false;
   bool closeRequested_ = false;  // the script asked to close the window as a user would
   std::string lastRenderError_;
+  std::vector<std::vector<paint::Influences>> markedWeights_;  // `mark-weights`, per primitive
   int letterAt_[512] = {};  // the letter a physical key gives in the user's layout (0: itself)  // a script that lets the devices through (tests driving X with xdotool)
   std::vector<double> frameTimes_;
 };
@@ -258,7 +259,7 @@ int Viewer::run() {
       // A script's `quit` ends the run; a window close (real, or a script's close-window)
       // with unsaved pose edits asks first.
       const bool asked = script_ && !closeRequested_;
-      if (asked || s_.discardConfirmed || !s_.history.modified()) break;
+      if (asked || s_.discardConfirmed || !unsavedEdits(s_)) break;
       ui_.confirmQuit = true;
     }
     const auto now = std::chrono::steady_clock::now();
@@ -363,7 +364,7 @@ void Viewer::frame(float dt) {
     const std::string path = s_.pendingOpen;
     s_.pendingOpen.clear();
     // Unsaved pose edits: ask first (scripts meet the same question; `command open` skips it).
-    if (s_.history.modified() && !s_.discardConfirmed) {
+    if (unsavedEdits(s_) && !s_.discardConfirmed) {
       s_.openAfterConfirm = path;
       ui_.confirmQuit = true;
     } else {
@@ -371,6 +372,25 @@ void Viewer::frame(float dt) {
       open(path);
     }
   }
+  // Saving: Ctrl+S over the model's own file (Save As for the built-in rig), or the dialog's choice.
+  if (s_.saveRequested) {
+    s_.saveRequested = false;
+    if (s_.path.empty()) ui::openBrowser(ui_, BrowseFor::SaveModel, ".");
+    else if (Status st = saveModel(s_, s_.path); !st) s_.error = st.error().message;
+  }
+  if (!s_.saveAsPath.empty()) {
+    const std::string path = s_.saveAsPath;
+    s_.saveAsPath.clear();
+    if (Status st = saveModel(s_, path); !st) s_.error = st.error().message;
+    else {
+      s_.settings.addRecent(std::filesystem::absolute(path).lexically_normal().string());
+      updateTitle();
+    }
+  }
+  // Painted vertices go to the GPU: only the ranges that changed.
+  for (const WeightTouch& t : s_.doc.touched)
+    gpu_->updateInfluences(s_.doc.model, s_.draws, t.mesh, t.primitive, t.first, t.last);
+  s_.doc.touched.clear();
   if (gpuPoseVersion_ != s_.poseVersion) {
     gpu_->update(s_.doc.model, s_.doc.pose);
     gpuPoseVersion_ = s_.poseVersion;
@@ -399,6 +419,8 @@ void Viewer::renderViewports(const std::vector<ui::ViewportRect>& viewports) {
   for (const auto& v : viewports) {
     render::DrawSettings d;
     d.method = v.method;
+    d.weightView = s_.paintMode && s_.paint.showWeights && s_.selected >= 0 && !s_.view.difference;
+    d.weightNode = s_.selected;
     d.skeleton = s_.view.skeleton;
     d.selectedNode = s_.selected;
     d.exposure = s_.view.exposure;
@@ -574,6 +596,53 @@ Status Viewer::command(const std::string& n, const std::string& a) {
   } else if (n == "close-window") {
     closeRequested_ = true;
     glfwSetWindowShouldClose(window_, GLFW_TRUE);
+  } else if (n == "paint") {
+    s_.paintMode = parseOnOff(a, s_.paintMode);
+  } else if (n == "brush") {
+    const std::map<std::string, paint::BrushMode> modes = {{"add", paint::BrushMode::Add},
+                                                           {"subtract", paint::BrushMode::Subtract},
+                                                           {"set", paint::BrushMode::Set},
+                                                           {"smooth", paint::BrushMode::Smooth}};
+    auto it = modes.find(a);
+    if (it == modes.end()) return Error{"brush needs add, subtract, set or smooth"};
+    s_.paint.brush.mode = it->second;
+  } else if (n == "strength" || n == "radius" || n == "weight") {
+    if (!number(f) || f < 0) return Error{n + " needs a number"};
+    if (n == "strength") s_.paint.brush.strength = std::min(f, 1.0f);
+    else if (n == "radius") s_.paint.radiusPixels = f;
+    else s_.paint.brush.value = std::min(f, 1.0f);
+  } else if (n == "mirror") {
+    s_.paint.mirror = parseOnOff(a, s_.paint.mirror);
+  } else if (n == "lock" || n == "unlock") {
+    const int node = findNode(s_, a), skin = activeSkin(s_);
+    if (node < 0 || skin < 0) return Error{"no joint '" + a + "'"};
+    const auto& joints = s_.doc.model.skins[skin].joints;
+    auto it = std::find(joints.begin(), joints.end(), node);
+    if (it == joints.end()) return Error{"'" + a + "' is not a joint of the skin"};
+    const auto slot = static_cast<uint16_t>(it - joints.begin());
+    if (n == "lock") s_.paint.rules.locked.insert(slot);
+    else s_.paint.rules.locked.erase(slot);
+  } else if (n == "weights-op") {
+    const std::map<std::string, PaintSession::Operation> ops = {{"normalize", PaintSession::Operation::Normalize},
+                                                                {"prune", PaintSession::Operation::Prune},
+                                                                {"smooth", PaintSession::Operation::Smooth},
+                                                                {"limit", PaintSession::Operation::Limit}};
+    auto it = ops.find(a);
+    if (it == ops.end()) return Error{"weights-op needs normalize, prune, smooth or limit"};
+    s_.painter->applyToAll(s_, it->second);
+  } else if (n == "fill") {
+    s_.painter->floodFill(s_, nullptr, s_.paint.brush.value);
+  } else if (n == "save") {
+    if (a.empty()) s_.saveRequested = true;
+    else s_.saveAsPath = a;  // as the Save As dialog does (it has asked about replacing)
+  } else if (n == "mark-weights") {
+    markedWeights_.clear();
+    for (const auto& m : s_.doc.model.meshes)
+      for (const auto& p : m.primitives) {
+        std::vector<paint::Influences> rows;
+        for (size_t v = 0; v < p.vertexCount(); ++v) rows.push_back(paint::read(p, v));
+        markedWeights_.push_back(std::move(rows));
+      }
   } else if (n == "save-settings") {
     saveSettings();  // scripted runs leave the settings alone unless told
   } else if (n == "real-input") {
@@ -633,6 +702,39 @@ std::string Viewer::state(const std::string& n) {
     return std::to_string(w) + "x" + std::to_string(h);
   }
   if (n == "prompt") return ui_.prompt;
+  if (n == "paint") return onOff(s_.paintMode);
+  if (n == "weights_modified") return s_.weightsModified ? "true" : "false";
+  if (n == "weights_at_mark" || n == "changed_outside_stroke") {
+    // Compared with `mark-weights`; "outside": changed vertices farther from every dab of the
+    // last stroke than its radius (on the posed surface), which must be none.
+    size_t i = 0, changed = 0, outside = 0;
+    const auto& path = s_.painter->strokePath();
+    const float r = s_.painter->strokeRadius() * 1.001f;
+    s_.painter->refresh(s_);
+    for (size_t m = 0; m < s_.doc.model.meshes.size(); ++m)
+      for (size_t p = 0; p < s_.doc.model.meshes[m].primitives.size(); ++p, ++i) {
+        const Primitive& prim = s_.doc.model.meshes[m].primitives[p];
+        if (i >= markedWeights_.size() || markedWeights_[i].size() != prim.vertexCount()) return "no mark";
+        const std::vector<glm::vec3>* posed = nullptr;
+        for (size_t d = 0; d < s_.draws.size(); ++d)
+          if (s_.doc.model.nodes[s_.draws[d].node].mesh == static_cast<int>(m) && s_.draws[d].primitive == static_cast<int>(p))
+            posed = &s_.painter->posed()[d].positions;
+        for (size_t v = 0; v < prim.vertexCount(); ++v) {
+          const auto now = paint::read(prim, v);
+          const auto& then = markedWeights_[i][v];
+          bool same = now.size() == then.size();
+          for (size_t k = 0; same && k < now.size(); ++k)
+            same = now[k].joint == then[k].joint && std::abs(now[k].weight - then[k].weight) <= 1e-6f;
+          if (same) continue;
+          ++changed;
+          bool near = false;
+          for (const auto& c : path) near = near || (posed && glm::length((*posed)[v] - c) <= r);
+          if (!near) ++outside;
+        }
+      }
+    if (n == "weights_at_mark") return changed == 0 ? "true" : "false";
+    return std::to_string(outside);
+  }
   if (n.rfind("widget:", 0) == 0) {  // where a widget was drawn, for debugging scripts
     auto it = ui_.widgets.find(n.substr(7));
     return it == ui_.widgets.end() ? "none" : std::to_string(std::lround(it->second.x)) + " " + std::to_string(std::lround(it->second.y));

@@ -7,7 +7,9 @@
 
 #include "core/anim/record.h"
 #include "core/anim/sample.h"
+#include "core/gltf/export.h"
 #include "core/gltf/import.h"
+#include "core/gltf/save_edited.h"
 #include "core/mesh/obj_writer.h"
 #include "core/rig/generate.h"
 #include "core/rig/pose_file.h"
@@ -60,6 +62,10 @@ void adoptModel(ViewerState& s, LoadedModel loaded, const std::string& path) {
   if (!s.doc.model.animations.empty()) setAnimation(s, 0);
   s.view.differenceScale = 0.01f * s.modelSize;
   s.comparer = std::make_shared<const MethodComparer>(s.doc.model, s.draws);
+  s.painter->clearCaches();
+  s.weightsModified = false;
+  s.poseEditsUnsaved = false;
+  s.doc.touched.clear();
   s.comparison = MethodComparison{};
   s.comparisonVersion = 0;
   ++s.modelVersion;
@@ -68,12 +74,21 @@ void adoptModel(ViewerState& s, LoadedModel loaded, const std::string& path) {
 
 void poseChanged(ViewerState& s) { ++s.poseVersion; }
 
+void weightsChanged(ViewerState& s) {
+  // Vertices that gained weights no longer follow the root (and the reverse): resolve again.
+  s.draws = skinnedDraws(s.doc.model);
+  ++s.weightVersion;
+  ++s.poseVersion;  // the deformation changed: the comparison and the GPU follow
+  s.comparer.reset();
+}
+
 namespace {
 
 // A pose change the user made: playback stops (it would replace the edit at once) and the next
 // time change keeps the edit reachable by undo.
 void userEdited(ViewerState& s) {
   s.editedSinceSample = true;
+  s.poseEditsUnsaved = true;
   s.player.pause();
 }
 
@@ -130,15 +145,45 @@ void resetToBind(ViewerState& s) {
 // Undo and redo wait for a drag to end: the drag rebuilds the pose from its start, which would
 // bring an undone edit back without a way to undo it again.
 bool undo(ViewerState& s) {
-  if (gestureActive(s) || !s.history.undo(s.doc)) return false;
+  const size_t touched = s.doc.touched.size();
+  if (gestureActive(s) || s.painter->stroking() || !s.history.undo(s.doc)) return false;
+  if (s.doc.touched.size() != touched) {  // a weight edit
+    weightsChanged(s);
+    s.weightsModified = true;
+  } else {
+    s.poseEditsUnsaved = true;
+  }
   poseChanged(s);
   return true;
 }
 
 bool redo(ViewerState& s) {
-  if (gestureActive(s) || !s.history.redo(s.doc)) return false;
+  const size_t touched = s.doc.touched.size();
+  if (gestureActive(s) || s.painter->stroking() || !s.history.redo(s.doc)) return false;
+  if (s.doc.touched.size() != touched) {
+    weightsChanged(s);
+    s.weightsModified = true;
+  } else {
+    s.poseEditsUnsaved = true;
+  }
   poseChanged(s);
   return true;
+}
+
+bool unsavedEdits(const ViewerState& s) { return s.weightsModified || s.poseEditsUnsaved; }
+
+Status saveModel(ViewerState& s, const std::string& path) {
+  if (path.empty()) return Error{"the built-in rig has no file yet: use File > Save As"};
+  Status st = s.path.empty() ? exportGltf(s.doc.model, path) : saveEdited(s.path, s.doc.model, path);
+  if (!st) return st;
+  s.weightsModified = false;
+  if (path != s.path) {
+    s.path = path;
+    s.displayName = std::filesystem::path(path).filename().string();
+    s.doc.model.path = path;
+  }
+  s.info = "Saved " + path;
+  return Ok{};
 }
 
 void beginPoseGesture(ViewerState& s) {
@@ -243,6 +288,7 @@ Status savePoseFile(ViewerState& s, const std::string& path, bool overwrite) {
     return Error{path + ": the file exists; confirm to replace it"};
   if (Status st = savePose(s.doc.model, s.doc.pose, path); !st) return st;
   s.history.markSaved();
+  s.poseEditsUnsaved = false;
   s.info = "Saved pose to " + path;
   return Ok{};
 }
@@ -257,7 +303,8 @@ Status loadPoseFile(ViewerState& s, const std::string& path) {
 }
 
 void refreshComparison(ViewerState& s) {
-  if (s.comparisonVersion == s.poseVersion) return;
+  // Mid-stroke the figures wait for the stroke to end (the rest volume depends on the weights).
+  if (s.comparisonVersion == s.poseVersion || s.painter->stroking()) return;
   if (!s.comparer) s.comparer = std::make_shared<const MethodComparer>(s.doc.model, s.draws);
   s.comparison = s.comparer->compare(s.doc.model, s.draws, s.doc.pose);
   s.comparisonVersion = s.poseVersion;

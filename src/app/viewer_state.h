@@ -11,6 +11,7 @@
 #include "app/animation_player.h"
 #include "app/joint_drag.h"
 #include "app/orbit_controller.h"
+#include "app/paint_session.h"
 #include "app/settings.h"
 #include "core/doc/document.h"
 #include "core/mesh/bounds.h"
@@ -52,7 +53,7 @@ LoadedModel builtInCandyWrapper();
 
 // The drag in progress in the viewport, from press to release.
 struct Gesture {
-  enum class Kind { None, Orbit, Pan, Rotate, Ik, Click } kind = Kind::None;
+  enum class Kind { None, Orbit, Pan, Rotate, Ik, Click, Paint } kind = Kind::None;
   std::optional<RotateGesture> rotate;
   std::optional<IkGesture> ik;
   glm::vec2 pressAt{0.0f}, last{0.0f};
@@ -114,12 +115,38 @@ struct ViewerState {
   std::string pendingOpen;
   bool frameRequested = false;  // F
   bool quitRequested = false;
+  bool saveRequested = false;     // Ctrl+S: write the model (Save As when it has no file yet)
+  std::string saveAsPath;         // Save As chosen in the dialog
   bool discardConfirmed = false;  // the user agreed to drop unsaved pose edits (quit, open)
   std::string openAfterConfirm;   // a model to open once the user agrees
   Pose mark;                      // `command mark` in scripts: a pose to compare against
 
   Settings settings;
+
+  // Weight painting.
+  bool paintMode = false;
+  PaintSettings paint;
+  std::shared_ptr<PaintSession> painter = std::make_shared<PaintSession>();
+  size_t weightVersion = 1;       // bumps with every weight change (live dabs, undo, operations)
+  bool weightsModified = false;   // weight edits since the model was opened or saved
+  bool poseEditsUnsaved = false;  // pose edits since the last Save Pose
+  RayHit hover;                   // the surface under the pointer (paint mode)
+  int hoverViewport = -1;
+  glm::vec2 hoverAt{-1.0f};
+  glm::vec3 hoverEye{0.0f};
+  size_t hoverVersion = 0;
+  float hoverRadius = 0;          // the brush radius there, model units
+  glm::vec2 lastDab{-1e9f};
 };
+
+// Weights changed (a dab, an operation, undo): skinned draws, the comparison and the posed
+// surface follow.
+void weightsChanged(ViewerState& s);
+// Edits that quitting or opening another model would lose (asked about first).
+bool unsavedEdits(const ViewerState& s);
+// Writes the model with its painted weights: over its own file (Save) or to `path` (Save As,
+// which then becomes the document's file). The built-in rig has no file: Save As only.
+Status saveModel(ViewerState& s, const std::string& path);
 
 // Adopting a model: new document and history, selection cleared, camera framed by the caller.
 void adoptModel(ViewerState& s, LoadedModel loaded, const std::string& path);

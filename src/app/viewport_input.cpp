@@ -55,7 +55,7 @@ float gizmoScale() { return g_gizmoScale; }
 void setGizmoScale(float scale) { g_gizmoScale = scale; }
 
 GizmoHit gizmoHit(const ViewerState& s, const ui::ViewportRect& v, glm::vec2 cursor) {
-  if (s.tool != DragTool::Rotate || s.selected < 0) return GizmoHit::None;
+  if (s.tool != DragTool::Rotate || s.selected < 0 || s.paintMode) return GizmoHit::None;
   auto center = jointWindowPixel(s, v, s.selected);
   if (!center) return GizmoHit::None;
   const float d = glm::length(cursor - *center);
@@ -94,6 +94,20 @@ void frameView(ViewerState& s, float aspect, bool wholeModel) {
   if (!b.empty()) s.camera.frame(b, aspect);
 }
 
+void updateHover(ViewerState& s, const ui::ViewportRect& v, int viewport, glm::vec2 cursor) {
+  // Picking again only when the pointer, the view, the pose or the weights moved.
+  const size_t version = s.poseVersion * 1000003u + s.weightVersion;
+  const render::Camera& cam = s.camera.camera();
+  const glm::vec3 eye = cam.eye();
+  if (cursor == s.hoverAt && viewport == s.hoverViewport && version == s.hoverVersion && eye == s.hoverEye) return;
+  s.hoverAt = cursor;
+  s.hoverViewport = viewport;
+  s.hoverVersion = version;
+  s.hoverEye = eye;
+  s.hover = s.painter->pick(s, cam, v.size, cursor - v.pos);
+  s.hoverRadius = s.hover.hit ? s.painter->radiusAt(s, cam, v.size, s.hover) : 0.0f;
+}
+
 void handleViewportMouse(ViewerState& s, const std::vector<ui::ViewportRect>& viewports) {
   const ImGuiIO& io = ImGui::GetIO();
   const glm::vec2 cursor = toVec(io.MousePos);
@@ -107,13 +121,32 @@ void handleViewportMouse(ViewerState& s, const std::vector<ui::ViewportRect>& vi
     if (over < 0 || io.WantCaptureMouse) return;
     const ui::ViewportRect& v = viewports[over];
     if (io.MouseWheel != 0) s.camera.zoom(io.MouseWheel);
-    const bool left = io.MouseClicked[0], middle = io.MouseClicked[2];
-    if (!left && !middle) return;
+    if (s.paintMode) updateHover(s, v, over, cursor);
+    const bool left = io.MouseClicked[0], middle = io.MouseClicked[2], right = io.MouseClicked[1];
+    if (!left && !middle && !right) return;
     g.viewport = over;
     g.pressAt = g.last = cursor;
-    g.button = left ? 0 : 2;
+    g.button = left ? 0 : middle ? 2 : 1;
     if (middle || (left && io.KeyShift)) {
       g.kind = Gesture::Kind::Pan;
+      return;
+    }
+    if (right) {  // right drag orbits in every mode (paint mode needs the left button)
+      g.kind = Gesture::Kind::Orbit;
+      return;
+    }
+    if (s.paintMode && !io.KeyCtrl) {
+      // Left paints (or fills the island under the cursor); Ctrl+left still picks joints.
+      updateHover(s, v, over, cursor);
+      if (s.paint.fillTool) {
+        if (s.hover.hit) s.painter->floodFill(s, &s.hover, s.paint.brush.value);
+        g.kind = Gesture::Kind::Click;
+        g.moved = true;  // not a deselecting click
+        return;
+      }
+      g.kind = Gesture::Kind::Paint;
+      s.lastDab = cursor;
+      if (s.hover.hit) s.painter->dab(s, s.hover, s.hoverRadius, s.camera.camera().eye());
       return;
     }
     g.kind = Gesture::Kind::Click;
@@ -134,6 +167,23 @@ void handleViewportMouse(ViewerState& s, const std::vector<ui::ViewportRect>& vi
   const ui::ViewportRect& v = viewports[std::min<size_t>(g.viewport, viewports.size() - 1)];
   const glm::vec2 local = cursor - v.pos;
   const bool held = io.MouseDown[g.button];
+  if (g.kind == Gesture::Kind::Paint) {
+    // Dabs along the drag, spaced a fifth of the radius apart, then one undo step at release.
+    if (!io.MouseDown[0] || keyPressed(keys::kEscape)) {
+      if (keyPressed(keys::kEscape)) s.painter->cancelStroke(s);
+      else s.painter->endStroke(s);
+      g = Gesture{};
+      return;
+    }
+    updateHover(s, v, g.viewport, cursor);
+    const float spacing = std::max(2.0f, 0.2f * s.paint.radiusPixels);
+    if (s.hover.hit && glm::length(cursor - s.lastDab) >= spacing) {
+      s.painter->dab(s, s.hover, s.hoverRadius, s.camera.camera().eye());
+      s.lastDab = cursor;
+    }
+    g.last = cursor;
+    return;
+  }
   if (keyPressed(keys::kEscape) && (g.rotate || g.ik)) {
     // Cancel: back to the pose at the press, nothing recorded.
     s.doc.pose = g.rotate ? g.rotate->startPose() : g.ik->startPose();
@@ -197,6 +247,10 @@ void handleShortcuts(ViewerState& s, UiState& ui) {
     ui::openBrowser(ui, BrowseFor::OpenModel, ".");
     return;
   }
+  if (ctrl && keyPressed(keys::letter('s'))) {
+    s.saveRequested = true;
+    return;
+  }
   if (ctrl && keyPressed(keys::letter('q'))) {
     s.quitRequested = true;
     return;
@@ -208,6 +262,7 @@ void handleShortcuts(ViewerState& s, UiState& ui) {
   if (keyPressed(keys::letter('s'))) s.view.split = !s.view.split;
   if (keyPressed(keys::letter('d'))) s.view.difference = !s.view.difference;
   if (keyPressed(keys::letter('k'))) setKeyNow(s);
+  if (keyPressed(keys::letter('w'))) s.paintMode = !s.paintMode;
   if (keyPressed(keys::kSpace) && currentAnimation(s)) s.player.toggle();
 }
 

@@ -14,6 +14,8 @@ namespace skin::app {
 
 // Camera gestures, joint picking, rotate and IK drags, wheel zoom.
 void handleViewportMouse(ViewerState& s, const std::vector<ui::ViewportRect>& viewports);
+// Paint mode: the surface under the pointer and the brush radius there (s.hover).
+void updateHover(ViewerState& s, const ui::ViewportRect& v, int viewport, glm::vec2 cursor);
 // Ctrl+Z and the rest (help lists them); ignored while a text field has the keyboard.
 void handleShortcuts(ViewerState& s, UiState& ui);
 

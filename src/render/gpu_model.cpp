@@ -177,4 +177,26 @@ GLuint GpuModel::texture(int t) const {
   return im >= 0 && im < static_cast<int>(images_.size()) ? images_[im].id() : 0;
 }
 
+void GpuModel::updateInfluences(const Model& model, const std::vector<SkinnedDraw>& draws, int mesh, int primitive,
+                                uint32_t first, uint32_t last) {
+  const Primitive& prim = model.meshes[mesh].primitives[primitive];
+  if (prim.influences == 0 || first > last || last >= prim.vertexCount()) return;
+  const size_t count = size_t(last - first) + 1;
+  for (GpuDraw& d : draws_) {
+    if (d.skin < 0 || d.primitive != primitive || model.nodes[d.node].mesh != mesh) continue;
+    const uint16_t* joints = prim.joints.data();
+    for (const SkinnedDraw& s : draws)
+      if (s.node == d.node && s.primitive == d.primitive) joints = s.joints(model);
+    const size_t k = static_cast<size_t>(prim.influences);
+    PackedInfluences packed = packInfluences(joints + first * k, prim.weights.data() + first * k, count, prim.influences);
+    glBindBuffer(GL_ARRAY_BUFFER, d.joints.id());
+    glBufferSubData(GL_ARRAY_BUFFER, static_cast<GLintptr>(first * 16), static_cast<GLsizeiptr>(count * 16),
+                    packed.joints.data());
+    glBindBuffer(GL_ARRAY_BUFFER, d.weights.id());
+    glBufferSubData(GL_ARRAY_BUFFER, static_cast<GLintptr>(first * 32), static_cast<GLsizeiptr>(count * 32),
+                    packed.weights.data());
+  }
+  glBindBuffer(GL_ARRAY_BUFFER, 0);
+}
+
 }  // namespace skin::render

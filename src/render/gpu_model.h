@@ -40,6 +40,12 @@ class GpuModel {
   // Joint textures and morphed vertices for `pose`; rigid draws get their node's world matrix.
   void update(const Model& model, const Pose& pose);
 
+  // Re-uploads the influences of vertices [first, last] of one mesh primitive, in every draw of
+  // it (weight painting touches a few vertices; nothing else moves). `draws` resolves the
+  // joints of vertices that follow the skeleton root.
+  void updateInfluences(const Model& model, const std::vector<SkinnedDraw>& draws, int mesh, int primitive,
+                        uint32_t first, uint32_t last);
+
   std::vector<GpuDraw>& draws() { return draws_; }
   const JointTexture& joints(int skin) const { return *jointTextures_.at(skin); }
   GLuint texture(int textureIndex) const;  // 0 when the texture has no decodable image

@@ -17,15 +17,16 @@ const char* titleOf(BrowseFor p) {
     case BrowseFor::LoadPose: return "Load Pose";
     case BrowseFor::SavePose: return "Save Pose";
     case BrowseFor::ExportKeys: return "Export Keys";
+    case BrowseFor::SaveModel: return "Save Model As";
     case BrowseFor::None: break;
   }
   return "";
 }
 
-bool isSave(BrowseFor p) { return p == BrowseFor::SavePose || p == BrowseFor::ExportKeys; }
+bool isSave(BrowseFor p) { return p == BrowseFor::SavePose || p == BrowseFor::ExportKeys || p == BrowseFor::SaveModel; }
 
 std::vector<std::string> extensionsOf(BrowseFor p) {
-  if (p == BrowseFor::OpenModel) return {".glb", ".gltf"};
+  if (p == BrowseFor::OpenModel || p == BrowseFor::SaveModel) return {".glb", ".gltf"};
   return {".json"};
 }
 
@@ -44,6 +45,18 @@ bool accept(ViewerState& s, FileBrowserState& b, const std::string& path, bool c
     case BrowseFor::LoadPose:
       if (Status st = loadPoseFile(s, path); !st) s.error = st.error().message;
       return true;
+    case BrowseFor::SaveModel: {
+      const auto ext = std::filesystem::path(path).extension();
+      if (ext != ".glb" && ext != ".gltf") return accept(s, b, path + ".glb", confirmed);
+      std::error_code ec;
+      if (!confirmed && std::filesystem::exists(path, ec)) {
+        b.confirmOverwrite = path;
+        b.askReplace = true;
+        return false;
+      }
+      s.saveAsPath = path;  // the viewer writes it (it knows the source file)
+      return true;
+    }
     case BrowseFor::SavePose:
     case BrowseFor::ExportKeys: {
       if (std::filesystem::path(path).extension() != ".json") {
@@ -88,7 +101,8 @@ void openBrowser(UiState& ui, BrowseFor purpose, const std::string& startFolder)
   if (purpose != b.lastPurpose) {
     b.fileName[0] = 0;
     if (isSave(purpose))
-      std::snprintf(b.fileName, sizeof b.fileName, "%s", purpose == BrowseFor::SavePose ? "pose.json" : "keys.json");
+      std::snprintf(b.fileName, sizeof b.fileName, "%s",
+                    purpose == BrowseFor::SavePose ? "pose.json" : purpose == BrowseFor::SaveModel ? "painted.glb" : "keys.json");
   }
   b.lastPurpose = purpose;
 }
@@ -156,7 +170,7 @@ void fileBrowser(ViewerState& s, UiState& ui) {
     }
   }
   if (b.entries.empty() && b.listError.empty())
-    ImGui::TextDisabled(b.purpose == BrowseFor::OpenModel ? "No .glb or .gltf files here" : "No .json files here");
+    ImGui::TextDisabled(b.purpose == BrowseFor::OpenModel || b.purpose == BrowseFor::SaveModel ? "No .glb or .gltf files here" : "No .json files here");
   ImGui::EndChild();
   if (isSave(b.purpose)) {
     ImGui::SetNextItemWidth(-1);

@@ -225,7 +225,8 @@ void inspectorPanel(ViewerState& s, UiState& ui, glm::vec2 pos, glm::vec2 size) 
     // Dragging the left edge resizes it; the layout keeps its right edge on the window's.
     ui.rightWidth = ImGui::GetWindowWidth() / ui.uiScale;
     if (ImGui::CollapsingHeader("Joint", ImGuiTreeNodeFlags_DefaultOpen)) jointSection(s, ui);
-    if (ImGui::CollapsingHeader("Drag tool", ImGuiTreeNodeFlags_DefaultOpen)) toolSection(s);
+    if (ImGui::CollapsingHeader("Weight paint", ImGuiTreeNodeFlags_DefaultOpen)) paintSection(s, ui);
+    if (!s.paintMode && ImGui::CollapsingHeader("Drag tool", ImGuiTreeNodeFlags_DefaultOpen)) toolSection(s);
     if (ImGui::CollapsingHeader("Animation", ImGuiTreeNodeFlags_DefaultOpen)) animationSection(s, ui);
     s.comparisonWanted = s.view.difference;
     if (ImGui::CollapsingHeader("Compare LBS | DQS", ImGuiTreeNodeFlags_DefaultOpen)) {

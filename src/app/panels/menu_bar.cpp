@@ -38,6 +38,9 @@ void helpWindow(UiState& ui) {
         {"K", "set a key at the current time"},
         {"S / D", "split view / difference view"},
         {"Ctrl+O", "open a model (or drop a file on the window)"},
+        {"W", "weight paint mode: left drag paints, right drag orbits"},
+        {"Ctrl+click (paint mode)", "select the joint under the cursor"},
+        {"Ctrl+S", "save the model with its weights"},
     };
     if (ImGui::BeginTable("keys", 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV)) {
       for (auto& r : rows) {
@@ -65,6 +68,9 @@ void menuBar(ViewerState& s, UiState& ui) {
         ImGui::EndMenu();
       }
       if (ImGui::MenuItem("Open the candy-wrapper rig")) s.pendingOpen = ":candy_wrapper";
+      ImGui::Separator();
+      if (ImGui::MenuItem("Save", "Ctrl+S")) s.saveRequested = true;
+      if (ImGui::MenuItem("Save As...")) openBrowser(ui, BrowseFor::SaveModel, startFolder(s));
       ImGui::Separator();
       if (ImGui::MenuItem("Load Pose...")) openBrowser(ui, BrowseFor::LoadPose, ".");
       if (ImGui::MenuItem("Save Pose...")) openBrowser(ui, BrowseFor::SavePose, ".");

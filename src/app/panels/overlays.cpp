@@ -55,7 +55,7 @@ void viewportOverlays(ViewerState& s, const std::vector<ViewportRect>& viewports
   }
   if (viewports.empty()) return;
   // The rotate gizmo of the selected joint: a ring (view axis) around a trackball disc.
-  if (s.tool == DragTool::Rotate && s.selected >= 0) {
+  if (s.tool == DragTool::Rotate && s.selected >= 0 && !s.paintMode) {
     const glm::vec2 mouse(ImGui::GetIO().MousePos.x, ImGui::GetIO().MousePos.y);
     for (const auto& vp : viewports) {
       auto c = jointWindowPixel(s, vp, s.selected);
@@ -82,6 +82,36 @@ void viewportOverlays(ViewerState& s, const std::vector<ViewportRect>& viewports
       if (hovered >= 0)
         outlinedText(dl, ImVec2(mouse.x + 14, mouse.y - 18), IM_COL32(255, 245, 190, 255),
                      nodeName(s.doc.model, hovered).c_str());
+    }
+  }
+  // The brush outline: a circle of the brush's radius on the surface under the pointer.
+  if (s.paintMode && s.hover.hit && s.hoverViewport >= 0 && s.hoverViewport < static_cast<int>(viewports.size())) {
+    const ViewportRect& vp = viewports[s.hoverViewport];
+    const glm::vec3 n = s.hover.normal;
+    const glm::vec3 u = glm::normalize(glm::abs(n.y) < 0.9f ? glm::cross(n, glm::vec3(0, 1, 0)) : glm::cross(n, glm::vec3(1, 0, 0)));
+    const glm::vec3 w = glm::cross(n, u);
+    ImVec2 ring[48];
+    for (int i = 0; i < 48; ++i) {
+      const float a = 6.2831853f * static_cast<float>(i) / 48.0f;
+      const glm::vec3 p = s.hover.point + s.hoverRadius * (std::cos(a) * u + std::sin(a) * w);
+      const glm::vec2 px = vp.pos + projectToPixel(s.camera.camera(), vp.size, p);
+      ring[i] = ImVec2(px.x, px.y);
+    }
+    dl->PushClipRect(ImVec2(vp.pos.x, vp.pos.y), ImVec2(vp.pos.x + vp.size.x, vp.pos.y + vp.size.y), true);
+    dl->AddPolyline(ring, 48, IM_COL32(0, 0, 0, 160), ImDrawFlags_Closed, 3.0f * gizmoScale());
+    dl->AddPolyline(ring, 48, IM_COL32(255, 255, 255, 230), ImDrawFlags_Closed, 1.5f * gizmoScale());
+    dl->PopClipRect();
+    // The vertex inspector, beside the pointer.
+    if (s.gesture.kind == Gesture::Kind::None) {
+      const VertexProbe probe = s.painter->probe(s, s.hover);
+      std::string text = "vertex " + std::to_string(probe.vertex);
+      for (size_t i = 0; i < probe.influences.size() && i < 4; ++i) {
+        char line[128];
+        std::snprintf(line, sizeof line, "\n%s %.3f", probe.influences[i].first.c_str(), probe.influences[i].second);
+        text += line;
+      }
+      const ImVec2 m = ImGui::GetIO().MousePos;
+      outlinedText(dl, ImVec2(m.x + 16, m.y + 12), IM_COL32(235, 235, 235, 255), text.c_str());
     }
   }
   const ViewportRect& v = viewports[std::min<size_t>(s.gesture.viewport, viewports.size() - 1)];
@@ -137,7 +167,8 @@ void messagePopups(ViewerState& s, UiState& ui) {
     ui.confirmQuit = false;
   }
   if (ImGui::BeginPopupModal("Discard pose edits?", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
-    ImGui::Text("The pose has edits that are not saved (File > Save Pose).");
+    if (s.weightsModified) ImGui::Text("The weights have edits that are not saved (File > Save).");
+    else ImGui::Text("The pose has edits that are not saved (File > Save Pose).");
     const bool opening = !s.openAfterConfirm.empty();
     if (opening) ImGui::Text("Open %s and drop them?", s.openAfterConfirm.c_str());
     else ImGui::Text("Quit and drop them?");

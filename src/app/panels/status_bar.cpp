@@ -18,7 +18,7 @@ void statusBar(ViewerState& s, glm::vec2 pos, glm::vec2 size) {
     if (s.view.difference) method += ", difference";
     ImGui::Text("%s   %zu vertices   %zu joints   %s   %.1f ms (%.0f fps)%s", s.displayName.c_str(), s.vertexCount,
                 s.joints.size(), method.c_str(), s.frameMs, s.frameMs > 0 ? 1000.0f / s.frameMs : 0.0f,
-                s.history.modified() ? "   pose edited" : "");
+                s.weightsModified ? "   weights edited" : s.poseEditsUnsaved ? "   pose edited" : "");
     if (!s.info.empty()) {
       ImGui::SameLine();
       ImGui::TextDisabled("   %s", s.info.c_str());

@@ -1,0 +1,250 @@
+#include "app/paint_session.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "app/joint_drag.h"
+#include "app/viewer_state.h"
+
+namespace skin::app {
+namespace {
+
+using Key = std::pair<int, int>;
+
+Key keyOf(const Model& m, const SkinnedDraw& d) { return {m.nodes[d.node].mesh, d.primitive}; }
+
+}  // namespace
+
+void PaintSession::clearCaches() {
+  *this = PaintSession();
+}
+
+void PaintSession::refresh(const ViewerState& s) {
+  const int method = static_cast<int>(s.view.left);
+  if (posedVersion_ == s.poseVersion && posedWeights_ == s.weightVersion && posedMethod_ == method &&
+      posed_.size() == s.draws.size())
+    return;
+  posed_ = deformDraws(s.doc.model, s.draws, s.doc.pose, {s.view.left, Kernel::Fast, 0});
+  if (triangles_.size() != s.draws.size()) {
+    triangles_.clear();
+    for (const auto& d : s.draws)
+      triangles_.push_back(s.doc.model.meshes[s.doc.model.nodes[d.node].mesh].primitives[d.primitive].triangles());
+  }
+  posedVersion_ = s.poseVersion;
+  posedWeights_ = s.weightVersion;
+  posedMethod_ = method;
+}
+
+const paint::Topology& PaintSession::topology(const Model& model, int mesh, int primitive) {
+  auto it = topology_.find({mesh, primitive});
+  if (it == topology_.end()) {
+    // Seams weld within a millionth of the primitive's size.
+    const Primitive& p = model.meshes[mesh].primitives[primitive];
+    glm::vec3 lo(1e30f), hi(-1e30f);
+    for (const auto& v : p.positions) {
+      lo = glm::min(lo, v);
+      hi = glm::max(hi, v);
+    }
+    const float size = p.positions.empty() ? 1.0f : glm::length(hi - lo);
+    it = topology_.emplace(Key{mesh, primitive}, paint::buildTopology(p, std::max(size * 1e-6f, 1e-9f))).first;
+  }
+  return it->second;
+}
+
+const std::vector<uint32_t>& PaintSession::mirrorOf(const Model& model, int mesh, int primitive, int axis, float tolerance) {
+  if (axis != mirrorAxis_) {
+    mirror_.clear();
+    mirrorAxis_ = axis;
+  }
+  auto it = mirror_.find({mesh, primitive});
+  if (it == mirror_.end()) {
+    const auto& t = topology(model, mesh, primitive);
+    it = mirror_.emplace(Key{mesh, primitive}, paint::mirrorPoints(model.meshes[mesh].primitives[primitive], t, axis, tolerance))
+             .first;
+  }
+  return it->second;
+}
+
+int PaintSession::jointSlot(const ViewerState& s, size_t draw) {
+  if (s.selected < 0 || draw >= s.draws.size()) return -1;
+  const auto& joints = s.doc.model.skins[s.draws[draw].skin].joints;
+  auto it = std::find(joints.begin(), joints.end(), s.selected);
+  return it == joints.end() ? -1 : static_cast<int>(it - joints.begin());
+}
+
+RayHit PaintSession::pick(const ViewerState& s, const render::Camera& camera, glm::vec2 size, glm::vec2 cursor) {
+  refresh(s);
+  std::vector<RayPart> parts;
+  for (size_t d = 0; d < posed_.size(); ++d) parts.push_back({&posed_[d].positions, &triangles_[d]});
+  const Ray r = cursorRay(camera, size, cursor);
+  return raycast(parts, r.origin, r.direction);
+}
+
+float PaintSession::radiusAt(const ViewerState& s, const render::Camera& camera, glm::vec2 size, const RayHit& hit) const {
+  if (s.paint.worldRadius) return s.paint.radiusUnits;
+  // Model units per pixel at the hit's depth along the view direction.
+  const glm::vec3 forward = glm::normalize(camera.target - camera.eye());
+  const float depth = std::max(glm::dot(hit.point - camera.eye(), forward), camera.nearPlane);
+  const float perPixel = 2.0f * depth * std::tan(glm::radians(camera.fovyDegrees) * 0.5f) / std::max(size.y, 1.0f);
+  return s.paint.radiusPixels * perPixel;
+}
+
+VertexProbe PaintSession::probe(const ViewerState& s, const RayHit& hit) const {
+  VertexProbe p;
+  if (!hit.hit || hit.part < 0 || hit.part >= static_cast<int>(s.draws.size())) return p;
+  const SkinnedDraw& d = s.draws[hit.part];
+  p.mesh = s.doc.model.nodes[d.node].mesh;
+  p.primitive = d.primitive;
+  p.vertex = hit.nearestVertex;
+  const auto& joints = s.doc.model.skins[d.skin].joints;
+  for (const auto& in : paint::read(s.doc.model.meshes[p.mesh].primitives[p.primitive], p.vertex))
+    p.influences.emplace_back(in.joint < joints.size() ? nodeName(s.doc.model, joints[in.joint]) : "?", in.weight);
+  if (p.influences.empty()) p.influences.emplace_back("(skeleton root: no weights)", 1.0f);
+  return p;
+}
+
+size_t PaintSession::dab(ViewerState& s, const RayHit& hit, float radius, const glm::vec3& eye) {
+  refresh(s);
+  if (!hit.hit || s.selected < 0) return 0;
+  if (!stroking_) {
+    stroking_ = true;
+    stroke_.clear();
+    path_.clear();
+    strokeJoint_ = nodeName(s.doc.model, s.selected);
+  }
+  path_.push_back(hit.point);
+  pathRadius_ = radius;
+  size_t changed = 0;
+  std::map<Key, bool> done;  // a primitive drawn by several nodes is painted once
+  for (size_t d = 0; d < s.draws.size(); ++d) {
+    const int slot = jointSlot(s, d);
+    if (slot < 0) continue;
+    const Key key = keyOf(s.doc.model, s.draws[d]);
+    if (done[key]) continue;
+    Primitive& prim = s.doc.model.meshes[key.first].primitives[key.second];
+    const auto& topo = topology(s.doc.model, key.first, key.second);
+    paint::Footprint fp = paint::footprint(topo, posed_[d].positions, hit.point, radius, s.paint.brush);
+    if (fp.points.empty()) continue;
+    done[key] = true;
+    if (s.paint.frontFacesOnly && !posed_[d].normals.empty()) {
+      // Leave out points whose surface faces away: the far side of a thin limb, the back.
+      paint::Footprint front;
+      for (size_t i = 0; i < fp.points.size(); ++i) {
+        const uint32_t v = topo.members[fp.points[i]][0];
+        if (glm::dot(posed_[d].normals[v], eye - posed_[d].positions[v]) > 0.0f) {
+          front.points.push_back(fp.points[i]);
+          front.factor.push_back(fp.factor[i]);
+        }
+      }
+      fp = std::move(front);
+    }
+    const int slotsBefore = prim.influences;
+    auto changes = paint::applyBrush(prim, topo, fp, s.paint.brush, static_cast<uint16_t>(slot), s.paint.rules);
+    paint::applyChanges(prim, changes);
+    if (s.paint.mirror) {
+      // The same dab on the other side, for the mirrored joint, at the mirrored points.
+      const auto pairs = paint::mirrorJoints(s.doc.model, s.doc.model.skins[s.draws[d].skin]);
+      const uint16_t other = pairs[slot];
+      const auto& mirror = mirrorOf(s.doc.model, key.first, key.second, s.paint.mirrorAxis, 1e-3f * s.modelSize);
+      paint::Footprint mfp;
+      for (size_t i = 0; i < fp.points.size(); ++i) {
+        const uint32_t m = mirror[fp.points[i]];
+        if (m == paint::kNoMirror || (m == fp.points[i] && other == slot)) continue;
+        mfp.points.push_back(m);
+        mfp.factor.push_back(fp.factor[i]);
+      }
+      auto mchanges = paint::applyBrush(prim, topo, mfp, s.paint.brush, other, s.paint.rules);
+      paint::applyChanges(prim, mchanges);
+      paint::mergeChanges(changes, mchanges);
+    }
+    touch(s.doc, key.first, key.second, changes, slotsBefore);
+    changed += changes.size();
+    paint::mergeChanges(stroke_[key], changes);
+  }
+  if (changed) weightsChanged(s);
+  return changed;
+}
+
+void PaintSession::record(ViewerState& s, const std::string& label, std::map<Key, std::vector<paint::VertexChange>> parts) {
+  std::vector<WeightEdit::Part> list;
+  for (auto& [key, changes] : parts)
+    if (!changes.empty()) list.push_back({key.first, key.second, std::move(changes)});
+  if (list.empty()) return;
+  s.history.record(std::make_unique<WeightEdit>(label, std::move(list)));
+  s.weightsModified = true;
+}
+
+void PaintSession::endStroke(ViewerState& s) {
+  if (!stroking_) return;
+  stroking_ = false;
+  record(s, std::string(paint::brushModeName(s.paint.brush.mode)) + " " + strokeJoint_, std::move(stroke_));
+  stroke_.clear();
+}
+
+void PaintSession::cancelStroke(ViewerState& s) {
+  if (!stroking_) return;
+  stroking_ = false;
+  for (auto& [key, changes] : stroke_) {
+    Primitive& prim = s.doc.model.meshes[key.first].primitives[key.second];
+    const int slotsBefore = prim.influences;
+    paint::applyChanges(prim, changes, true);
+    touch(s.doc, key.first, key.second, changes, slotsBefore);
+  }
+  stroke_.clear();
+  weightsChanged(s);
+}
+
+size_t PaintSession::applyToAll(ViewerState& s, Operation op) {
+  std::map<Key, std::vector<paint::VertexChange>> parts;
+  size_t changed = 0;
+  for (const auto& d : s.draws) {
+    const Key key = keyOf(s.doc.model, d);
+    if (parts.count(key)) continue;
+    Primitive& prim = s.doc.model.meshes[key.first].primitives[key.second];
+    std::vector<paint::VertexChange> c;
+    switch (op) {
+      case Operation::Normalize: c = paint::normalizeAll(prim, s.paint.rules); break;
+      case Operation::Prune: c = paint::pruneAll(prim, s.paint.pruneThreshold, s.paint.rules); break;
+      case Operation::Limit: c = paint::limitAll(prim, s.paint.limitTo, s.paint.rules); break;
+      case Operation::Smooth:
+        c = paint::smoothAll(prim, topology(s.doc.model, key.first, key.second), s.paint.smoothIterations, s.paint.rules);
+        break;
+    }
+    const int slotsBefore = prim.influences;
+    paint::applyChanges(prim, c);
+    touch(s.doc, key.first, key.second, c, slotsBefore);
+    changed += c.size();
+    parts[key] = std::move(c);
+  }
+  const char* names[] = {"Normalize all", "Prune weights", "Smooth all", "Limit influences"};
+  record(s, names[static_cast<int>(op)], std::move(parts));
+  if (changed) weightsChanged(s);
+  return changed;
+}
+
+size_t PaintSession::floodFill(ViewerState& s, const RayHit* island, float value) {
+  refresh(s);
+  std::map<Key, std::vector<paint::VertexChange>> parts;
+  size_t changed = 0;
+  for (size_t d = 0; d < s.draws.size(); ++d) {
+    const int slot = jointSlot(s, d);
+    const Key key = keyOf(s.doc.model, s.draws[d]);
+    if (slot < 0 || parts.count(key)) continue;
+    if (island && (!island->hit || island->part != static_cast<int>(d))) continue;
+    Primitive& prim = s.doc.model.meshes[key.first].primitives[key.second];
+    const auto& topo = topology(s.doc.model, key.first, key.second);
+    std::vector<uint32_t> points;
+    if (island) points = paint::island(topo, topo.weld[island->nearestVertex]);
+    auto c = paint::floodFill(prim, topo, points, static_cast<uint16_t>(slot), value, s.paint.rules);
+    const int slotsBefore = prim.influences;
+    paint::applyChanges(prim, c);
+    touch(s.doc, key.first, key.second, c, slotsBefore);
+    changed += c.size();
+    parts[key] = std::move(c);
+  }
+  record(s, "Fill " + nodeName(s.doc.model, s.selected), std::move(parts));
+  if (changed) weightsChanged(s);
+  return changed;
+}
+
+}  // namespace skin::app

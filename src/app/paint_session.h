@@ -1,0 +1,100 @@
+#pragma once
+// Weight painting in the viewer, without GL: the brush settings, the posed surface the brush
+// works on (CPU-skinned with the viewport's method, refreshed when the pose or the weights
+// change), picking, dabs that change the model live and record one undo step per stroke, and
+// the whole-mesh operations. The GPU follows through Document::touched.
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/mesh/raycast.h"
+#include "core/paint/brush.h"
+#include "core/paint/mesh_ops.h"
+#include "core/paint/mirror.h"
+#include "core/skinning/skin_model.h"
+#include "render/camera.h"
+
+namespace skin::app {
+
+struct ViewerState;
+
+struct PaintSettings {
+  paint::Brush brush;
+  float radiusPixels = 40;       // screen-space radius (the default, as in Blender)
+  bool worldRadius = false;      // else: this many model units
+  float radiusUnits = 0.05f;
+  paint::Rules rules;            // auto-normalize, locks, max influences
+  bool mirror = false;
+  int mirrorAxis = 0;            // 0 x, 1 y, 2 z (bind space)
+  bool showWeights = true;       // heat map of the selected joint, else the shaded deformation
+  bool frontFacesOnly = true;    // points whose surface faces away from the viewer are left alone
+  bool fillTool = false;         // a click fills the island under the cursor instead of painting
+  float pruneThreshold = 0.01f;
+  int smoothIterations = 3;
+  int limitTo = 4;
+};
+
+// A vertex under the cursor and what influences it.
+struct VertexProbe {
+  int mesh = -1, primitive = -1;
+  uint32_t vertex = 0;
+  std::vector<std::pair<std::string, float>> influences;  // joint names and weights, largest first
+};
+
+class PaintSession {
+ public:
+  // The posed surface for the current pose and weights (cheap when nothing changed).
+  void refresh(const ViewerState& s);
+  void invalidate() { posedVersion_ = 0; }
+  void clearCaches();  // a new model
+
+  // The surface under `cursor` (viewport pixels) of a viewport of `size` pixels.
+  RayHit pick(const ViewerState& s, const render::Camera& camera, glm::vec2 size, glm::vec2 cursor);
+  // The brush radius in model units at a hit (screen radius converted at the hit's depth).
+  float radiusAt(const ViewerState& s, const render::Camera& camera, glm::vec2 size, const RayHit& hit) const;
+  VertexProbe probe(const ViewerState& s, const RayHit& hit) const;
+
+  // One dab of the stroke in progress at `hit` (starts the stroke when none is going). The model
+  // changes at once; the stroke becomes one undo step at endStroke. Returns vertices changed.
+  size_t dab(ViewerState& s, const RayHit& hit, float radius, const glm::vec3& eye);
+  void endStroke(ViewerState& s);
+  // Escape mid-stroke: every dab of it taken back, nothing recorded.
+  void cancelStroke(ViewerState& s);
+  bool stroking() const { return stroking_; }
+  // The dab centres of the current (or last) stroke and their radius, for tests and the outline.
+  const std::vector<glm::vec3>& strokePath() const { return path_; }
+  float strokeRadius() const { return pathRadius_; }
+
+  // Whole-mesh operations, each one undo step over every skinned primitive; and the flood fill
+  // of the selected joint over the whole mesh or the island under a hit.
+  enum class Operation { Normalize, Prune, Smooth, Limit };
+  size_t applyToAll(ViewerState& s, Operation op);
+  size_t floodFill(ViewerState& s, const RayHit* island, float value);
+
+  const std::vector<DeformedPrimitive>& posed() const { return posed_; }
+  const paint::Topology& topology(const Model& model, int mesh, int primitive);
+
+ private:
+  // The skin-joint index of the selected node in a draw's skin (-1: not a joint of that skin).
+  static int jointSlot(const ViewerState& s, size_t draw);
+  const std::vector<uint32_t>& mirrorOf(const Model& model, int mesh, int primitive, int axis, float tolerance);
+  void record(ViewerState& s, const std::string& label, std::map<std::pair<int, int>, std::vector<paint::VertexChange>> parts);
+
+  size_t posedVersion_ = 0, posedWeights_ = 0;
+  int posedMethod_ = -1;
+  std::vector<DeformedPrimitive> posed_;
+  std::vector<std::vector<uint32_t>> triangles_;  // per draw
+  std::map<std::pair<int, int>, paint::Topology> topology_;
+  std::map<std::pair<int, int>, std::vector<uint32_t>> mirror_;
+  int mirrorAxis_ = -1;
+  bool stroking_ = false;
+  std::map<std::pair<int, int>, std::vector<paint::VertexChange>> stroke_;
+  std::vector<glm::vec3> path_;
+  float pathRadius_ = 0;
+  std::string strokeJoint_;
+};
+
+}  // namespace skin::app

@@ -1,0 +1,117 @@
+// The weight-paint section of the inspector: mode, brush, rules, locks, fills and whole-mesh
+// operations, the vertex under the pointer, saving.
+#include <imgui.h>
+
+#include <algorithm>
+
+#include "app/panels/panels.h"
+
+namespace skin::app::ui {
+
+void paintSection(ViewerState& s, UiState& ui) {
+  if (ImGui::Checkbox("Weight paint mode (W)", &s.paintMode) && !s.paintMode) s.painter->endStroke(s);
+  rememberWidget(ui, "paint-mode");
+  if (!s.paintMode) {
+    ImGui::TextDisabled("Paint the selected joint's weights on the posed mesh.");
+    return;
+  }
+  PaintSettings& p = s.paint;
+  const int skin = activeSkin(s);
+  const bool paintable = skin >= 0 && s.selected >= 0 &&
+                         std::count(s.doc.model.skins[skin].joints.begin(), s.doc.model.skins[skin].joints.end(), s.selected);
+  if (!paintable) ImGui::TextColored(ImVec4(1, 0.75f, 0.4f, 1), "Select a joint of the skin to paint it.");
+  else ImGui::Text("Painting %s", nodeName(s.doc.model, s.selected).c_str());
+  int view = p.showWeights ? 0 : 1;
+  ImGui::RadioButton("Heat map", &view, 0);
+  ImGui::SameLine();
+  ImGui::RadioButton("Shaded", &view, 1);
+  p.showWeights = view == 0;
+
+  int mode = static_cast<int>(p.brush.mode);
+  ImGui::RadioButton("Add", &mode, 0);
+  ImGui::SameLine();
+  ImGui::RadioButton("Subtract", &mode, 1);
+  ImGui::SameLine();
+  ImGui::RadioButton("Set", &mode, 2);
+  ImGui::SameLine();
+  ImGui::RadioButton("Smooth", &mode, 3);
+  p.brush.mode = static_cast<paint::BrushMode>(mode);
+  ImGui::SliderFloat("Strength", &p.brush.strength, 0.0f, 1.0f, "%.2f");
+  if (p.brush.mode == paint::BrushMode::Set || p.fillTool) ImGui::SliderFloat("Weight", &p.brush.value, 0.0f, 1.0f, "%.2f");
+  if (p.brush.mode == paint::BrushMode::Smooth) ImGui::SliderInt("Iterations per dab", &p.brush.smoothIterations, 1, 20);
+  const char* falloffs[] = {"Smooth", "Linear", "Constant"};
+  int f = static_cast<int>(p.brush.falloff);
+  if (ImGui::Combo("Falloff", &f, falloffs, 3)) p.brush.falloff = static_cast<paint::Falloff>(f);
+  ImGui::Checkbox("Radius in model units", &p.worldRadius);
+  if (p.worldRadius)
+    ImGui::DragFloat("Radius", &p.radiusUnits, s.modelSize * 0.001f, s.modelSize * 1e-4f, s.modelSize, "%.4f units");
+  else
+    ImGui::SliderFloat("Radius", &p.radiusPixels, 2.0f, 300.0f, "%.0f px");
+  rememberWidget(ui, "radius");
+
+  ImGui::Checkbox("Auto-normalize", &p.rules.autoNormalize);
+  ImGui::SameLine();
+  ImGui::Checkbox("Front faces only", &p.frontFacesOnly);
+  int maxInfluences = p.rules.maxInfluences == 4 ? 0 : 1;
+  const char* limits[] = {"4", "8"};
+  ImGui::SetNextItemWidth(60 * (ImGui::GetFontSize() / 13.0f));
+  if (ImGui::Combo("Max influences", &maxInfluences, limits, 2)) p.rules.maxInfluences = maxInfluences == 0 ? 4 : 8;
+  ImGui::Checkbox("X-mirror", &p.mirror);
+  if (p.mirror) {
+    ImGui::SameLine();
+    const char* axes[] = {"x", "y", "z"};
+    ImGui::SetNextItemWidth(50 * (ImGui::GetFontSize() / 13.0f));
+    ImGui::Combo("axis", &p.mirrorAxis, axes, 3);
+  }
+  if (skin >= 0 && ImGui::TreeNode("locks", "Locked joints (%zu)", p.rules.locked.size())) {
+    const auto& joints = s.doc.model.skins[skin].joints;
+    for (size_t j = 0; j < joints.size(); ++j) {
+      bool locked = p.rules.locked.count(static_cast<uint16_t>(j)) > 0;
+      ImGui::PushID(static_cast<int>(j));
+      if (ImGui::Checkbox(nodeName(s.doc.model, joints[j]).c_str(), &locked)) {
+        if (locked) p.rules.locked.insert(static_cast<uint16_t>(j));
+        else p.rules.locked.erase(static_cast<uint16_t>(j));
+      }
+      ImGui::PopID();
+    }
+    ImGui::TreePop();
+  }
+  ImGui::Separator();
+  ImGui::Checkbox("Fill tool: click fills the part under the cursor", &p.fillTool);
+  ImGui::BeginDisabled(!paintable);
+  if (ImGui::Button("Fill whole mesh")) s.painter->floodFill(s, nullptr, p.brush.value);
+  ImGui::EndDisabled();
+  ImGui::SameLine();
+  ImGui::TextDisabled("with weight %.2f", p.brush.value);
+  if (ImGui::Button("Normalize all")) s.painter->applyToAll(s, PaintSession::Operation::Normalize);
+  if (ImGui::Button("Prune below")) s.painter->applyToAll(s, PaintSession::Operation::Prune);
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(-1);
+  ImGui::SliderFloat("##prune", &p.pruneThreshold, 0.0f, 0.5f, "%.3f");
+  if (ImGui::Button("Smooth all")) s.painter->applyToAll(s, PaintSession::Operation::Smooth);
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(-1);
+  ImGui::SliderInt("##smooth", &p.smoothIterations, 1, 50, "%d iterations");
+  if (ImGui::Button("Limit influences to")) s.painter->applyToAll(s, PaintSession::Operation::Limit);
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(-1);
+  ImGui::SliderInt("##limit", &p.limitTo, 1, 8);
+  ImGui::Separator();
+  if (s.hover.hit) {
+    const VertexProbe probe = s.painter->probe(s, s.hover);
+    ImGui::Text("Vertex %u (mesh %d, primitive %d)", probe.vertex, probe.mesh, probe.primitive);
+    for (const auto& [name, w] : probe.influences) ImGui::Text("  %-24s %.4f", name.c_str(), w);
+  } else {
+    ImGui::TextDisabled("Point at the mesh to see a vertex's influences.");
+  }
+  ImGui::Separator();
+  if (ImGui::Button("Save (Ctrl+S)")) s.saveRequested = true;
+  ImGui::SameLine();
+  if (ImGui::Button("Save As...")) openBrowser(ui, BrowseFor::SaveModel, ".");
+  if (s.weightsModified) {
+    ImGui::SameLine();
+    ImGui::TextColored(ImVec4(1, 0.8f, 0.4f, 1), "unsaved weight edits");
+  }
+}
+
+}  // namespace skin::app::ui

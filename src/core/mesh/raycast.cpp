@@ -1,0 +1,70 @@
+#include "core/mesh/raycast.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace skin {
+namespace {
+
+bool hitsBox(const glm::vec3& lo, const glm::vec3& hi, const glm::vec3& o, const glm::vec3& inv, float best) {
+  float t0 = 0.0f, t1 = best;
+  for (int a = 0; a < 3; ++a) {
+    float n = (lo[a] - o[a]) * inv[a], f = (hi[a] - o[a]) * inv[a];
+    if (n > f) std::swap(n, f);
+    t0 = std::max(t0, n);
+    t1 = std::min(t1, f);
+    if (t0 > t1) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+RayHit raycast(const std::vector<RayPart>& parts, const glm::vec3& origin, const glm::vec3& dir) {
+  RayHit best;
+  float bestT = 1e30f;
+  const glm::vec3 inv(1.0f / (std::abs(dir.x) > 1e-12f ? dir.x : 1e-12f), 1.0f / (std::abs(dir.y) > 1e-12f ? dir.y : 1e-12f),
+                      1.0f / (std::abs(dir.z) > 1e-12f ? dir.z : 1e-12f));
+  for (size_t p = 0; p < parts.size(); ++p) {
+    const auto& pos = *parts[p].positions;
+    const auto& tri = *parts[p].triangles;
+    if (pos.empty() || tri.empty()) continue;
+    glm::vec3 lo(1e30f), hi(-1e30f);
+    for (const auto& v : pos) {
+      lo = glm::min(lo, v);
+      hi = glm::max(hi, v);
+    }
+    if (!hitsBox(lo, hi, origin, inv, bestT)) continue;
+    for (size_t i = 0; i + 2 < tri.size(); i += 3) {
+      // Möller-Trumbore, both faces (open meshes show their inside).
+      const glm::vec3 a = pos[tri[i]], b = pos[tri[i + 1]], c = pos[tri[i + 2]];
+      const glm::vec3 e1 = b - a, e2 = c - a, pv = glm::cross(dir, e2);
+      const float det = glm::dot(e1, pv);
+      if (std::abs(det) < 1e-14f) continue;
+      const float invDet = 1.0f / det;
+      const glm::vec3 tv = origin - a;
+      const float u = glm::dot(tv, pv) * invDet;
+      if (u < 0.0f || u > 1.0f) continue;
+      const glm::vec3 qv = glm::cross(tv, e1);
+      const float v = glm::dot(dir, qv) * invDet;
+      if (v < 0.0f || u + v > 1.0f) continue;
+      const float t = glm::dot(e2, qv) * invDet;
+      if (t <= 0.0f || t >= bestT) continue;
+      bestT = t;
+      best.hit = true;
+      best.part = static_cast<int>(p);
+      best.triangle = static_cast<uint32_t>(i);
+      best.distance = t;
+      best.point = origin + dir * t;
+      glm::vec3 n = glm::cross(e1, e2);
+      const float len = glm::length(n);
+      n = len > 0 ? n / len : -dir;
+      best.normal = glm::dot(n, dir) > 0 ? -n : n;
+      const float w = 1.0f - u - v;
+      best.nearestVertex = w >= u && w >= v ? tri[i] : u >= v ? tri[i + 1] : tri[i + 2];
+    }
+  }
+  return best;
+}
+
+}  // namespace skin
