@@ -98,6 +98,33 @@ void exerciseEveryPanel(app::ViewerState& s) {
   EXPECT_EQ(v[0].size, v[1].size);
   s.tool = app::DragTool::Ik;
   imgui.frame(s, ui);
+  // Weight paint mode: a stroke across the middle of the viewport, then every option.
+  s.view.split = false;
+  s.view.difference = false;
+  s.paintMode = true;
+  if (!s.joints.empty()) app::select(s, s.joints[s.joints.size() / 2]);
+  v = imgui.frame(s, ui);
+  const glm::vec2 c = v[0].pos + v[0].size * 0.5f;
+  for (int k = 0; k < 6; ++k) {
+    imgui.mouse(c + glm::vec2(4.0f * k, 2.0f * k), k > 0 && k < 5);
+    imgui.frame(s, ui);
+  }
+  EXPECT_FALSE(s.painter->stroking());
+  s.paint.mirror = true;
+  s.paint.worldRadius = true;
+  s.paint.brush.mode = paint::BrushMode::Smooth;
+  imgui.frame(s, ui);
+  s.paint.fillTool = true;
+  imgui.mouse(c, true);
+  imgui.frame(s, ui);
+  imgui.mouse(c, false);
+  imgui.frame(s, ui);
+  s.paint.fillTool = false;
+  app::ui::openBrowser(ui, app::BrowseFor::SaveModel, ".");
+  imgui.frame(s, ui);
+  ui.browser.purpose = app::BrowseFor::None;
+  s.paintMode = false;
+  imgui.frame(s, ui);
   if (app::currentAnimation(s)) {
     s.player.play();
     for (int i = 0; i < 5; ++i) {

@@ -1,0 +1,137 @@
+// Weight painting in the viewer without a window: picking the front surface, a stroke of dabs
+// that changes only its footprint and is one undo step, cancel, mirror, fills and whole-mesh
+// operations as single steps, saves that clear the unsaved flag.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <unistd.h>
+
+#include "app/viewer_state.h"
+#include "core/gltf/import.h"
+
+namespace skin {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Painting : ::testing::Test {
+  void SetUp() override {
+    app::adoptModel(s, app::builtInCandyWrapper(), "");
+    app::setAnimation(s, -1);
+    s.paintMode = true;
+    app::select(s, app::findNode(s, "Tip"));
+    cam.target = {1, 0, 0};
+    cam.yawDegrees = 0;
+    cam.pitchDegrees = 0;
+    cam.distance = 3;
+  }
+  RayHit pickCenter() { return s.painter->pick(s, cam, size, size * 0.5f); }
+  float tipWeight(uint32_t v) { return paint::weightOf(paint::read(prim(), v), 1); }
+  const Primitive& prim() { return s.doc.model.meshes[0].primitives[0]; }
+
+  app::ViewerState s;
+  render::Camera cam;
+  glm::vec2 size{800, 600};
+};
+
+TEST_F(Painting, PickingFindsTheNearSideOfTheCylinder) {
+  const RayHit hit = pickCenter();
+  ASSERT_TRUE(hit.hit);
+  EXPECT_NEAR(hit.point.x, 1.0f, 1e-3f);
+  EXPECT_NEAR(hit.point.z, 0.25f, 2e-3f);  // the side facing the camera (+z), not the far one
+  EXPECT_GT(hit.normal.z, 0.9f);
+  // 40 pixels at that depth, in model units.
+  const float r = s.painter->radiusAt(s, cam, size, hit);
+  EXPECT_NEAR(r, 40.0f * 2.0f * 2.75f * std::tan(glm::radians(35.0f) * 0.5f) / 600.0f, 1e-3f);
+}
+
+TEST_F(Painting, AStrokeChangesItsFootprintOnlyAndIsOneStep) {
+  const Primitive before = prim();
+  s.paint.brush.mode = paint::BrushMode::Subtract;
+  s.paint.brush.strength = 0.5f;
+  const RayHit hit = pickCenter();
+  const float radius = 0.15f;
+  for (int k = 0; k < 5; ++k) {
+    RayHit h = hit;
+    h.point.y += 0.02f * k;  // a short stroke
+    EXPECT_GT(s.painter->dab(s, h, radius, cam.eye()), 0u);
+  }
+  EXPECT_TRUE(s.painter->stroking());
+  EXPECT_FALSE(s.doc.touched.empty());  // the GPU hears of every dab
+  EXPECT_FALSE(app::undo(s));           // not in the middle of a stroke
+  s.painter->endStroke(s);
+  EXPECT_EQ(s.history.undoCount(), 1u);
+  EXPECT_EQ(s.history.undoLabel(), "Subtract Tip");
+  EXPECT_TRUE(s.weightsModified);
+  size_t changed = 0;
+  for (uint32_t v = 0; v < prim().vertexCount(); ++v) {
+    if (paint::read(prim(), v) == paint::read(before, v)) continue;
+    ++changed;
+    EXPECT_LT(glm::length(prim().positions[v] - hit.point), radius + 0.09f) << v;
+    EXPECT_GT(prim().positions[v].z, 0.0f) << "front faces only: the far side stays";
+    EXPECT_NEAR(paint::sum(paint::read(prim(), v)), 1.0f, 1e-5f);
+  }
+  EXPECT_GT(changed, 10u);
+  ASSERT_TRUE(app::undo(s));
+  for (uint32_t v = 0; v < prim().vertexCount(); ++v) ASSERT_EQ(paint::read(prim(), v), paint::read(before, v));
+  ASSERT_TRUE(app::redo(s));
+  size_t again = 0;
+  for (uint32_t v = 0; v < prim().vertexCount(); ++v) again += paint::read(prim(), v) != paint::read(before, v);
+  EXPECT_EQ(again, changed);
+}
+
+TEST_F(Painting, CancelTakesTheStrokeBack) {
+  const Primitive before = prim();
+  s.painter->dab(s, pickCenter(), 0.2f, cam.eye());
+  s.painter->cancelStroke(s);
+  EXPECT_FALSE(s.history.canUndo());
+  for (uint32_t v = 0; v < prim().vertexCount(); ++v) ASSERT_EQ(paint::read(prim(), v), paint::read(before, v));
+}
+
+TEST_F(Painting, LockedJointsNeverChange) {
+  s.paint.rules.locked = {0};  // Base
+  const Primitive before = prim();
+  s.painter->dab(s, pickCenter(), 0.3f, cam.eye());
+  s.painter->endStroke(s);
+  for (uint32_t v = 0; v < prim().vertexCount(); ++v)
+    EXPECT_FLOAT_EQ(paint::weightOf(paint::read(prim(), v), 0), paint::weightOf(paint::read(before, v), 0));
+}
+
+TEST_F(Painting, OperationsAndFillsAreOneStepEach) {
+  EXPECT_GT(s.painter->floodFill(s, nullptr, 1.0f), 0u);
+  for (uint32_t v = 0; v < prim().vertexCount(); ++v) EXPECT_FLOAT_EQ(tipWeight(v), 1.0f);
+  EXPECT_EQ(s.history.undoCount(), 1u);
+  app::undo(s);
+  s.paint.limitTo = 1;
+  EXPECT_GT(s.painter->applyToAll(s, app::PaintSession::Operation::Limit), 0u);
+  for (uint32_t v = 0; v < prim().vertexCount(); ++v) EXPECT_LE(paint::read(prim(), v).size(), 1u);
+  EXPECT_EQ(s.history.undoLabel(), "Limit influences");
+  app::undo(s);
+  s.paint.smoothIterations = 5;
+  EXPECT_GT(s.painter->applyToAll(s, app::PaintSession::Operation::Smooth), 0u);
+  EXPECT_EQ(s.history.undoLabel(), "Smooth all");
+  // The island under the cursor: the whole cylinder is one piece.
+  app::undo(s);
+  const RayHit hit = pickCenter();
+  EXPECT_EQ(s.painter->floodFill(s, &hit, 0.0f) > 0, true);
+}
+
+TEST_F(Painting, SaveAsWritesTheFileAndClearsTheFlag) {
+  s.painter->dab(s, pickCenter(), 0.2f, cam.eye());
+  s.painter->endStroke(s);
+  ASSERT_TRUE(s.weightsModified);
+  EXPECT_FALSE(app::saveModel(s, ""));  // the built-in rig has no file: Save As
+  const fs::path out = fs::temp_directory_path() / ("skinlab-painted-" + std::to_string(::getpid()) + ".glb");
+  ASSERT_TRUE(app::saveModel(s, out.string()));
+  EXPECT_FALSE(s.weightsModified);
+  EXPECT_EQ(s.path, out.string());
+  Warnings w;
+  auto back = importGltf(out.string(), w);
+  ASSERT_TRUE(back);
+  for (uint32_t v = 0; v < prim().vertexCount(); ++v)
+    ASSERT_EQ(paint::read(back->meshes[0].primitives[0], v), paint::read(prim(), v));
+  fs::remove(out);
+}
+
+}  // namespace
+}  // namespace skin
