@@ -67,7 +67,14 @@ add_test(NAME ui_layout_persists
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/ui/layout)
 set_tests_properties(ui_layout_persists PROPERTIES TIMEOUT 300)
 
+# Autosaved weights are offered at the next start.
+file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/ui/recovery)
+add_test(NAME ui_recovery
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/ui/recovery.sh $<TARGET_FILE:skinlab> ${SKINLAB_SHARED}/assets/CesiumMan/CesiumMan.glb
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/ui/recovery)
+set_tests_properties(ui_recovery PROPERTIES TIMEOUT 300)
+
 # `xvfb-run -a` picks a free display by looking for lock files, which races when two start at
 # once: the window tests take turns.
 set_tests_properties(ui_candy_wrapper ui_shared_model ui_ik_and_files ui_file_browser ui_real_input
-                     ui_layout_persists ui_paint PROPERTIES RESOURCE_LOCK xvfb)
+                     ui_layout_persists ui_paint ui_recovery PROPERTIES RESOURCE_LOCK xvfb)

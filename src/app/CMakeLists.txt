@@ -28,6 +28,7 @@ add_library(skin_app STATIC
   file_listing.cpp
   viewer_state.cpp
   paint_session.cpp
+  autosave.cpp
   viewport_input.cpp
   panels/layout.cpp
   panels/menu_bar.cpp

@@ -40,7 +40,8 @@ struct UiState {
   float uiScale = 1.0f;
   bool showHelp = false;
   bool confirmQuit = false;
-  std::string prompt = "none";  // the message popup showing: none, error, discard
+  std::string prompt = "none";  // the message popup showing: none, error, discard, recover
+  bool offerRecovery = false;    // autosaved weights were found at start
   bool scrollTreeToSelection = false;
   int lastSelected = -1;
   // Where some widgets were drawn this frame (window pixels, centre), so scripts can click them

@@ -19,6 +19,7 @@
 #include <map>
 #include <sstream>
 
+#include "app/autosave.h"
 #include "app/key_codes.h"
 #include "app/panels/panels.h"
 #include "app/script_runner.h"
@@ -109,6 +110,10 @@ class Viewer {
   bool realInput_ = false;
   bool closeRequested_ = false;  // the script asked to close the window as a user would
   std::string lastRenderError_;
+  std::vector<Recovery> recoveries_;  // autosaved weights from an earlier run
+  double lastAutosave_ = 0;
+  void autosaveIfDue(bool now);
+  void recoveryPopup();
   std::vector<std::vector<paint::Influences>> markedWeights_;  // `mark-weights`, per primitive
   int letterAt_[512] = {};  // the letter a physical key gives in the user's layout (0: itself)  // a script that lets the devices through (tests driving X with xdotool)
   std::vector<double> frameTimes_;
@@ -240,6 +245,8 @@ int Viewer::run() {
   }
   renderer_ = std::move(*renderer);
   if (!open(options_.model) && !open("")) return 1;
+  recoveries_ = findRecoveries();
+  ui_.offerRecovery = !recoveries_.empty();
   if (!options_.model.empty() && s_.path.empty()) {
     // The file named on the command line failed: say so and show the built-in rig instead.
     std::cerr << "skinlab: opened the built-in candy-wrapper rig instead\n";
@@ -259,6 +266,7 @@ int Viewer::run() {
       // A script's `quit` ends the run; a window close (real, or a script's close-window)
       // with unsaved pose edits asks first.
       const bool asked = script_ && !closeRequested_;
+      if (s_.discardConfirmed) removeAutosaveOf(s_.path);  // the user chose to drop the edits
       if (asked || s_.discardConfirmed || !unsavedEdits(s_)) break;
       ui_.confirmQuit = true;
     }
@@ -368,6 +376,7 @@ void Viewer::frame(float dt) {
       s_.openAfterConfirm = path;
       ui_.confirmQuit = true;
     } else {
+      if (s_.discardConfirmed) removeAutosaveOf(s_.path);
       s_.discardConfirmed = false;
       open(path);
     }
@@ -377,16 +386,21 @@ void Viewer::frame(float dt) {
     s_.saveRequested = false;
     if (s_.path.empty()) ui::openBrowser(ui_, BrowseFor::SaveModel, ".");
     else if (Status st = saveModel(s_, s_.path); !st) s_.error = st.error().message;
+    else removeAutosaveOf(s_.path);
   }
   if (!s_.saveAsPath.empty()) {
     const std::string path = s_.saveAsPath;
     s_.saveAsPath.clear();
+    const std::string before = s_.path;
     if (Status st = saveModel(s_, path); !st) s_.error = st.error().message;
     else {
+      removeAutosaveOf(before);
       s_.settings.addRecent(std::filesystem::absolute(path).lexically_normal().string());
       updateTitle();
     }
   }
+  autosaveIfDue(false);
+  recoveryPopup();
   // Painted vertices go to the GPU: only the ranges that changed.
   for (const WeightTouch& t : s_.doc.touched)
     gpu_->updateInfluences(s_.doc.model, s_.draws, t.mesh, t.primitive, t.first, t.last);
@@ -446,6 +460,48 @@ void Viewer::renderViewports(const std::vector<ui::ViewportRect>& viewports) {
       s_.info = lastRenderError_;
     }
   }
+}
+
+void Viewer::autosaveIfDue(bool now) {
+  // Every minute while weight edits are unsaved (and not mid-stroke: the copy would be half a stroke).
+  const double t = glfwGetTime();
+  if (!s_.weightsModified || s_.painter->stroking() || (!now && t - lastAutosave_ < 60.0)) return;
+  lastAutosave_ = t;
+  if (Status st = autosave(s_); !st) s_.info = "Autosave failed: " + st.error().message;
+  else s_.info = "Autosaved unsaved weights";
+}
+
+void Viewer::recoveryPopup() {
+  const bool anyOpen = ImGui::IsPopupOpen(nullptr, ImGuiPopupFlags_AnyPopupId | ImGuiPopupFlags_AnyPopupLevel);
+  if (ui_.offerRecovery && !anyOpen && s_.error.empty()) {
+    ImGui::OpenPopup("Recover unsaved weights?");
+    ui_.offerRecovery = false;
+  }
+  if (!ImGui::BeginPopupModal("Recover unsaved weights?", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
+  ui_.prompt = "recover";
+  ImGui::Text("An earlier session left weight edits that were never saved:");
+  for (size_t i = 0; i < recoveries_.size(); ++i) {
+    const Recovery& r = recoveries_[i];
+    ImGui::PushID(static_cast<int>(i));
+    ImGui::BulletText("%s (autosaved %s)", r.source.empty() ? "the built-in rig" : r.source.c_str(), r.saved.c_str());
+    if (ImGui::Button("Open it")) {
+      // The copy opens as the document; Save As puts it where it belongs.
+      open(r.copy);
+      s_.info = "Recovered weights: use File > Save As to keep them";
+      ImGui::CloseCurrentPopup();
+    }
+    rememberWidget(ui_, "recover-open");
+    ImGui::SameLine();
+    if (ImGui::Button("Delete it")) {
+      removeRecovery(r);
+      recoveries_.erase(recoveries_.begin() + static_cast<long>(i));
+      if (recoveries_.empty()) ImGui::CloseCurrentPopup();
+    }
+    rememberWidget(ui_, "recover-delete");
+    ImGui::PopID();
+  }
+  if (ImGui::Button("Later")) ImGui::CloseCurrentPopup();
+  ImGui::EndPopup();
 }
 
 Status Viewer::screenshot(const std::string& path, bool viewportOnly) {
@@ -635,6 +691,8 @@ Status Viewer::command(const std::string& n, const std::string& a) {
   } else if (n == "save") {
     if (a.empty()) s_.saveRequested = true;
     else s_.saveAsPath = a;  // as the Save As dialog does (it has asked about replacing)
+  } else if (n == "autosave-now") {
+    autosaveIfDue(true);
   } else if (n == "mark-weights") {
     markedWeights_.clear();
     for (const auto& m : s_.doc.model.meshes)
@@ -703,6 +761,19 @@ std::string Viewer::state(const std::string& n) {
   }
   if (n == "prompt") return ui_.prompt;
   if (n == "paint") return onOff(s_.paintMode);
+  if (n == "recovered") return s_.path.rfind(autosaveFolder(), 0) == 0 ? "true" : "false";
+  if (n.rfind("weight:", 0) == 0) {  // weight:JOINT:VERTEX, of the first skinned primitive
+    const auto colon = n.find(':', 7);
+    if (colon == std::string::npos || s_.draws.empty()) return "none";
+    const int node = findNode(s_, n.substr(7, colon - 7));
+    const auto& d = s_.draws[0];
+    const auto& joints = s_.doc.model.skins[d.skin].joints;
+    auto it = std::find(joints.begin(), joints.end(), node);
+    const Primitive& prim = s_.doc.model.meshes[s_.doc.model.nodes[d.node].mesh].primitives[d.primitive];
+    const size_t v = std::strtoul(n.c_str() + colon + 1, nullptr, 10);
+    if (it == joints.end() || v >= prim.vertexCount()) return "none";
+    return fixed(paint::weightOf(paint::read(prim, v), static_cast<uint16_t>(it - joints.begin())), 3);
+  }
   if (n == "weights_modified") return s_.weightsModified ? "true" : "false";
   if (n == "weights_at_mark" || n == "changed_outside_stroke") {
     // Compared with `mark-weights`; "outside": changed vertices farther from every dab of the

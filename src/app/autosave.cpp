@@ -1,0 +1,77 @@
+#include "app/autosave.h"
+
+#include <chrono>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "app/settings.h"
+#include "app/viewer_state.h"
+#include "core/gltf/export.h"
+#include "core/gltf/save_edited.h"
+#include "core/mesh/obj_writer.h"
+
+namespace skin::app {
+namespace fs = std::filesystem;
+namespace {
+
+// One copy per source file: the name carries a hash of its full path.
+std::string stemFor(const std::string& path) {
+  const std::string key = path.empty() ? "built-in candy wrapper" : fs::absolute(path).lexically_normal().string();
+  std::string name = path.empty() ? "candy_wrapper" : fs::path(path).stem().string();
+  for (char& c : name)
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-' && c != '_') c = '_';
+  return name + "-" + std::to_string(std::hash<std::string>{}(key) % 1000000007u);
+}
+
+}  // namespace
+
+std::string autosaveFolder() { return configFolder() + "/autosave"; }
+
+Status autosave(const ViewerState& s) {
+  std::error_code ec;
+  fs::create_directories(autosaveFolder(), ec);
+  const std::string base = autosaveFolder() + "/" + stemFor(s.path);
+  Status st = s.path.empty() ? exportGltf(s.doc.model, base + ".glb") : saveEdited(s.path, s.doc.model, base + ".glb");
+  if (!st) return st;
+  const std::time_t now = std::time(nullptr);
+  char when[64];
+  std::strftime(when, sizeof when, "%Y-%m-%d %H:%M:%S", std::localtime(&now));
+  nlohmann::ordered_json note = {{"source", s.path.empty() ? "" : fs::absolute(s.path).lexically_normal().string()},
+                                 {"saved", when}};
+  return writeFileAtomic(base + ".json", note.dump(2) + "\n");
+}
+
+std::vector<Recovery> findRecoveries() {
+  std::vector<Recovery> out;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(autosaveFolder(), ec)) {
+    if (e.path().extension() != ".json") continue;
+    std::ifstream in(e.path());
+    std::stringstream ss;
+    ss << in.rdbuf();
+    auto j = nlohmann::json::parse(ss.str(), nullptr, false);
+    fs::path copy = e.path();
+    copy.replace_extension(".glb");
+    if (j.is_discarded() || !j.is_object() || !fs::exists(copy, ec)) continue;
+    out.push_back({copy.string(), j.value("source", std::string()), j.value("saved", std::string())});
+  }
+  return out;
+}
+
+void removeRecovery(const Recovery& r) {
+  std::error_code ec;
+  fs::remove(r.copy, ec);
+  fs::path note = r.copy;
+  note.replace_extension(".json");
+  fs::remove(note, ec);
+}
+
+void removeAutosaveOf(const std::string& path) {
+  const std::string base = autosaveFolder() + "/" + stemFor(path);
+  removeRecovery({base + ".glb", "", ""});
+}
+
+}  // namespace skin::app
