@@ -123,7 +123,11 @@ size_t PaintSession::dab(ViewerState& s, const RayHit& hit, float radius, const 
     if (done[key]) continue;
     Primitive& prim = s.doc.model.meshes[key.first].primitives[key.second];
     const auto& topo = topology(s.doc.model, key.first, key.second);
-    paint::Footprint fp = paint::footprint(topo, posed_[d].positions, hit.point, radius, s.paint.brush);
+    // On the primitive under the cursor, the connected surface there; on others, the sphere.
+    paint::Footprint fp = static_cast<int>(d) == hit.part
+                              ? paint::connectedFootprint(topo, posed_[d].positions, topo.weld[hit.nearestVertex],
+                                                          hit.point, radius, s.paint.brush)
+                              : paint::footprint(topo, posed_[d].positions, hit.point, radius, s.paint.brush);
     if (fp.points.empty()) continue;
     done[key] = true;
     if (s.paint.frontFacesOnly && !posed_[d].normals.empty()) {

@@ -26,7 +26,7 @@ struct PaintSettings {
   float radiusPixels = 40;       // screen-space radius (the default, as in Blender)
   bool worldRadius = false;      // else: this many model units
   float radiusUnits = 0.05f;
-  paint::Rules rules;            // auto-normalize, locks, max influences
+  paint::Rules rules{true, {}, 4};  // auto-normalize, locks, max influences (4: what every viewer reads)
   bool mirror = false;
   int mirrorAxis = 0;            // 0 x, 1 y, 2 z (bind space)
   bool showWeights = true;       // heat map of the selected joint, else the shaded deformation

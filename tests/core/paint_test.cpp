@@ -151,6 +151,31 @@ TEST(Brush, ADabChangesOnlyItsFootprintAndKeepsSumsAtOne) {
   for (size_t v = 0; v < p.vertexCount(); ++v) EXPECT_EQ(paint::read(p, v), paint::read(before, v)) << v;
 }
 
+TEST(Brush, TheConnectedFootprintStaysOnTheSurfaceUnderTheCursor) {
+  // Two parallel strips 0.1 apart (a finger beside a finger): a sphere of 0.3 reaches both, the
+  // connected footprint only the one the seed is on.
+  Primitive p;
+  for (int s = 0; s < 2; ++s)
+    for (int i = 0; i < 10; ++i) {
+      p.positions.push_back({0.05f * i, 0.0f, 0.1f * s});
+      p.positions.push_back({0.05f * i, 0.05f, 0.1f * s});
+    }
+  for (int s = 0; s < 2; ++s)
+    for (uint32_t i = 0; i < 9; ++i) {
+      const uint32_t a = s * 20 + 2 * i;
+      p.indices.insert(p.indices.end(), {a, a + 2, a + 1, a + 1, a + 2, a + 3});
+    }
+  const auto t = paint::buildTopology(p);
+  paint::Brush b;
+  const glm::vec3 c(0.2f, 0.0f, 0.0f);
+  EXPECT_EQ(paint::footprint(t, p.positions, c, 0.3f, b).points.size(), 40u);  // both strips, whole
+  const auto fp = paint::connectedFootprint(t, p.positions, t.weld[8], c, 0.3f, b);
+  ASSERT_FALSE(fp.points.empty());
+  EXPECT_EQ(fp.points.size(), 20u);
+  for (uint32_t q : fp.points) EXPECT_FLOAT_EQ(p.positions[t.members[q][0]].z, 0.0f);
+  EXPECT_TRUE(std::is_sorted(fp.points.begin(), fp.points.end()));
+}
+
 TEST(Brush, SmoothingConvergesTowardItsNeighbours) {
   Model m = makeCandyWrapperRig();
   Primitive& p = candyPrimitive(m);

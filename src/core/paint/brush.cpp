@@ -57,6 +57,44 @@ Footprint footprint(const Topology& topology, const std::vector<glm::vec3>& pose
   return fp;
 }
 
+Footprint connectedFootprint(const Topology& topology, const std::vector<glm::vec3>& posed, uint32_t seed,
+                             const glm::vec3& center, float radius, const Brush& brush) {
+  Footprint fp;
+  if (!(radius > 0.0f) || seed >= topology.points()) return fp;
+  auto factorOf = [&](uint32_t p) {
+    const float d = glm::length(posed[topology.members[p][0]] - center);
+    return d < radius ? falloff(d / radius, brush.falloff) * std::clamp(brush.strength, 0.0f, 1.0f) : 0.0f;
+  };
+  std::vector<uint32_t> stack{seed};
+  std::vector<char> seen(topology.points(), 0);
+  seen[seed] = 1;
+  while (!stack.empty()) {
+    const uint32_t p = stack.back();
+    stack.pop_back();
+    const float f = factorOf(p);
+    if (f <= 0.0f && p != seed) continue;  // outside: its neighbours are reached another way or not at all
+    if (f > 0.0f) {
+      fp.points.push_back(p);
+      fp.factor.push_back(f);
+    }
+    for (uint32_t q : topology.neighbours[p])
+      if (!seen[q]) {
+        seen[q] = 1;
+        stack.push_back(q);
+      }
+  }
+  // Sorted by point, as footprint() gives them.
+  std::vector<size_t> order(fp.points.size());
+  for (size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::sort(order.begin(), order.end(), [&](size_t a, size_t b) { return fp.points[a] < fp.points[b]; });
+  Footprint sorted;
+  for (size_t i : order) {
+    sorted.points.push_back(fp.points[i]);
+    sorted.factor.push_back(fp.factor[i]);
+  }
+  return sorted;
+}
+
 std::vector<VertexChange> applyBrush(const Primitive& prim, const Topology& topology, const Footprint& fp,
                                      const Brush& brush, uint16_t joint, const Rules& rules) {
   std::vector<VertexChange> changes;

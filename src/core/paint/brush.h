@@ -37,6 +37,11 @@ struct Footprint {
 Footprint footprint(const Topology& topology, const std::vector<glm::vec3>& posed, const glm::vec3& center,
                     float radius, const Brush& brush);
 
+// The same, restricted to the surface connected to `seedPoint` within the sphere: what is under
+// the cursor, not another limb or the far side that the sphere also reaches.
+Footprint connectedFootprint(const Topology& topology, const std::vector<glm::vec3>& posed, uint32_t seedPoint,
+                             const glm::vec3& center, float radius, const Brush& brush);
+
 struct VertexChange {
   uint32_t vertex = 0;
   Influences before, after;
