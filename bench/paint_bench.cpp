@@ -6,7 +6,10 @@
 
 #include <cstring>
 
+#include <filesystem>
+
 #include "app/viewer_state.h"
+#include "app/viewport_input.h"
 #include "render/context/context.h"
 #include "render/gl/gl.h"
 #include "render/gpu_model.h"
@@ -86,6 +89,38 @@ void BM_Dab(benchmark::State& state) {
   state.counters["vertices_per_dab"] = static_cast<double>(touched) / static_cast<double>(state.iterations());
 }
 
+// The largest shared model, framed as the viewer frames it, a dab in the middle of the view.
+void BM_DabBrainStem(benchmark::State& state) {
+  auto ctx = render::createContext({"osmesa", 64, 64});
+  const auto path = std::filesystem::path(SKINLAB_SHARED_DIR) / "assets/BrainStem/BrainStem.glb";
+  auto loaded = app::loadModelFile(path.string());
+  if (!ctx || !loaded) {
+    state.SkipWithError("no OSMesa context or no BrainStem");
+    return;
+  }
+  app::ViewerState s;
+  app::adoptModel(s, std::move(*loaded), path.string());
+  app::setAnimation(s, 0);
+  app::setTime(s, 1.0f);
+  const glm::vec2 size(700, 760);
+  app::frameView(s, size.x / size.y, true);
+  app::select(s, s.joints[s.joints.size() / 2]);
+  s.paint.brush.strength = 0.05f;
+  Warnings w;
+  auto gpu = render::GpuModel::upload(s.doc.model, w);
+  size_t touched = 0;
+  for (auto _ : state) {
+    const RayHit hit = s.painter->pick(s, s.camera.camera(), size, size * 0.5f);
+    touched += s.painter->dab(s, hit, s.painter->radiusAt(s, s.camera.camera(), size, hit), s.camera.camera().eye());
+    for (const WeightTouch& t : s.doc.touched)
+      (*gpu)->updateInfluences(s.doc.model, s.draws, t.mesh, t.primitive, t.first, t.last);
+    s.doc.touched.clear();
+    glFinish();
+  }
+  s.painter->endStroke(s);
+  state.counters["vertices_per_dab"] = static_cast<double>(touched) / static_cast<double>(state.iterations());
+}
+
 void BM_MemcpyOfInfluences(benchmark::State& state) {
   std::vector<char> a(100'489 * 48), b(a.size());
   for (auto _ : state) {
@@ -98,5 +133,6 @@ void BM_MemcpyOfInfluences(benchmark::State& state) {
 
 BENCHMARK(BM_Pick)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Dab)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_DabBrainStem)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_MemcpyOfInfluences)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_MAIN();
