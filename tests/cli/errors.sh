@@ -28,4 +28,20 @@ expect 2 "unknown option" -- bake "$dir/loop.gltf" --frobnicate -o "$dir/o.obj"
 expect 2 "expected a number" -- bake "$dir/loop.gltf" --animation 0 --time abc -o "$dir/o.obj"
 expect 2 "needs --animation" -- bake "$dir/loop.gltf" --time 1 -o "$dir/o.obj"
 expect 2 "unknown command" -- frobnicate
+# skinlab weights: never over the model, never over a file unasked, clear usage errors.
+rig=$(dirname "$0")/../../assets/candy_wrapper.glb
+cp "$rig" "$dir/rig.glb"
+expect 2 "missing -o" -- weights "$dir/rig.glb"
+expect 2 "expected a weight from 0 to 1" -- weights "$dir/rig.glb" --prune 2 -o "$dir/w.glb"
+expect 2 "expected a .glb or .gltf" -- weights "$dir/rig.glb" -o "$dir/w.obj"
+expect 1 "the model itself" -- weights "$dir/rig.glb" --normalize -o "$dir/rig.glb"
+printf 'keep me' >"$dir/taken.glb"
+expect 1 "add --force" -- weights "$dir/rig.glb" --normalize -o "$dir/taken.glb"
+if [ "$(cat "$dir/taken.glb")" != "keep me" ]; then echo "FAIL: weights replaced a file without --force"; fail=1; fi
+if ! "$skinlab" weights "$dir/rig.glb" --smooth 3 --max-influences 2 -o "$dir/w.glb" >/dev/null ||
+   ! "$skinlab" info "$dir/w.glb" >/dev/null; then
+  echo "FAIL: skinlab weights did not write a file skinlab reads"; fail=1
+else
+  echo "ok: skinlab weights wrote a readable file"
+fi
 exit $fail
