@@ -55,7 +55,9 @@ TEST(Influences, AutoNormalizeKeepsTheSumAndLocksHold) {
     const uint16_t joint = static_cast<uint16_t>((trial % 9) * 3);
     paint::setWeight(l, joint, u(rng), r);
     EXPECT_NEAR(paint::sum(l), 1.0f, 1e-5f) << trial;
-    if (n > 2) EXPECT_FLOAT_EQ(paint::weightOf(l, 3), lockedBefore) << trial;
+    if (n > 2) {
+      EXPECT_FLOAT_EQ(paint::weightOf(l, 3), lockedBefore) << trial;
+    }
     for (const auto& i : l) EXPECT_GE(i.weight, 0.0f);
   }
 }
