@@ -74,7 +74,9 @@ void viewportOverlays(ViewerState& s, const std::vector<ViewportRect>& viewports
     }
   }
   // The name of the joint under the pointer, so picking among close joints is not guesswork.
-  if (s.gesture.kind == Gesture::Kind::None && !ImGui::GetIO().WantCaptureMouse) {
+  // (In paint mode only with Ctrl, which picks joints there; else the vertex inspector is shown.)
+  if (s.gesture.kind == Gesture::Kind::None && !ImGui::GetIO().WantCaptureMouse &&
+      (!s.paintMode || ImGui::GetIO().KeyCtrl)) {
     const glm::vec2 mouse(ImGui::GetIO().MousePos.x, ImGui::GetIO().MousePos.y);
     for (const auto& vp : viewports) {
       if (!vp.contains(mouse)) continue;
@@ -102,7 +104,7 @@ void viewportOverlays(ViewerState& s, const std::vector<ViewportRect>& viewports
     dl->AddPolyline(ring, 48, IM_COL32(255, 255, 255, 230), ImDrawFlags_Closed, 1.5f * gizmoScale());
     dl->PopClipRect();
     // The vertex inspector, beside the pointer.
-    if (s.gesture.kind == Gesture::Kind::None) {
+    if (s.gesture.kind == Gesture::Kind::None && !ImGui::GetIO().KeyCtrl) {
       const VertexProbe probe = s.painter->probe(s, s.hover);
       std::string text = "vertex " + std::to_string(probe.vertex);
       for (size_t i = 0; i < probe.influences.size() && i < 4; ++i) {
