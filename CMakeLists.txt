@@ -23,6 +23,8 @@ find_package(glm REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_path(TINYGLTF_INCLUDE_DIR tiny_gltf.h REQUIRED)
 find_package(Threads REQUIRED)
+# Sparse Cholesky for bone heat weights (Debian's libeigen3-dev, header-only).
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
 # Core: GL-free. glm + tinygltf (tinygltf only inside src/core/gltf/*.cpp).
 add_library(skin_core STATIC
@@ -50,6 +52,9 @@ add_library(skin_core STATIC
   src/core/paint/brush.cpp
   src/core/paint/mesh_ops.cpp
   src/core/paint/mirror.cpp
+  src/core/weights/bones.cpp
+  src/core/weights/envelope.cpp
+  src/core/weights/heat.cpp
   src/core/anim/sample.cpp
   src/core/anim/record.cpp
   src/core/skinning/reference.cpp
@@ -71,14 +76,14 @@ target_include_directories(skin_core PRIVATE ${TINYGLTF_INCLUDE_DIR})
 # Images stay encoded in core (the renderer decodes them), so tinygltf needs no stb here.
 target_compile_definitions(skin_core PRIVATE TINYGLTF_NO_STB_IMAGE TINYGLTF_NO_STB_IMAGE_WRITE TINYGLTF_NO_INCLUDE_STB_IMAGE TINYGLTF_NO_INCLUDE_STB_IMAGE_WRITE)
 target_compile_definitions(skin_core PUBLIC GLM_FORCE_XYZW_ONLY GLM_ENABLE_EXPERIMENTAL)
-target_link_libraries(skin_core PUBLIC glm::glm Threads::Threads PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(skin_core PUBLIC glm::glm Threads::Threads PRIVATE nlohmann_json::nlohmann_json Eigen3::Eigen)
 # The SIMD kernels pick AVX2+FMA at run time; the rest stays baseline x86-64.
 set_source_files_properties(src/core/skinning/fast.cpp PROPERTIES COMPILE_OPTIONS "-O3;-fno-math-errno")
 
 add_subdirectory(src/render)
 add_subdirectory(src/app)
 
-add_executable(skinlab src/main.cpp src/cli/commands.cpp src/cli/render_command.cpp src/cli/view_command.cpp src/cli/weights_command.cpp src/cli/args.cpp)
+add_executable(skinlab src/main.cpp src/cli/commands.cpp src/cli/render_command.cpp src/cli/view_command.cpp src/cli/weights_command.cpp src/cli/autoweights_command.cpp src/cli/args.cpp)
 target_link_libraries(skinlab PRIVATE skin_core skin_render skin_viewer)
 
 if(SKINLAB_TESTS)

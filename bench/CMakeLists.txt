@@ -15,3 +15,6 @@ target_compile_definitions(skinlab_viewer_bench PRIVATE SKINLAB_SHARED_DIR="${SK
 add_executable(skinlab_paint_bench paint_bench.cpp)
 target_link_libraries(skinlab_paint_bench PRIVATE skin_app benchmark::benchmark)
 target_compile_definitions(skinlab_paint_bench PRIVATE SKINLAB_SHARED_DIR="${SKINLAB_SHARED}")
+
+add_executable(skinlab_autoweights_bench autoweights_bench.cpp)
+target_link_libraries(skinlab_autoweights_bench PRIVATE skin_core benchmark::benchmark)

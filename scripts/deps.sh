@@ -5,7 +5,7 @@ skinlab_packages=(
   libglm-dev libtinygltf-dev nlohmann-json3-dev libstb-dev
   libgtest-dev libbenchmark-dev
   libosmesa6-dev libegl-dev libegl-mesa0 libglfw3-dev python3-glad
-  libimgui-dev xvfb xauth xdotool
+  libimgui-dev xvfb xauth xdotool libeigen3-dev
 )
 
 skinlab_install_deps() {

@@ -72,6 +72,7 @@ void printUsage() {
                "  bake MODEL -o OUT.obj      the skinned mesh at a pose, as OBJ (see bake --help)\n"
                "  render MODEL -o OUT.png    a GPU-skinned picture, headless (see render --help)\n"
                "  weights MODEL -o OUT.glb   smooth, normalize, prune, limit weights (see weights --help)\n"
+               "  autoweights MODEL --method envelope|heat -o OUT.glb   weights from the skeleton\n"
                "  make-rigs [--output-dir D] write the project's own test rigs\n";
 }
 

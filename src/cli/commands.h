@@ -16,6 +16,7 @@ int runBake(int argc, char** argv);
 int runMakeRigs(int argc, char** argv);
 int runRender(int argc, char** argv);
 int runWeights(int argc, char** argv);
+int runAutoweights(int argc, char** argv);
 // The viewer, with arguments from argv[first].
 int runView(int argc, char** argv, int first);
 void printUsage();

@@ -1,0 +1,98 @@
+// `skinlab autoweights MODEL --method envelope|heat [--skin N] [--max-influences K] -o OUT`:
+// initial skinning weights computed from the skeleton and the mesh, saved with everything else
+// the file holds.
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <set>
+
+#include "cli/args.h"
+#include "cli/commands.h"
+#include "core/gltf/import.h"
+#include "core/gltf/save_edited.h"
+#include "core/skinning/skin_model.h"
+#include "core/util/text.h"
+#include "core/weights/heat.h"
+
+namespace skin::cli {
+namespace {
+
+const char* kAutoweightsHelp =
+    "usage: skinlab autoweights MODEL --method envelope|heat [--skin N] [--max-influences K]\n"
+    "                           [--force] -o OUT.glb|OUT.gltf\n"
+    "  Computes skinning weights for every primitive skin N (default 0) deforms, from its bones\n"
+    "  (joint to child; see the README): envelope (capsules with default radii from the mesh) or\n"
+    "  heat (bone heat, Baran and Popovic 2007). Keeps the K largest influences (default 4).\n"
+    "  Progress goes to stderr; OUT is replaced only with --force, MODEL never.\n";
+
+}  // namespace
+
+int runAutoweights(int argc, char** argv) {
+  if (wantsHelp(argc, argv)) return std::cout << kAutoweightsHelp, 0;
+  std::string error;
+  auto args = parseArgs(argc, argv, 2,
+                        {{"--method", true, "envelope|heat"},
+                         {"--skin", true, "N"},
+                         {"--max-influences", true, "K"},
+                         {"--force", false, ""},
+                         {"--output", true, "OUT"}},
+                        error);
+  if (!args) return usageError("autoweights", error, kAutoweightsHelp);
+  if (args->positional.size() != 1) return usageError("autoweights", "expected one MODEL (.gltf or .glb)", kAutoweightsHelp);
+  if (!args->has("--output")) return usageError("autoweights", "missing -o OUT.glb", kAutoweightsHelp);
+  const std::string method = args->get("--method").value_or("");
+  if (method != "envelope" && method != "heat")
+    return usageError("autoweights", "--method '" + method + "': expected envelope or heat", kAutoweightsHelp);
+  int skinIndex = 0, k = 4;
+  if (auto v = args->get("--skin"); v && !parseIndex(*v, skinIndex))
+    return usageError("autoweights", "--skin '" + *v + "': expected a skin index", kAutoweightsHelp);
+  if (auto v = args->get("--max-influences"); v && (!parseIndex(*v, k) || k < 1 || k > 8))
+    return usageError("autoweights", "--max-influences '" + *v + "': expected 1 to 8", kAutoweightsHelp);
+  const std::string in = args->positional[0], out = *args->get("--output");
+  const auto ext = std::filesystem::path(out).extension();
+  if (ext != ".glb" && ext != ".gltf") return usageError("autoweights", "-o '" + out + "': expected a .glb or .gltf name", kAutoweightsHelp);
+  std::error_code ec;
+  if (std::filesystem::equivalent(in, out, ec))
+    return std::cerr << "error: " << out << ": that is the model itself; write a new file\n", 1;
+  if (std::filesystem::exists(out, ec) && !args->has("--force"))
+    return std::cerr << "error: " << out << ": the file exists; add --force to replace it\n", 1;
+
+  Warnings warnings;
+  auto model = importGltf(in, warnings);
+  printWarningLines(warnings.items);
+  if (!model) return std::cerr << "error: " << model.error().message << "\n", 1;
+  if (skinIndex >= static_cast<int>(model->skins.size()))
+    return std::cerr << "error: " << in << ": the model has " << model->skins.size() << " skins, no skin " << skinIndex << "\n", 1;
+  const Skin& skin = model->skins[skinIndex];
+  const auto bones = weights::skinBones(*model, skin);
+  std::set<std::pair<int, int>> primitives;
+  for (const auto& d : skinnedDraws(*model))
+    if (d.skin == skinIndex) primitives.insert({model->nodes[d.node].mesh, d.primitive});
+  if (primitives.empty()) return std::cerr << "error: " << in << ": skin " << skinIndex << " deforms no primitive\n", 1;
+  size_t done = 0, vertices = 0;
+  for (const auto& [m, p] : primitives) {
+    Primitive& prim = model->meshes[m].primitives[p];
+    weights::WeightResult result;
+    const std::string where = "meshes[" + std::to_string(m) + "].primitives[" + std::to_string(p) + "]";
+    if (method == "envelope") {
+      result = weights::envelopeWeights(bones, weights::defaultEnvelopes(bones, prim.positions), prim.positions, k);
+    } else {
+      result = weights::heatWeights(prim, bones, k, [&](float share) {
+        std::fprintf(stderr, "\rheat: %s %3.0f%% (primitive %zu of %zu)", where.c_str(), 100.0f * share, done + 1,
+                     primitives.size());
+        return true;
+      });
+      std::fprintf(stderr, "\n");
+    }
+    for (const auto& note : result.notes) std::cerr << "note: " << where << ": " << note << "\n";
+    for (size_t v = 0; v < prim.vertexCount(); ++v) paint::write(prim, v, result.weights[v]);
+    vertices += prim.vertexCount();
+    ++done;
+  }
+  if (Status s = saveEdited(in, *model, out); !s) return std::cerr << "error: " << s.error().message << "\n", 1;
+  std::cout << out << ": " << method << " weights for " << vertices << " vertices of " << primitives.size()
+            << " primitive(s), " << bones.size() << " bones, at most " << k << " influences\n";
+  return 0;
+}
+
+}  // namespace skin::cli

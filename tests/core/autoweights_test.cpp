@@ -1,0 +1,160 @@
+// Automatic weights: bones from joints; envelope and bone-heat weights that are non-negative,
+// sum to 1, are 1 along their own bone and fall off away from it, vary smoothly across a joint;
+// survive messy meshes; and how they compare with the authored weights of the shared models.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <set>
+
+#include "core/gltf/import.h"
+#include "core/paint/topology.h"
+#include "core/rig/generate.h"
+#include "core/skinning/skin_model.h"
+#include "core/weights/heat.h"
+
+namespace skin {
+namespace {
+
+namespace fs = std::filesystem;
+
+void expectValid(const weights::WeightResult& r, size_t vertices, int k) {
+  ASSERT_EQ(r.weights.size(), vertices);
+  for (size_t v = 0; v < vertices; ++v) {
+    ASSERT_FALSE(r.weights[v].empty()) << v;
+    EXPECT_LE(static_cast<int>(r.weights[v].size()), k);
+    float sum = 0;
+    for (const auto& i : r.weights[v]) {
+      EXPECT_GE(i.weight, 0.0f);
+      sum += i.weight;
+    }
+    EXPECT_NEAR(sum, 1.0f, 1e-5f) << v;
+  }
+}
+
+float weightAt(const weights::WeightResult& r, size_t v, uint16_t joint) { return paint::weightOf(r.weights[v], joint); }
+
+TEST(Bones, FromJointsToChildrenAndLeavesAlongTheParent) {
+  const Model m = makeCandyWrapperRig();
+  const auto bones = weights::skinBones(m, m.skins[0]);
+  ASSERT_EQ(bones.size(), 2u);
+  EXPECT_NEAR(glm::length(bones[0].head - glm::vec3(0, 0, 0)), 0.0f, 1e-5f);
+  EXPECT_NEAR(glm::length(bones[0].tail - glm::vec3(1, 0, 0)), 0.0f, 1e-5f);
+  EXPECT_NEAR(glm::length(bones[1].tail - glm::vec3(1.5f, 0, 0)), 0.0f, 1e-5f);  // half the parent
+  weights::BoneOptions o;
+  o.leafLength = 0.8f;
+  EXPECT_NEAR(weights::skinBones(m, m.skins[0], o)[1].length(), 0.8f, 1e-5f);
+}
+
+class OnTheCandyWrapper : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(OnTheCandyWrapper, WeightsAreValidOwnBoneOneAndSmooth) {
+  const Model m = makeCandyWrapperRig();
+  const Primitive& p = m.meshes[0].primitives[0];
+  const auto bones = weights::skinBones(m, m.skins[0]);
+  const bool heat = std::string(GetParam()) == "heat";
+  const weights::WeightResult r = heat ? weights::heatWeights(p, bones, 4)
+                                       : weights::envelopeWeights(bones, weights::defaultEnvelopes(bones, p.positions),
+                                                                  p.positions, 4);
+  expectValid(r, p.vertexCount(), 4);
+  for (size_t v = 0; v < p.vertexCount(); ++v) {
+    const float x = p.positions[v].x;
+    if (x > 0.2f && x < 0.5f) EXPECT_GT(weightAt(r, v, 0), 0.9f) << "Base's middle, x = " << x;
+    if (x > 1.6f) EXPECT_GT(weightAt(r, v, 1), 0.9f) << "Tip's far end, x = " << x;
+  }
+  // Smooth across the joint: neighbours never differ by much.
+  const auto t = paint::buildTopology(p);
+  float worst = 0;
+  for (uint32_t a = 0; a < t.points(); ++a)
+    for (uint32_t b : t.neighbours[a])
+      worst = std::max(worst, std::abs(weightAt(r, t.members[a][0], 1) - weightAt(r, t.members[b][0], 1)));
+  EXPECT_LT(worst, 0.2f);
+  std::printf("[ %s ] candy wrapper: largest Tip-weight step across an edge %.3f\n", GetParam(), worst);
+}
+
+INSTANTIATE_TEST_SUITE_P(Methods, OnTheCandyWrapper, ::testing::Values("envelope", "heat"));
+
+TEST(Heat, MessyMeshesIslandsSeamsAndZeroAreaTriangles) {
+  Model m = makeCandyWrapperRig();
+  Primitive p = m.meshes[0].primitives[0];
+  // Duplicate a strip of vertices (a seam) and re-point some triangles at the copies; add a
+  // zero-area triangle; add a far-away island no bone can see past... and a loose vertex.
+  const uint32_t n = static_cast<uint32_t>(p.vertexCount());
+  for (uint32_t v = 0; v < 40; ++v) p.positions.push_back(p.positions[v]);
+  if (p.indices.empty()) {
+    p.indices.resize(n);
+    for (uint32_t i = 0; i < n; ++i) p.indices[i] = i;
+  }
+  for (size_t i = 0; i < p.indices.size() && i < 300; ++i)
+    if (p.indices[i] < 40) p.indices[i] += n;
+  p.indices.insert(p.indices.end(), {0, 0, 1});  // degenerate
+  const uint32_t base = static_cast<uint32_t>(p.positions.size());
+  for (glm::vec3 q : {glm::vec3(0, 5, 0), glm::vec3(0.1f, 5, 0), glm::vec3(0, 5.1f, 0)}) p.positions.push_back(q);
+  p.indices.insert(p.indices.end(), {base, base + 1, base + 2});  // an island
+  p.positions.push_back({3, 3, 3});                              // a vertex on no triangle
+  p.normals.clear();
+  const auto bones = weights::skinBones(m, m.skins[0]);
+  const auto r = weights::heatWeights(p, bones, 4);
+  expectValid(r, p.vertexCount(), 4);
+  EXPECT_GE(r.islands, 3u);
+  // The seam's copies weigh exactly what their originals do.
+  for (uint32_t v = 0; v < 40; ++v) EXPECT_EQ(r.weights[v], r.weights[n + v]);
+  bool mentionedDegenerate = false;
+  for (const auto& note : r.notes) mentionedDegenerate = mentionedDegenerate || note.find("degenerate") != std::string::npos;
+  EXPECT_TRUE(mentionedDegenerate);
+}
+
+TEST(Heat, CanBeCancelled) {
+  const Model m = makeCandyWrapperRig();
+  const auto r = weights::heatWeights(m.meshes[0].primitives[0], weights::skinBones(m, m.skins[0]), 4,
+                                      [](float share) { return share < 0.2f; });
+  EXPECT_TRUE(r.cancelled);
+}
+
+// Strip the authored weights, compute new ones, compare: the share of vertices whose dominant
+// joint agrees and the mean L1 distance between the weight vectors. Printed for the record;
+// the bar is only that every vertex of every model gets valid weights.
+TEST(Agreement, WithTheAuthoredWeightsOfEverySharedModel) {
+  std::vector<std::string> models;
+  std::error_code ec;
+  for (const auto& e : fs::recursive_directory_iterator(fs::path(SKINLAB_SHARED_DIR) / "assets", ec))
+    if (e.path().extension() == ".glb" || e.path().extension() == ".gltf") models.push_back(e.path().string());
+  std::sort(models.begin(), models.end());
+  ASSERT_GE(models.size(), 8u);
+  for (const auto& path : models) {
+    Warnings w;
+    auto m = importGltf(path, w);
+    ASSERT_TRUE(m) << path;
+    for (const char* method : {"envelope", "heat"}) {
+      size_t vertices = 0, agree = 0;
+      double l1 = 0;
+      std::set<std::pair<int, int>> done;
+      for (const auto& d : skinnedDraws(*m)) {
+        const int mesh = m->nodes[d.node].mesh;
+        if (d.skin != 0 || !done.insert({mesh, d.primitive}).second) continue;
+        const Primitive& p = m->meshes[mesh].primitives[d.primitive];
+        const auto bones = weights::skinBones(*m, m->skins[0]);
+        const auto r = std::string(method) == "heat"
+                           ? weights::heatWeights(p, bones, 4)
+                           : weights::envelopeWeights(bones, weights::defaultEnvelopes(bones, p.positions), p.positions, 4);
+        expectValid(r, p.vertexCount(), 4);
+        for (size_t v = 0; v < p.vertexCount(); ++v) {
+          const auto authored = paint::read(p, v);
+          if (authored.empty()) continue;
+          ++vertices;
+          agree += authored[0].joint == r.weights[v][0].joint;
+          std::set<uint16_t> joints;
+          for (const auto& i : authored) joints.insert(i.joint);
+          for (const auto& i : r.weights[v]) joints.insert(i.joint);
+          for (uint16_t j : joints) l1 += std::abs(paint::weightOf(authored, j) - paint::weightOf(r.weights[v], j));
+        }
+      }
+      if (vertices)
+        std::printf("[ %-8s ] %-24s %6zu vertices: dominant joint agrees %5.1f%%, mean L1 %.3f\n", method,
+                    fs::path(path).filename().c_str(), vertices, 100.0 * agree / vertices, l1 / vertices);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace skin
