@@ -55,6 +55,7 @@ add_library(skin_core STATIC
   src/core/weights/bones.cpp
   src/core/weights/envelope.cpp
   src/core/weights/heat.cpp
+  src/core/weights/bbw.cpp
   src/core/anim/sample.cpp
   src/core/anim/record.cpp
   src/core/skinning/reference.cpp
@@ -79,6 +80,8 @@ target_compile_definitions(skin_core PUBLIC GLM_FORCE_XYZW_ONLY GLM_ENABLE_EXPER
 target_link_libraries(skin_core PUBLIC glm::glm Threads::Threads PRIVATE nlohmann_json::nlohmann_json Eigen3::Eigen)
 # The SIMD kernels pick AVX2+FMA at run time; the rest stays baseline x86-64.
 set_source_files_properties(src/core/skinning/fast.cpp PROPERTIES COMPILE_OPTIONS "-O3;-fno-math-errno")
+# Eigen's sparse solvers are unusably slow unoptimised: these stay optimised in Debug builds too.
+set_source_files_properties(src/core/weights/heat.cpp src/core/weights/bbw.cpp PROPERTIES COMPILE_OPTIONS "-O2")
 
 add_subdirectory(src/render)
 add_subdirectory(src/app)

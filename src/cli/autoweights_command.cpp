@@ -12,17 +12,18 @@
 #include "core/gltf/save_edited.h"
 #include "core/skinning/skin_model.h"
 #include "core/util/text.h"
-#include "core/weights/heat.h"
+#include "core/weights/bbw.h"
 
 namespace skin::cli {
 namespace {
 
 const char* kAutoweightsHelp =
-    "usage: skinlab autoweights MODEL --method envelope|heat [--skin N] [--max-influences K]\n"
+    "usage: skinlab autoweights MODEL --method envelope|heat|bbw [--skin N] [--max-influences K]\n"
     "                           [--force] -o OUT.glb|OUT.gltf\n"
     "  Computes skinning weights for every primitive skin N (default 0) deforms, from its bones\n"
     "  (joint to child; see the README): envelope (capsules with default radii from the mesh) or\n"
-    "  heat (bone heat, Baran and Popovic 2007). Keeps the K largest influences (default 4).\n"
+    "  heat (bone heat, Baran and Popovic 2007) or bbw (bounded biharmonic weights on the surface,\n"
+    "  Jacobson et al. 2011). Keeps the K largest influences (default 4).\n"
     "  Progress goes to stderr; OUT is replaced only with --force, MODEL never.\n";
 
 }  // namespace
@@ -41,8 +42,8 @@ int runAutoweights(int argc, char** argv) {
   if (args->positional.size() != 1) return usageError("autoweights", "expected one MODEL (.gltf or .glb)", kAutoweightsHelp);
   if (!args->has("--output")) return usageError("autoweights", "missing -o OUT.glb", kAutoweightsHelp);
   const std::string method = args->get("--method").value_or("");
-  if (method != "envelope" && method != "heat")
-    return usageError("autoweights", "--method '" + method + "': expected envelope or heat", kAutoweightsHelp);
+  if (method != "envelope" && method != "heat" && method != "bbw")
+    return usageError("autoweights", "--method '" + method + "': expected envelope, heat or bbw", kAutoweightsHelp);
   int skinIndex = 0, k = 4;
   if (auto v = args->get("--skin"); v && !parseIndex(*v, skinIndex))
     return usageError("autoweights", "--skin '" + *v + "': expected a skin index", kAutoweightsHelp);
@@ -77,11 +78,13 @@ int runAutoweights(int argc, char** argv) {
     if (method == "envelope") {
       result = weights::envelopeWeights(bones, weights::defaultEnvelopes(bones, prim.positions), prim.positions, k);
     } else {
-      result = weights::heatWeights(prim, bones, k, [&](float share) {
-        std::fprintf(stderr, "\rheat: %s %3.0f%% (primitive %zu of %zu)", where.c_str(), 100.0f * share, done + 1,
-                     primitives.size());
+      auto progress = [&](float share) {
+        std::fprintf(stderr, "\r%s: %s %3.0f%% (primitive %zu of %zu)", method.c_str(), where.c_str(), 100.0f * share,
+                     done + 1, primitives.size());
         return true;
-      });
+      };
+      if (method == "heat") result = weights::heatWeights(prim, bones, k, progress);
+      else result = weights::bbwWeights(prim, bones, k, progress);
       std::fprintf(stderr, "\n");
     }
     for (const auto& note : result.notes) std::cerr << "note: " << where << ": " << note << "\n";

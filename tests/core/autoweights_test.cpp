@@ -11,7 +11,7 @@
 #include "core/paint/topology.h"
 #include "core/rig/generate.h"
 #include "core/skinning/skin_model.h"
-#include "core/weights/heat.h"
+#include "core/weights/bbw.h"
 
 namespace skin {
 namespace {
@@ -52,10 +52,18 @@ TEST_P(OnTheCandyWrapper, WeightsAreValidOwnBoneOneAndSmooth) {
   const Model m = makeCandyWrapperRig();
   const Primitive& p = m.meshes[0].primitives[0];
   const auto bones = weights::skinBones(m, m.skins[0]);
-  const bool heat = std::string(GetParam()) == "heat";
-  const weights::WeightResult r = heat ? weights::heatWeights(p, bones, 4)
-                                       : weights::envelopeWeights(bones, weights::defaultEnvelopes(bones, p.positions),
-                                                                  p.positions, 4);
+  const std::string method = GetParam();
+  weights::WeightResult r;
+  if (method == "heat") {
+    r = weights::heatWeights(p, bones, 4);
+  } else if (method == "bbw") {
+    const auto b = weights::bbwWeights(p, bones, 4);
+    EXPECT_LE(b.worstBoundViolation, 0.0f);  // the solver met the bounds itself
+    EXPECT_GE(b.activeSetIterations, 1);
+    r = b;
+  } else {
+    r = weights::envelopeWeights(bones, weights::defaultEnvelopes(bones, p.positions), p.positions, 4);
+  }
   expectValid(r, p.vertexCount(), 4);
   for (size_t v = 0; v < p.vertexCount(); ++v) {
     const float x = p.positions[v].x;
@@ -72,7 +80,7 @@ TEST_P(OnTheCandyWrapper, WeightsAreValidOwnBoneOneAndSmooth) {
   std::printf("[ %s ] candy wrapper: largest Tip-weight step across an edge %.3f\n", GetParam(), worst);
 }
 
-INSTANTIATE_TEST_SUITE_P(Methods, OnTheCandyWrapper, ::testing::Values("envelope", "heat"));
+INSTANTIATE_TEST_SUITE_P(Methods, OnTheCandyWrapper, ::testing::Values("envelope", "heat", "bbw"));
 
 TEST(Heat, MessyMeshesIslandsSeamsAndZeroAreaTriangles) {
   Model m = makeCandyWrapperRig();
@@ -125,7 +133,7 @@ TEST(Agreement, WithTheAuthoredWeightsOfEverySharedModel) {
     Warnings w;
     auto m = importGltf(path, w);
     ASSERT_TRUE(m) << path;
-    for (const char* method : {"envelope", "heat"}) {
+    for (const char* method : {"envelope", "heat", "bbw"}) {
       size_t vertices = 0, agree = 0;
       double l1 = 0;
       std::set<std::pair<int, int>> done;
@@ -134,9 +142,10 @@ TEST(Agreement, WithTheAuthoredWeightsOfEverySharedModel) {
         if (d.skin != 0 || !done.insert({mesh, d.primitive}).second) continue;
         const Primitive& p = m->meshes[mesh].primitives[d.primitive];
         const auto bones = weights::skinBones(*m, m->skins[0]);
-        const auto r = std::string(method) == "heat"
-                           ? weights::heatWeights(p, bones, 4)
-                           : weights::envelopeWeights(bones, weights::defaultEnvelopes(bones, p.positions), p.positions, 4);
+        weights::WeightResult r;
+        if (std::string(method) == "heat") r = weights::heatWeights(p, bones, 4);
+        else if (std::string(method) == "bbw") r = weights::bbwWeights(p, bones, 4);
+        else r = weights::envelopeWeights(bones, weights::defaultEnvelopes(bones, p.positions), p.positions, 4);
         expectValid(r, p.vertexCount(), 4);
         for (size_t v = 0; v < p.vertexCount(); ++v) {
           const auto authored = paint::read(p, v);
