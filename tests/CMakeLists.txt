@@ -33,11 +33,11 @@ set_tests_properties(cli_bake_every_shared_model PROPERTIES TIMEOUT 300)
 add_test(NAME cli_errors COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/errors.sh $<TARGET_FILE:skinlab>)
 
 # The real window under Xvfb, driven by scripts of input events (tests/ui).
-foreach(ui candy_wrapper shared_model ik_and_files paint)
+foreach(ui candy_wrapper shared_model ik_and_files paint autoweights)
   set(dir ${CMAKE_CURRENT_BINARY_DIR}/ui/${ui})
   file(MAKE_DIRECTORY ${dir})
   set(model "")
-  if(ui STREQUAL "shared_model" OR ui STREQUAL "paint")
+  if(ui STREQUAL "shared_model" OR ui STREQUAL "paint" OR ui STREQUAL "autoweights")
     set(model ${SKINLAB_SHARED}/assets/CesiumMan/CesiumMan.glb)
   endif()
   add_test(NAME ui_${ui}
@@ -77,4 +77,4 @@ set_tests_properties(ui_recovery PROPERTIES TIMEOUT 300)
 # `xvfb-run -a` picks a free display by looking for lock files, which races when two start at
 # once: the window tests take turns.
 set_tests_properties(ui_candy_wrapper ui_shared_model ui_ik_and_files ui_file_browser ui_real_input
-                     ui_layout_persists ui_paint ui_recovery PROPERTIES RESOURCE_LOCK xvfb)
+                     ui_layout_persists ui_paint ui_recovery ui_autoweights PROPERTIES RESOURCE_LOCK xvfb)

@@ -29,6 +29,7 @@ add_library(skin_app STATIC
   viewer_state.cpp
   paint_session.cpp
   autosave.cpp
+  autoweights_job.cpp
   viewport_input.cpp
   panels/layout.cpp
   panels/menu_bar.cpp

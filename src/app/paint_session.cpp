@@ -5,6 +5,7 @@
 
 #include "app/joint_drag.h"
 #include "app/viewer_state.h"
+#include "core/weights/bones.h"
 
 namespace skin::app {
 namespace {
@@ -196,6 +197,69 @@ void PaintSession::cancelStroke(ViewerState& s) {
   }
   stroke_.clear();
   weightsChanged(s);
+}
+
+void PaintSession::startAutoWeights(ViewerState& s) {
+  if (job_ && !job_->done()) return;  // one at a time
+  const int skin = activeSkin(s);
+  if (skin < 0) return;
+  weights::BoneOptions bo;
+  bo.leafLength = s.paint.leafLength;
+  std::map<AutoWeightsJob::Key, Primitive> prims;
+  for (const auto& d : s.draws)
+    if (d.skin == skin) prims.emplace(keyOf(s.doc.model, d), s.doc.model.meshes[s.doc.model.nodes[d.node].mesh].primitives[d.primitive]);
+  jobSkin_ = skin;
+  jobSelectedOnly_ = s.paint.autoSelectedOnly && s.selected >= 0;
+  if (jobSelectedOnly_) {
+    const auto& joints = s.doc.model.skins[skin].joints;
+    auto it = std::find(joints.begin(), joints.end(), s.selected);
+    if (it == joints.end()) jobSelectedOnly_ = false;
+    else jobJoint_ = static_cast<uint16_t>(it - joints.begin());
+  }
+  autoNotes_.clear();
+  job_ = std::make_shared<AutoWeightsJob>(s.paint.autoMethod, weights::skinBones(s.doc.model, s.doc.model.skins[skin], bo),
+                                          std::move(prims), s.paint.rules.maxInfluences);
+}
+
+void PaintSession::poll(ViewerState& s) {
+  if (!job_ || !job_->done()) return;
+  auto job = std::move(job_);
+  autoNotes_ = job->notes();
+  if (job->cancelled()) {
+    s.info = "Computing weights cancelled: nothing changed";
+    return;
+  }
+  std::map<Key, std::vector<paint::VertexChange>> parts;
+  size_t changed = 0;
+  for (const auto& [key, rows] : job->result()) {
+    if (key.first >= static_cast<int>(s.doc.model.meshes.size()) ||
+        key.second >= static_cast<int>(s.doc.model.meshes[key.first].primitives.size()))
+      continue;  // another model was opened meanwhile
+    Primitive& prim = s.doc.model.meshes[key.first].primitives[key.second];
+    if (rows.size() != prim.vertexCount()) continue;
+    std::vector<paint::VertexChange> c;
+    for (uint32_t v = 0; v < rows.size(); ++v) {
+      paint::VertexChange ch;
+      ch.vertex = v;
+      ch.before = paint::read(prim, v);
+      if (jobSelectedOnly_) {
+        ch.after = ch.before;
+        paint::setWeight(ch.after, jobJoint_, paint::weightOf(rows[v], jobJoint_), s.paint.rules);
+      } else {
+        ch.after = rows[v];
+      }
+      if (ch.after != ch.before) c.push_back(std::move(ch));
+    }
+    const int slotsBefore = prim.influences;
+    paint::applyChanges(prim, c);
+    touch(s.doc, key.first, key.second, c, slotsBefore);
+    changed += c.size();
+    parts[key] = std::move(c);
+  }
+  record(s, std::string(autoMethodName(job->method())) + " weights", std::move(parts));
+  if (changed) weightsChanged(s);
+  s.info = std::string(autoMethodName(job->method())) + " weights: " + std::to_string(changed) + " vertices changed" +
+           (autoNotes_.empty() ? "" : " (" + std::to_string(autoNotes_.size()) + " notes in the panel)");
 }
 
 size_t PaintSession::applyToAll(ViewerState& s, Operation op) {

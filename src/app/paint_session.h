@@ -10,6 +10,7 @@
 #include <utility>
 #include <vector>
 
+#include "app/autoweights_job.h"
 #include "core/mesh/raycast.h"
 #include "core/paint/brush.h"
 #include "core/paint/mesh_ops.h"
@@ -33,6 +34,9 @@ struct PaintSettings {
   bool frontFacesOnly = true;    // points whose surface faces away from the viewer are left alone
   bool fillTool = false;         // a click fills the island under the cursor instead of painting
   float pruneThreshold = 0.01f;
+  AutoMethod autoMethod = AutoMethod::Heat;
+  bool autoSelectedOnly = false;  // replace only the selected joint's weight (the rest rescales)
+  float leafLength = 0;           // bones: 0 = half the parent bone
   int smoothIterations = 3;
   int limitTo = 4;
 };
@@ -74,6 +78,16 @@ class PaintSession {
   size_t applyToAll(ViewerState& s, Operation op);
   size_t floodFill(ViewerState& s, const RayHit* island, float value);
 
+  // Automatic weights for the active skin's primitives, computed on a worker thread; poll()
+  // applies the result as one undo step when it is ready (nothing when cancelled).
+  void startAutoWeights(ViewerState& s);
+  void poll(ViewerState& s);
+  const AutoWeightsJob* job() const { return job_.get(); }
+  void cancelAutoWeights() {
+    if (job_) job_->cancel();
+  }
+  const std::vector<std::string>& autoNotes() const { return autoNotes_; }
+
   const std::vector<DeformedPrimitive>& posed() const { return posed_; }
   const paint::Topology& topology(const Model& model, int mesh, int primitive);
 
@@ -95,6 +109,11 @@ class PaintSession {
   std::vector<glm::vec3> path_;
   float pathRadius_ = 0;
   std::string strokeJoint_;
+  std::shared_ptr<AutoWeightsJob> job_;
+  int jobSkin_ = -1;
+  uint16_t jobJoint_ = 0;
+  bool jobSelectedOnly_ = false;
+  std::vector<std::string> autoNotes_;
 };
 
 }  // namespace skin::app

@@ -399,6 +399,7 @@ void Viewer::frame(float dt) {
       updateTitle();
     }
   }
+  s_.painter->poll(s_);  // automatic weights that finished on their thread
   autosaveIfDue(false);
   recoveryPopup();
   // Painted vertices go to the GPU: only the ranges that changed.
@@ -686,6 +687,16 @@ Status Viewer::command(const std::string& n, const std::string& a) {
     auto it = ops.find(a);
     if (it == ops.end()) return Error{"weights-op needs normalize, prune, smooth or limit"};
     s_.painter->applyToAll(s_, it->second);
+  } else if (n == "autoweights") {
+    const std::map<std::string, AutoMethod> methods = {{"envelope", AutoMethod::Envelope},
+                                                       {"heat", AutoMethod::Heat},
+                                                       {"bbw", AutoMethod::Bbw}};
+    auto it = methods.find(a);
+    if (it == methods.end()) return Error{"autoweights needs envelope, heat or bbw"};
+    s_.paint.autoMethod = it->second;
+    s_.painter->startAutoWeights(s_);
+  } else if (n == "cancel-autoweights") {
+    s_.painter->cancelAutoWeights();
   } else if (n == "fill") {
     s_.painter->floodFill(s_, nullptr, s_.paint.brush.value);
   } else if (n == "save") {
@@ -761,6 +772,7 @@ std::string Viewer::state(const std::string& n) {
   }
   if (n == "prompt") return ui_.prompt;
   if (n == "paint") return onOff(s_.paintMode);
+  if (n == "autoweights") return s_.painter->job() ? "running" : "idle";
   if (n == "recovered") return s_.path.rfind(autosaveFolder(), 0) == 0 ? "true" : "false";
   if (n.rfind("weight:", 0) == 0) {  // weight:JOINT:VERTEX, of the first skinned primitive
     const auto colon = n.find(':', 7);

@@ -97,6 +97,26 @@ void paintSection(ViewerState& s, UiState& ui) {
   ImGui::SetNextItemWidth(-1);
   ImGui::SliderInt("##limit", &p.limitTo, 1, 8);
   ImGui::Separator();
+  // Automatic weights, computed off the UI thread; one undo step when they land.
+  const char* methods[] = {"Envelope", "Bone heat", "Bounded biharmonic"};
+  int method = static_cast<int>(p.autoMethod);
+  if (const AutoWeightsJob* job = s.painter->job()) {
+    ImGui::ProgressBar(job->progress(), ImVec2(-80 * (ImGui::GetFontSize() / 13.0f), 0),
+                       (std::string(autoMethodName(job->method())) + "...").c_str());
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel")) s.painter->cancelAutoWeights();
+  } else {
+    ImGui::SetNextItemWidth(150 * (ImGui::GetFontSize() / 13.0f));
+    if (ImGui::Combo("##automethod", &method, methods, 3)) p.autoMethod = static_cast<AutoMethod>(method);
+    ImGui::SameLine();
+    if (ImGui::Button("Compute weights")) s.painter->startAutoWeights(s);
+    rememberWidget(ui, "compute");
+    ImGui::Checkbox("Only the selected joint", &p.autoSelectedOnly);
+    ImGui::SetNextItemWidth(100 * (ImGui::GetFontSize() / 13.0f));
+    ImGui::DragFloat("Leaf bone length", &p.leafLength, s.modelSize * 0.002f, 0.0f, s.modelSize, p.leafLength > 0 ? "%.3f" : "auto");
+  }
+  for (const auto& note : s.painter->autoNotes()) ImGui::TextWrapped("%s", note.c_str());
+  ImGui::Separator();
   if (s.hover.hit) {
     const VertexProbe probe = s.painter->probe(s, s.hover);
     ImGui::Text("Vertex %u (mesh %d, primitive %d)", probe.vertex, probe.mesh, probe.primitive);

@@ -1,0 +1,53 @@
+#pragma once
+// Computing automatic weights off the UI thread: the job copies what it needs (the skin's bones
+// and its primitives), reports progress, can be cancelled, and hands back per-vertex weights
+// that the viewer applies as one undo step (for every joint, or only the selected one).
+#include <atomic>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <utility>
+#include <vector>
+
+#include "core/model.h"
+#include "core/paint/influences.h"
+#include "core/weights/bones.h"
+
+namespace skin::app {
+
+enum class AutoMethod { Envelope, Heat, Bbw };
+const char* autoMethodName(AutoMethod m);
+
+class AutoWeightsJob {
+ public:
+  using Key = std::pair<int, int>;  // mesh, primitive
+  AutoWeightsJob(AutoMethod method, std::vector<weights::Bone> bones, std::map<Key, Primitive> primitives, int maxInfluences);
+  ~AutoWeightsJob();  // cancels and waits
+  AutoWeightsJob(const AutoWeightsJob&) = delete;
+  AutoWeightsJob& operator=(const AutoWeightsJob&) = delete;
+
+  float progress() const { return progress_.load(); }
+  bool done() const { return done_.load(); }
+  void cancel() { cancel_.store(true); }
+  bool cancelled() const { return cancel_.load(); }
+  // After done(): the weights per primitive and vertex, and what the methods had to say.
+  const std::map<Key, std::vector<paint::Influences>>& result() const { return result_; }
+  const std::vector<std::string>& notes() const { return notes_; }
+  AutoMethod method() const { return method_; }
+
+ private:
+  void run();
+  AutoMethod method_;
+  std::vector<weights::Bone> bones_;
+  std::map<Key, Primitive> primitives_;
+  int maxInfluences_;
+  std::atomic<float> progress_{0};
+  std::atomic<bool> cancel_{false}, done_{false};
+  std::map<Key, std::vector<paint::Influences>> result_;
+  std::vector<std::string> notes_;
+  std::thread thread_;
+};
+
+}  // namespace skin::app

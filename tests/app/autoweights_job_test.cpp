@@ -1,0 +1,50 @@
+// Automatic weights on a worker thread: the result arrives whole, and a cancelled job hands
+// back nothing.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <thread>
+
+#include "app/autoweights_job.h"
+#include "core/rig/generate.h"
+
+namespace skin {
+namespace {
+
+TEST(AutoWeightsJob, FinishesWithWeightsForEveryVertex) {
+  const Model m = makeCandyWrapperRig();
+  std::map<app::AutoWeightsJob::Key, Primitive> prims{{{0, 0}, m.meshes[0].primitives[0]}};
+  app::AutoWeightsJob job(app::AutoMethod::Heat, weights::skinBones(m, m.skins[0]), prims, 4);
+  for (int i = 0; i < 600 && !job.done(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  ASSERT_TRUE(job.done());
+  ASSERT_EQ(job.result().count({0, 0}), 1u);
+  EXPECT_EQ(job.result().at({0, 0}).size(), m.meshes[0].primitives[0].vertexCount());
+  EXPECT_FLOAT_EQ(job.progress(), 1.0f);
+}
+
+TEST(AutoWeightsJob, CancelledHandsBackNothing) {
+  // A big tube so that bounded biharmonic weights take long enough to be cancelled mid-way.
+  Primitive p;
+  const int rings = 300, around = 60;
+  for (int r = 0; r < rings; ++r)
+    for (int a = 0; a < around; ++a) {
+      const float t = 6.2831853f * a / around;
+      p.positions.push_back({10.0f * r / (rings - 1), 0.5f * std::cos(t), 0.5f * std::sin(t)});
+    }
+  for (int r = 0; r + 1 < rings; ++r)
+    for (int a = 0; a < around; ++a) {
+      const uint32_t i = r * around + a, j = r * around + (a + 1) % around;
+      p.indices.insert(p.indices.end(), {i, j, i + around, j, j + around, i + around});
+    }
+  std::vector<weights::Bone> bones;
+  for (int b = 0; b < 20; ++b) bones.push_back({b, {0.5f * b, 0, 0}, {0.5f * (b + 1), 0, 0}});
+  app::AutoWeightsJob job(app::AutoMethod::Bbw, bones, {{{0, 0}, p}}, 4);
+  job.cancel();
+  for (int i = 0; i < 3000 && !job.done(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  ASSERT_TRUE(job.done());
+  EXPECT_TRUE(job.cancelled());
+  EXPECT_TRUE(job.result().empty());
+}
+
+}  // namespace
+}  // namespace skin
