@@ -1,11 +1,12 @@
 // Automatic weights on generated closed tubes with a chain of 20 bones along them: about 35k
-// vertices (BrainStem's size) and 100k. Envelope and bone heat (visibility tests, cotangent
-// Laplacian, one sparse factorisation, 20 solves).
+// vertices (BrainStem's size) and 100k. Envelope, bone heat (visibility tests, cotangent
+// Laplacian, one sparse factorisation, 20 solves) and bounded biharmonic weights (an active-set
+// method refactorising per iteration, per bone).
 #include <benchmark/benchmark.h>
 
 #include <cmath>
 
-#include "core/weights/heat.h"
+#include "core/weights/bbw.h"
 
 namespace {
 
@@ -56,8 +57,20 @@ void BM_Heat(benchmark::State& state) {
   state.counters["vertices"] = static_cast<double>(t.prim.vertexCount());
 }
 
+void BM_Bbw(benchmark::State& state) {
+  const Tube t = makeTube(static_cast<int>(state.range(0)), 100, 20);
+  int iterations = 0;
+  for (auto _ : state) {
+    const auto r = weights::bbwWeights(t.prim, t.bones, 4);
+    iterations = r.activeSetIterations;
+  }
+  state.counters["vertices"] = static_cast<double>(t.prim.vertexCount());
+  state.counters["active_set_iterations"] = iterations;
+}
+
 }  // namespace
 
 BENCHMARK(BM_Envelope)->ArgName("rings")->Arg(350)->Arg(1000)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Heat)->ArgName("rings")->Arg(350)->Arg(1000)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(2);
+BENCHMARK(BM_Bbw)->ArgName("rings")->Arg(350)->Arg(1000)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 BENCHMARK_MAIN();

@@ -112,6 +112,28 @@ TEST(Heat, MessyMeshesIslandsSeamsAndZeroAreaTriangles) {
   EXPECT_TRUE(mentionedDegenerate);
 }
 
+TEST(Bbw, TheActiveSetHoldsTheBoundsWhereTheUnconstrainedSolutionOvershoots) {
+  // A strip along x with three short bones: A near the start, B just after it, C at the end.
+  // A's weight falls from 1 to 0 between A and B, so a biharmonic function keeps falling past B
+  // (below 0) before it comes back to 0 at C; the bounds must stop that.
+  Primitive p;
+  const int columns = 120;
+  for (int c = 0; c < columns; ++c)
+    for (int r = 0; r < 2; ++r) p.positions.push_back({c / float(columns - 1), 0.02f * r, 0.0f});
+  for (uint32_t c = 0; c + 1 < columns; ++c) {
+    const uint32_t a = 2 * c;
+    p.indices.insert(p.indices.end(), {a, a + 2, a + 1, a + 1, a + 2, a + 3});
+  }
+  // Short bones: each pins a single vertex (wide handle bands would hide the overshoot).
+  std::vector<weights::Bone> bones = {{0, {0.05f, 0.0f, 0.02f}, {0.052f, 0.0f, 0.02f}},
+                                      {1, {0.2f, 0.0f, 0.02f}, {0.202f, 0.0f, 0.02f}},
+                                      {2, {0.95f, 0.0f, 0.02f}, {0.952f, 0.0f, 0.02f}}};
+  const auto r = weights::bbwWeights(p, bones, 4);
+  EXPECT_GE(r.activeSetIterations, 2);  // some variables had to be pinned at a bound
+  EXPECT_LE(r.worstBoundViolation, 0.0f);
+  expectValid(r, p.vertexCount(), 4);
+}
+
 TEST(Heat, CanBeCancelled) {
   const Model m = makeCandyWrapperRig();
   const auto r = weights::heatWeights(m.meshes[0].primitives[0], weights::skinBones(m, m.skins[0]), 4,
