@@ -67,8 +67,12 @@ TEST_P(OnTheCandyWrapper, WeightsAreValidOwnBoneOneAndSmooth) {
   expectValid(r, p.vertexCount(), 4);
   for (size_t v = 0; v < p.vertexCount(); ++v) {
     const float x = p.positions[v].x;
-    if (x > 0.2f && x < 0.5f) EXPECT_GT(weightAt(r, v, 0), 0.9f) << "Base's middle, x = " << x;
-    if (x > 1.6f) EXPECT_GT(weightAt(r, v, 1), 0.9f) << "Tip's far end, x = " << x;
+    if (x > 0.2f && x < 0.5f) {
+      EXPECT_GT(weightAt(r, v, 0), 0.9f) << "Base's middle, x = " << x;
+    }
+    if (x > 1.6f) {
+      EXPECT_GT(weightAt(r, v, 1), 0.9f) << "Tip's far end, x = " << x;
+    }
   }
   // Smooth across the joint: neighbours never differ by much.
   const auto t = paint::buildTopology(p);
