@@ -14,8 +14,9 @@ const char* autoMethodName(AutoMethod m) {
 }
 
 AutoWeightsJob::AutoWeightsJob(AutoMethod method, std::vector<weights::Bone> bones, std::map<Key, Primitive> primitives,
-                               int maxInfluences)
-    : method_(method), bones_(std::move(bones)), primitives_(std::move(primitives)), maxInfluences_(maxInfluences) {
+                               int maxInfluences, std::vector<weights::Envelope> envelopes)
+    : method_(method), bones_(std::move(bones)), primitives_(std::move(primitives)), maxInfluences_(maxInfluences),
+      envelopes_(std::move(envelopes)) {
   thread_ = std::thread([this] { run(); });
 }
 
@@ -35,7 +36,9 @@ void AutoWeightsJob::run() {
     weights::WeightResult r;
     switch (method_) {
       case AutoMethod::Envelope:
-        r = weights::envelopeWeights(bones_, weights::defaultEnvelopes(bones_, prim.positions), prim.positions, maxInfluences_);
+        r = weights::envelopeWeights(bones_, envelopes_.size() == bones_.size() ? envelopes_
+                                                                                : weights::defaultEnvelopes(bones_, prim.positions),
+                                     prim.positions, maxInfluences_);
         break;
       case AutoMethod::Heat: r = weights::heatWeights(prim, bones_, maxInfluences_, progress); break;
       case AutoMethod::Bbw: r = weights::bbwWeights(prim, bones_, maxInfluences_, progress); break;

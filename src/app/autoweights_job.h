@@ -13,7 +13,7 @@
 
 #include "core/model.h"
 #include "core/paint/influences.h"
-#include "core/weights/bones.h"
+#include "core/weights/envelope.h"
 
 namespace skin::app {
 
@@ -23,7 +23,9 @@ const char* autoMethodName(AutoMethod m);
 class AutoWeightsJob {
  public:
   using Key = std::pair<int, int>;  // mesh, primitive
-  AutoWeightsJob(AutoMethod method, std::vector<weights::Bone> bones, std::map<Key, Primitive> primitives, int maxInfluences);
+  // `envelopes` (per bone) for the envelope method; empty: the defaults for each primitive.
+  AutoWeightsJob(AutoMethod method, std::vector<weights::Bone> bones, std::map<Key, Primitive> primitives, int maxInfluences,
+                 std::vector<weights::Envelope> envelopes = {});
   ~AutoWeightsJob();  // cancels and waits
   AutoWeightsJob(const AutoWeightsJob&) = delete;
   AutoWeightsJob& operator=(const AutoWeightsJob&) = delete;
@@ -43,6 +45,7 @@ class AutoWeightsJob {
   std::vector<weights::Bone> bones_;
   std::map<Key, Primitive> primitives_;
   int maxInfluences_;
+  std::vector<weights::Envelope> envelopes_;
   std::atomic<float> progress_{0};
   std::atomic<bool> cancel_{false}, done_{false};
   std::map<Key, std::vector<paint::Influences>> result_;

@@ -199,12 +199,37 @@ void PaintSession::cancelStroke(ViewerState& s) {
   weightsChanged(s);
 }
 
+std::vector<weights::Bone> PaintSession::bones(const ViewerState& s) const {
+  const int skin = activeSkin(s);
+  if (skin < 0) return {};
+  weights::BoneOptions bo;
+  bo.leafLength = s.paint.leafLength;
+  bo.childChoice = s.paint.childChoice;
+  return weights::skinBones(s.doc.model, s.doc.model.skins[skin], bo);
+}
+
+std::vector<weights::Envelope> PaintSession::envelopes(const ViewerState& s, const std::vector<weights::Bone>& bones) {
+  if (defaultsFor_ != s.modelVersion || defaultEnvelopes_.size() != bones.size()) {
+    std::vector<glm::vec3> all;
+    const int skin = activeSkin(s);
+    for (const auto& d : s.draws)
+      if (d.skin == skin) {
+        const auto& p = s.doc.model.meshes[s.doc.model.nodes[d.node].mesh].primitives[d.primitive].positions;
+        all.insert(all.end(), p.begin(), p.end());
+      }
+    defaultEnvelopes_ = weights::defaultEnvelopes(bones, all);
+    defaultsFor_ = s.modelVersion;
+  }
+  std::vector<weights::Envelope> out = defaultEnvelopes_;
+  for (const auto& [joint, e] : s.paint.envelopes)
+    if (joint >= 0 && joint < static_cast<int>(out.size())) out[joint] = e;
+  return out;
+}
+
 void PaintSession::startAutoWeights(ViewerState& s) {
   if (job_ && !job_->done()) return;  // one at a time
   const int skin = activeSkin(s);
   if (skin < 0) return;
-  weights::BoneOptions bo;
-  bo.leafLength = s.paint.leafLength;
   std::map<AutoWeightsJob::Key, Primitive> prims;
   for (const auto& d : s.draws)
     if (d.skin == skin) prims.emplace(keyOf(s.doc.model, d), s.doc.model.meshes[s.doc.model.nodes[d.node].mesh].primitives[d.primitive]);
@@ -217,8 +242,9 @@ void PaintSession::startAutoWeights(ViewerState& s) {
     else jobJoint_ = static_cast<uint16_t>(it - joints.begin());
   }
   autoNotes_.clear();
-  job_ = std::make_shared<AutoWeightsJob>(s.paint.autoMethod, weights::skinBones(s.doc.model, s.doc.model.skins[skin], bo),
-                                          std::move(prims), s.paint.rules.maxInfluences);
+  const auto b = bones(s);
+  job_ = std::make_shared<AutoWeightsJob>(s.paint.autoMethod, b, std::move(prims), s.paint.rules.maxInfluences,
+                                          envelopes(s, b));
 }
 
 void PaintSession::poll(ViewerState& s) {

@@ -37,6 +37,9 @@ struct PaintSettings {
   AutoMethod autoMethod = AutoMethod::Heat;
   bool autoSelectedOnly = false;  // replace only the selected joint's weight (the rest rescales)
   float leafLength = 0;           // bones: 0 = half the parent bone
+  std::map<int, int> childChoice; // bones: joint -> the child its bone points to (skin indices)
+  // Envelopes edited per bone (skin joint index); bones not listed use the defaults.
+  std::map<int, weights::Envelope> envelopes;
   int smoothIterations = 3;
   int limitTo = 4;
 };
@@ -87,6 +90,10 @@ class PaintSession {
     if (job_) job_->cancel();
   }
   const std::vector<std::string>& autoNotes() const { return autoNotes_; }
+  // The active skin's bones (bind space) and their envelopes (defaults from all its primitives,
+  // with the user's edits on top), for the panel and the capsules drawn in the viewport.
+  std::vector<weights::Bone> bones(const ViewerState& s) const;
+  std::vector<weights::Envelope> envelopes(const ViewerState& s, const std::vector<weights::Bone>& bones);
 
   const std::vector<DeformedPrimitive>& posed() const { return posed_; }
   const paint::Topology& topology(const Model& model, int mesh, int primitive);
@@ -114,6 +121,8 @@ class PaintSession {
   uint16_t jobJoint_ = 0;
   bool jobSelectedOnly_ = false;
   std::vector<std::string> autoNotes_;
+  std::vector<weights::Envelope> defaultEnvelopes_;
+  size_t defaultsFor_ = 0;  // modelVersion they were computed for
 };
 
 }  // namespace skin::app

@@ -695,6 +695,16 @@ Status Viewer::command(const std::string& n, const std::string& a) {
     if (it == methods.end()) return Error{"autoweights needs envelope, heat or bbw"};
     s_.paint.autoMethod = it->second;
     s_.painter->startAutoWeights(s_);
+  } else if (n == "envelope") {  // envelope JOINT INNER OUTER
+    std::istringstream in(a);
+    std::string joint;
+    float inner = 0, outer = 0;
+    if (!(in >> joint >> inner >> outer) || inner < 0 || outer < inner) return Error{"envelope needs JOINT INNER OUTER"};
+    const int node = findNode(s_, joint), skin = activeSkin(s_);
+    const auto& joints = skin >= 0 ? s_.doc.model.skins[skin].joints : std::vector<int>{};
+    auto it = std::find(joints.begin(), joints.end(), node);
+    if (it == joints.end()) return Error{"'" + joint + "' is not a joint of the skin"};
+    s_.paint.envelopes[static_cast<int>(it - joints.begin())] = {inner, outer};
   } else if (n == "cancel-autoweights") {
     s_.painter->cancelAutoWeights();
   } else if (n == "fill") {

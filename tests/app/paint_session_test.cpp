@@ -3,7 +3,9 @@
 // operations as single steps, saves that clear the unsaved flag.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <filesystem>
+#include <thread>
 #include <unistd.h>
 
 #include "app/viewer_state.h"
@@ -114,6 +116,35 @@ TEST_F(Painting, OperationsAndFillsAreOneStepEach) {
   app::undo(s);
   const RayHit hit = pickCenter();
   EXPECT_EQ(s.painter->floodFill(s, &hit, 0.0f) > 0, true);
+}
+
+TEST_F(Painting, EditedEnvelopesChangeTheComputedWeightsAndComputingIsOneStep) {
+  auto computeNow = [&] {
+    s.painter->startAutoWeights(s);
+    for (int i = 0; i < 2000 && s.painter->job() && !s.painter->job()->done(); ++i)
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    s.painter->poll(s);
+  };
+  s.paint.autoMethod = app::AutoMethod::Envelope;
+  computeNow();
+  EXPECT_EQ(s.history.undoLabel(), "Envelope weights");
+  const Primitive byDefault = prim();
+  const auto bones = s.painter->bones(s);
+  const auto env = s.painter->envelopes(s, bones);
+  ASSERT_EQ(env.size(), 2u);
+  EXPECT_GT(env[0].outer, env[0].inner);
+  s.paint.envelopes[1] = {0.6f, 1.2f};  // a much fatter Tip envelope
+  EXPECT_FLOAT_EQ(s.painter->envelopes(s, bones)[1].outer, 1.2f);
+  computeNow();
+  size_t differ = 0;
+  for (uint32_t v = 0; v < prim().vertexCount(); ++v) differ += paint::read(prim(), v) != paint::read(byDefault, v);
+  EXPECT_GT(differ, 100u);
+  EXPECT_EQ(s.history.undoCount(), 2u);  // each computation one step
+  // Only the selected joint: the rest of each vertex rescales, sums stay 1.
+  app::undo(s);
+  s.paint.autoSelectedOnly = true;
+  computeNow();
+  for (uint32_t v = 0; v < prim().vertexCount(); ++v) EXPECT_NEAR(paint::sum(paint::read(prim(), v)), 1.0f, 1e-5f);
 }
 
 TEST_F(Painting, SaveAsWritesTheFileAndClearsTheFlag) {

@@ -2,6 +2,7 @@
 // and the message popups (load errors, quitting with unsaved pose edits).
 #include <imgui.h>
 
+#include <algorithm>
 #include <cstdio>
 
 #include "app/panels/panels.h"
@@ -114,6 +115,46 @@ void viewportOverlays(ViewerState& s, const std::vector<ViewportRect>& viewports
       }
       const ImVec2 m = ImGui::GetIO().MousePos;
       outlinedText(dl, ImVec2(m.x + 16, m.y + 12), IM_COL32(235, 235, 235, 255), text.c_str());
+    }
+  }
+  // Envelopes: the selected bone's inner and outer capsules, placed where its joint is posed.
+  if (s.paintMode && s.paint.autoMethod == AutoMethod::Envelope && s.selected >= 0) {
+    const int skin = activeSkin(s);
+    const auto& joints = skin >= 0 ? s.doc.model.skins[skin].joints : std::vector<int>{};
+    const auto it = std::find(joints.begin(), joints.end(), s.selected);
+    if (it != joints.end()) {
+      const int j = static_cast<int>(it - joints.begin());
+      const auto bones = s.painter->bones(s);
+      const auto env = s.painter->envelopes(s, bones);
+      const auto world = worldTransforms(s.doc.model, s.doc.pose);
+      const glm::mat4 skinning = world[joints[j]] * s.doc.model.skins[skin].inverseBind[j];
+      const glm::vec3 head(skinning * glm::vec4(bones[j].head, 1.0f)), tail(skinning * glm::vec4(bones[j].tail, 1.0f));
+      for (const auto& vp : viewports) {
+        const glm::vec3 axis = glm::length(tail - head) > 0 ? glm::normalize(tail - head) : glm::vec3(0, 1, 0);
+        const glm::vec3 toEye = glm::normalize(s.camera.camera().eye() - head);
+        glm::vec3 side = glm::cross(axis, toEye);
+        side = glm::length(side) > 1e-6f ? glm::normalize(side) : glm::vec3(1, 0, 0);
+        dl->PushClipRect(ImVec2(vp.pos.x, vp.pos.y), ImVec2(vp.pos.x + vp.size.x, vp.pos.y + vp.size.y), true);
+        for (int k = 0; k < 2; ++k) {
+          const float r = k == 0 ? env[j].inner : env[j].outer;
+          const ImU32 color = k == 0 ? IM_COL32(255, 240, 120, 220) : IM_COL32(255, 170, 60, 160);
+          // The capsule's silhouette: two half circles joined by two lines, in the view plane.
+          // Around the tail from +side to -side, then around the head back to +side.
+          std::vector<ImVec2> outline;
+          for (int e = 0; e < 2; ++e) {
+            const glm::vec3 c = e == 0 ? tail : head;
+            const float flip = e == 0 ? 1.0f : -1.0f;
+            for (int i = 0; i <= 16; ++i) {
+              const float a = 3.14159265f * static_cast<float>(i) / 16.0f;
+              const glm::vec3 p = c + flip * r * (std::cos(a) * side + std::sin(a) * axis);
+              const glm::vec2 px = vp.pos + projectToPixel(s.camera.camera(), vp.size, p);
+              outline.push_back(ImVec2(px.x, px.y));
+            }
+          }
+          dl->AddPolyline(outline.data(), static_cast<int>(outline.size()), color, ImDrawFlags_Closed, 1.5f * gizmoScale());
+        }
+        dl->PopClipRect();
+      }
     }
   }
   const ViewportRect& v = viewports[std::min<size_t>(s.gesture.viewport, viewports.size() - 1)];

@@ -114,6 +114,43 @@ void paintSection(ViewerState& s, UiState& ui) {
     ImGui::Checkbox("Only the selected joint", &p.autoSelectedOnly);
     ImGui::SetNextItemWidth(100 * (ImGui::GetFontSize() / 13.0f));
     ImGui::DragFloat("Leaf bone length", &p.leafLength, s.modelSize * 0.002f, 0.0f, s.modelSize, p.leafLength > 0 ? "%.3f" : "auto");
+    // The selected joint's bone: where it points (several children) and its envelope.
+    const int skin = activeSkin(s);
+    const auto& joints = skin >= 0 ? s.doc.model.skins[skin].joints : std::vector<int>{};
+    const auto it = std::find(joints.begin(), joints.end(), s.selected);
+    if (it != joints.end()) {
+      const int j = static_cast<int>(it - joints.begin());
+      std::vector<int> kids;
+      for (int c : s.doc.model.nodes[s.selected].children)
+        if (auto k = std::find(joints.begin(), joints.end(), c); k != joints.end()) kids.push_back(static_cast<int>(k - joints.begin()));
+      if (kids.size() > 1) {
+        const auto choice = p.childChoice.find(j);
+        const std::string current = choice == p.childChoice.end() ? "centroid of the children" : nodeName(s.doc.model, joints[choice->second]);
+        if (ImGui::BeginCombo("Bone points to", current.c_str())) {
+          if (ImGui::Selectable("centroid of the children", choice == p.childChoice.end())) p.childChoice.erase(j);
+          for (int k : kids)
+            if (ImGui::Selectable(nodeName(s.doc.model, joints[k]).c_str(), choice != p.childChoice.end() && choice->second == k))
+              p.childChoice[j] = k;
+          ImGui::EndCombo();
+        }
+      }
+      if (p.autoMethod == AutoMethod::Envelope) {
+        const auto b = s.painter->bones(s);
+        auto env = s.painter->envelopes(s, b);
+        if (j < static_cast<int>(env.size())) {
+          weights::Envelope e = env[j];
+          const float step = std::max(s.modelSize * 0.001f, 1e-6f);
+          bool changed = ImGui::DragFloat("Inner radius", &e.inner, step, 0.0f, s.modelSize, "%.4f");
+          changed |= ImGui::DragFloat("Outer radius", &e.outer, step, 0.0f, s.modelSize, "%.4f");
+          if (changed) p.envelopes[j] = {e.inner, std::max(e.outer, e.inner)};
+          if (p.envelopes.count(j)) {
+            ImGui::SameLine();
+            if (ImGui::SmallButton("default")) p.envelopes.erase(j);
+          }
+          ImGui::TextDisabled("The selected bone's capsules are drawn in the viewport.");
+        }
+      }
+    }
   }
   for (const auto& note : s.painter->autoNotes()) ImGui::TextWrapped("%s", note.c_str());
   ImGui::Separator();
