@@ -97,6 +97,7 @@ VertexProbe PaintSession::probe(const ViewerState& s, const RayHit& hit) const {
   p.mesh = s.doc.model.nodes[d.node].mesh;
   p.primitive = d.primitive;
   p.vertex = hit.nearestVertex;
+  if (p.vertex >= s.doc.model.meshes[p.mesh].primitives[p.primitive].vertexCount()) return VertexProbe{};
   const auto& joints = s.doc.model.skins[d.skin].joints;
   for (const auto& in : paint::read(s.doc.model.meshes[p.mesh].primitives[p.primitive], p.vertex))
     p.influences.emplace_back(in.joint < joints.size() ? nodeName(s.doc.model, joints[in.joint]) : "?", in.weight);
@@ -150,7 +151,13 @@ size_t PaintSession::dab(ViewerState& s, const RayHit& hit, float radius, const 
       // The same dab on the other side, for the mirrored joint, at the mirrored points.
       const auto pairs = paint::mirrorJoints(s.doc.model, s.doc.model.skins[s.draws[d].skin]);
       const uint16_t other = pairs[slot];
-      const auto& mirror = mirrorOf(s.doc.model, key.first, key.second, s.paint.mirrorAxis, 1e-3f * s.modelSize);
+      glm::vec3 lo(1e30f), hi(-1e30f);  // tolerance from the primitive's own (mesh-space) size
+      for (const auto& q : prim.positions) {
+        lo = glm::min(lo, q);
+        hi = glm::max(hi, q);
+      }
+      const auto& mirror = mirrorOf(s.doc.model, key.first, key.second, s.paint.mirrorAxis,
+                                    std::max(1e-3f * glm::length(hi - lo), 1e-9f));
       paint::Footprint mfp;
       for (size_t i = 0; i < fp.points.size(); ++i) {
         const uint32_t m = mirror[fp.points[i]];
@@ -248,7 +255,8 @@ void PaintSession::startAutoWeights(ViewerState& s) {
 }
 
 void PaintSession::poll(ViewerState& s) {
-  if (!job_ || !job_->done()) return;
+  // Not in the middle of a stroke: the two undo steps would interleave.
+  if (!job_ || !job_->done() || stroking_) return;
   auto job = std::move(job_);
   autoNotes_ = job->notes();
   if (job->cancelled()) {
@@ -271,8 +279,24 @@ void PaintSession::poll(ViewerState& s) {
       if (jobSelectedOnly_) {
         ch.after = ch.before;
         paint::setWeight(ch.after, jobJoint_, paint::weightOf(rows[v], jobJoint_), s.paint.rules);
-      } else {
+      } else if (s.paint.rules.locked.empty()) {
         ch.after = rows[v];
+      } else {
+        // Locked joints keep their weights; the computed ones share what is left.
+        paint::Influences after;
+        float locked = 0;
+        for (const auto& in : ch.before)
+          if (s.paint.rules.locked.count(in.joint)) {
+            after.push_back(in);
+            locked += in.weight;
+          }
+        float rest = 0;
+        for (const auto& in : rows[v])
+          if (!s.paint.rules.locked.count(in.joint)) rest += in.weight;
+        for (const auto& in : rows[v])
+          if (!s.paint.rules.locked.count(in.joint) && rest > 0)
+            after.push_back({in.joint, in.weight * std::max(1.0f - locked, 0.0f) / rest});
+        ch.after = after.empty() ? ch.before : after;
       }
       if (ch.after != ch.before) c.push_back(std::move(ch));
     }

@@ -395,6 +395,8 @@ void Viewer::frame(float dt) {
     if (Status st = saveModel(s_, path); !st) s_.error = st.error().message;
     else {
       removeAutosaveOf(before);
+      // A recovered copy, now saved where it belongs, is not offered again.
+      if (before.rfind(autosaveFolder(), 0) == 0) removeRecovery({before, "", ""});
       s_.settings.addRecent(std::filesystem::absolute(path).lexically_normal().string());
       updateTitle();
     }

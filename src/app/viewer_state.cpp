@@ -63,6 +63,12 @@ void adoptModel(ViewerState& s, LoadedModel loaded, const std::string& path) {
   s.view.differenceScale = 0.01f * s.modelSize;
   s.comparer = std::make_shared<const MethodComparer>(s.doc.model, s.draws);
   s.painter->clearCaches();
+  s.hover = RayHit{};  // of the previous model
+  s.hoverVersion = 0;
+  // Locks, envelopes and bone choices are by joint index: they belonged to the previous model.
+  s.paint.rules.locked.clear();
+  s.paint.envelopes.clear();
+  s.paint.childChoice.clear();
   s.weightsModified = false;
   s.poseEditsUnsaved = false;
   s.doc.touched.clear();

@@ -77,6 +77,19 @@ TEST(Influences, WithNobodyToTakeTheRestTheWeightStays) {
   EXPECT_FLOAT_EQ(paint::weightOf(l, 5), 0.25f);
 }
 
+TEST(Influences, SubtractingAnAbsentJointChangesNothingAndThePaintedJointIsNeverPruned) {
+  Rules r;
+  r.maxInfluences = 4;
+  Influences none;
+  paint::setWeight(none, 3, 0.0f, r);  // an unweighted vertex under Subtract or Fill 0 stays so
+  EXPECT_TRUE(none.empty());
+  Influences full{{0, 0.4f}, {1, 0.3f}, {2, 0.2f}, {3, 0.1f}};
+  paint::setWeight(full, 7, 0.05f, r);  // a small dab of a fifth joint at the brush's rim
+  EXPECT_FLOAT_EQ(paint::weightOf(full, 7), 0.05f);
+  EXPECT_EQ(full.size(), 4u);  // the smallest other joint made room
+  EXPECT_NEAR(paint::sum(full), 1.0f, 1e-6f);
+}
+
 TEST(Influences, LimitAndPrune) {
   Rules r;
   Influences l{{0, 0.4f}, {1, 0.3f}, {2, 0.15f}, {3, 0.1f}, {4, 0.05f}};

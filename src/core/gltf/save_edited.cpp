@@ -1,6 +1,7 @@
 #include "core/gltf/save_edited.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cstring>
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -116,7 +117,18 @@ Result<Bytes> resolve(const Source& s, const Json& object, bool isGlbBuffer0, co
     if (comma == std::string::npos || !unbase64(uri.substr(comma + 1), out)) return Error{where + ": the data URI cannot be decoded"};
     return out;
   }
-  if (auto e = readResource(s.root, (fs::path(s.root.folder) / uri).string(), out); !e.empty())
+  // URIs are percent-encoded ("my%20model.bin"), as the importer reads them.
+  std::string path;
+  for (size_t i = 0; i < uri.size(); ++i) {
+    if (uri[i] == '%' && i + 2 < uri.size() && std::isxdigit(static_cast<unsigned char>(uri[i + 1])) &&
+        std::isxdigit(static_cast<unsigned char>(uri[i + 2]))) {
+      path += static_cast<char>(std::stoi(uri.substr(i + 1, 2), nullptr, 16));
+      i += 2;
+    } else {
+      path += uri[i];
+    }
+  }
+  if (auto e = readResource(s.root, (fs::path(s.root.folder) / path).string(), out); !e.empty())
     return Error{where + ": " + e};
   return out;
 }
@@ -129,7 +141,10 @@ Status saveEdited(const std::string& sourcePath, const Model& model, const std::
   Source& s = *src;
   Json& j = s.json;
   const std::string outName = fs::path(out).filename().string();
-  const bool toGlb = fs::path(out).extension() == ".glb";
+  std::string outExt = fs::path(out).extension().string();
+  for (char& c : outExt) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  // .glb (any case), or any other name that is not .gltf when the source is binary (.vrm ...).
+  const bool toGlb = outExt == ".glb" || (outExt != ".gltf" && s.glb);
   std::error_code ec;
   const std::string outFolder = fs::weakly_canonical(fs::absolute(out, ec).parent_path(), ec).string();
   const bool sameFolder = outFolder == s.root.folder;
@@ -229,7 +244,7 @@ Status saveEdited(const std::string& sourcePath, const Model& model, const std::
         Json view = {{"buffer", 0}, {"byteOffset", bin.size()}, {"byteLength", bytes->size()}};
         bin.insert(bin.end(), bytes->begin(), bytes->end());
         const std::string uri = im["uri"];
-        im["mimeType"] = isDataUri(uri) ? uri.substr(5, uri.find(';') - 5) : mimeOf(uri);
+        if (!im.contains("mimeType")) im["mimeType"] = isDataUri(uri) ? uri.substr(5, uri.find(';') - 5) : mimeOf(uri);
         im.erase("uri");
         im["bufferView"] = j["bufferViews"].size();
         j["bufferViews"].push_back(view);

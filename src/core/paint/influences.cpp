@@ -99,6 +99,8 @@ void setWeight(Influences& list, uint16_t joint, float weight, const Rules& rule
   if (isLocked(rules, joint)) return;
   weight = std::clamp(weight, 0.0f, 1.0f);
   auto it = std::find_if(list.begin(), list.end(), [&](const Influence& i) { return i.joint == joint; });
+  // Taking away a joint a vertex does not have changes nothing (an unweighted vertex stays so).
+  if (it == list.end() && weight <= 0.0f) return;
   if (it == list.end()) {
     list.push_back({joint, 0.0f});
     it = list.end() - 1;
@@ -118,8 +120,12 @@ void setWeight(Influences& list, uint16_t joint, float weight, const Rules& rule
     it->weight = weight;
   }
   dropZeros(list);
-  if (rules.maxInfluences > 0 && static_cast<int>(list.size()) > rules.maxInfluences)
-    limit(list, rules.maxInfluences, rules);
+  if (rules.maxInfluences > 0 && static_cast<int>(list.size()) > rules.maxInfluences) {
+    // The joint being painted is never the one pruned (the brush's rim would do nothing).
+    Rules keep = rules;
+    keep.locked.insert(joint);
+    limit(list, rules.maxInfluences, keep);
+  }
   sortLargestFirst(list);
 }
 

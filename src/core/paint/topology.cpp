@@ -22,7 +22,15 @@ Topology buildTopology(const Primitive& prim, float tolerance) {
   t.weld.assign(n, 0);
   // A grid of cells the size of the tolerance: a vertex joins a point within tolerance in its
   // own or a neighbouring cell.
-  const float cell = std::max(tolerance, 1e-12f);
+  // Cells at least a millionth of the extent, so coordinates divided by them stay far inside int
+  // range (a larger cell only means more candidates per cell; the test is the exact distance).
+  glm::vec3 lo(1e30f), hi(-1e30f);
+  for (const auto& p : prim.positions) {
+    lo = glm::min(lo, p);
+    hi = glm::max(hi, p);
+  }
+  const float extent = prim.positions.empty() ? 1.0f : glm::length(hi - lo);
+  const float cell = std::max({tolerance, extent * 1e-6f, 1e-12f});
   std::unordered_map<glm::ivec3, std::vector<uint32_t>, CellHash> grid;
   grid.reserve(n);
   for (size_t v = 0; v < n; ++v) {

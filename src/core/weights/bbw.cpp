@@ -194,7 +194,10 @@ BbwResult bbwWeights(const Primitive& prim, const std::vector<Bone>& bones, int 
         }
       }
       if (!changed) break;
+      if (!report(static_cast<float>(b) / static_cast<float>(bones.size()))) break;  // cancel between iterations
     }
+    if (std::none_of(handleOf.begin(), handleOf.end(), [&](int h) { return h == static_cast<int>(b); }))
+      r.notes.push_back("bone " + std::to_string(b) + " has no handle vertex of its own: it gets no weight");
     r.activeSetIterations = std::max(r.activeSetIterations, iterations + 1);
     for (int p = 0; p < n; ++p) {
       r.worstBoundViolation = std::max<float>(r.worstBoundViolation, static_cast<float>(std::max(-x[p], x[p] - 1.0)));
