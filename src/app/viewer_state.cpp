@@ -150,9 +150,12 @@ void resetToBind(ViewerState& s) {
 
 // Undo and redo wait for a drag to end: the drag rebuilds the pose from its start, which would
 // bring an undone edit back without a way to undo it again.
-bool undo(ViewerState& s) {
+namespace {
+
+bool stepHistory(ViewerState& s, bool forward) {
   const size_t touched = s.doc.touched.size();
-  if (gestureActive(s) || s.painter->stroking() || !s.history.undo(s.doc)) return false;
+  if (gestureActive(s) || s.painter->stroking()) return false;
+  if (!(forward ? s.history.redo(s.doc) : s.history.undo(s.doc))) return false;
   if (s.doc.touched.size() != touched) {  // a weight edit
     weightsChanged(s);
     s.weightsModified = true;
@@ -163,18 +166,10 @@ bool undo(ViewerState& s) {
   return true;
 }
 
-bool redo(ViewerState& s) {
-  const size_t touched = s.doc.touched.size();
-  if (gestureActive(s) || s.painter->stroking() || !s.history.redo(s.doc)) return false;
-  if (s.doc.touched.size() != touched) {
-    weightsChanged(s);
-    s.weightsModified = true;
-  } else {
-    s.poseEditsUnsaved = true;
-  }
-  poseChanged(s);
-  return true;
-}
+}  // namespace
+
+bool undo(ViewerState& s) { return stepHistory(s, false); }
+bool redo(ViewerState& s) { return stepHistory(s, true); }
 
 bool unsavedEdits(const ViewerState& s) { return s.weightsModified || s.poseEditsUnsaved; }
 

@@ -1,6 +1,7 @@
 #include "cli/args.h"
 
 #include <cctype>
+#include <filesystem>
 #include <iostream>
 
 namespace skin::cli {
@@ -58,6 +59,19 @@ bool wantsHelp(int argc, char** argv) {
 int usageError(const std::string& command, const std::string& message, const char* help) {
   std::cerr << "skinlab " << command << ": " << message << "\n" << help;
   return 2;
+}
+
+bool outputAllowed(const std::string& in, const std::string& out, bool force) {
+  std::error_code ec;
+  if (std::filesystem::equivalent(in, out, ec)) {
+    std::cerr << "error: " << out << ": that is the model itself; write a new file (the viewer's Save replaces it)\n";
+    return false;
+  }
+  if (std::filesystem::exists(out, ec) && !force) {
+    std::cerr << "error: " << out << ": the file exists; add --force to replace it\n";
+    return false;
+  }
+  return true;
 }
 
 void printWarningLines(const std::vector<std::string>& lines) {

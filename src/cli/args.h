@@ -35,5 +35,8 @@ std::optional<ParsedArgs> parseArgs(int argc, char** argv, int first, const std:
 bool wantsHelp(int argc, char** argv);
 int usageError(const std::string& command, const std::string& message, const char* help);
 void printWarningLines(const std::vector<std::string>& lines);
+// Commands that write a model: never over the input, never over a file unless `force`.
+// True when OUT may be written; otherwise the reason is on stderr.
+bool outputAllowed(const std::string& in, const std::string& out, bool force);
 
 }  // namespace skin::cli

@@ -32,7 +32,7 @@ int runAutoweights(int argc, char** argv) {
   if (wantsHelp(argc, argv)) return std::cout << kAutoweightsHelp, 0;
   std::string error;
   auto args = parseArgs(argc, argv, 2,
-                        {{"--method", true, "envelope|heat"},
+                        {{"--method", true, "envelope|heat|bbw"},
                          {"--skin", true, "N"},
                          {"--max-influences", true, "K"},
                          {"--force", false, ""},
@@ -52,11 +52,7 @@ int runAutoweights(int argc, char** argv) {
   const std::string in = args->positional[0], out = *args->get("--output");
   const auto ext = std::filesystem::path(out).extension();
   if (ext != ".glb" && ext != ".gltf") return usageError("autoweights", "-o '" + out + "': expected a .glb or .gltf name", kAutoweightsHelp);
-  std::error_code ec;
-  if (std::filesystem::equivalent(in, out, ec))
-    return std::cerr << "error: " << out << ": that is the model itself; write a new file\n", 1;
-  if (std::filesystem::exists(out, ec) && !args->has("--force"))
-    return std::cerr << "error: " << out << ": the file exists; add --force to replace it\n", 1;
+  if (!outputAllowed(in, out, args->has("--force"))) return 1;
 
   Warnings warnings;
   auto model = importGltf(in, warnings);

@@ -54,11 +54,7 @@ int runWeights(int argc, char** argv) {
     if (v->empty() || *end || !(prune >= 0.0f && prune <= 1.0f))
       return usageError("weights", "--prune '" + *v + "': expected a weight from 0 to 1", kWeightsHelp);
   }
-  std::error_code ec;
-  if (std::filesystem::equivalent(in, out, ec))
-    return std::cerr << "error: " << out << ": that is the model itself; write a new file (the viewer's Save replaces it)\n", 1;
-  if (std::filesystem::exists(out, ec) && !args->has("--force"))
-    return std::cerr << "error: " << out << ": the file exists; add --force to replace it\n", 1;
+  if (!outputAllowed(in, out, args->has("--force"))) return 1;
 
   Warnings warnings;
   auto model = importGltf(in, warnings);

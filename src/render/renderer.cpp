@@ -197,29 +197,29 @@ void Renderer::drawSkeleton(const Model& model, const Pose& pose, const glm::mat
 Status Renderer::drawToWindow(const Model& model, GpuModel& gpu, const Pose& pose, const Camera& camera,
                               const DrawSettings& s, int x, int y, int w, int h) {
   if (w <= 0 || h <= 0) return Ok{};
-  if (Status t = ensureTarget(w, h, s.samples); !t) return t;
-  glBindFramebuffer(GL_FRAMEBUFFER, msaaFbo_.id());
-  draw(model, gpu, pose, camera, s, w, h);
-  // Resolve first (a multisampled blit must keep its rectangle), then place it in the window.
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, msaaFbo_.id());
-  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolveFbo_.id());
-  glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, resolveFbo_.id());
+  // Resolved first (a multisampled blit must keep its rectangle), then placed in the window.
+  if (Status t = drawResolved(model, gpu, pose, camera, s, w, h); !t) return t;
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
   glBlitFramebuffer(0, 0, w, h, x, y, x + w, y + h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   return Ok{};
 }
 
-Result<RgbaImage> Renderer::renderImage(const Model& model, GpuModel& gpu, const Pose& pose, const Camera& camera,
-                                        const DrawSettings& s, int w, int h) {
-  if (Status t = ensureTarget(w, h, s.samples); !t) return t.error();
+Status Renderer::drawResolved(const Model& model, GpuModel& gpu, const Pose& pose, const Camera& camera,
+                              const DrawSettings& s, int w, int h) {
+  if (Status t = ensureTarget(w, h, s.samples); !t) return t;
   glBindFramebuffer(GL_FRAMEBUFFER, msaaFbo_.id());
   draw(model, gpu, pose, camera, s, w, h);
   glBindFramebuffer(GL_READ_FRAMEBUFFER, msaaFbo_.id());
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolveFbo_.id());
   glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
   glBindFramebuffer(GL_READ_FRAMEBUFFER, resolveFbo_.id());
+  return Ok{};
+}
+
+Result<RgbaImage> Renderer::renderImage(const Model& model, GpuModel& gpu, const Pose& pose, const Camera& camera,
+                                        const DrawSettings& s, int w, int h) {
+  if (Status t = drawResolved(model, gpu, pose, camera, s, w, h); !t) return t.error();
   RgbaImage im(w, h);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
   glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, im.pixels.data());

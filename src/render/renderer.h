@@ -64,6 +64,9 @@ class Renderer {
   void drawGrid(const DrawSettings& settings, const glm::mat4& viewProj);
   void drawLines(const std::vector<float>& vertices, GLenum mode, float pointSize);
   Status ensureTarget(int width, int height, int samples);
+  // Draws into the multisampled target and resolves it; leaves the resolved one bound to read.
+  Status drawResolved(const Model& model, GpuModel& gpu, const Pose& pose, const Camera& camera,
+                      const DrawSettings& settings, int width, int height);
 
   gl::Program shaded_, overlay_;
   gl::Framebuffer msaaFbo_, resolveFbo_;
