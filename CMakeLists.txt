@@ -61,6 +61,9 @@ add_library(skin_core STATIC
   src/core/skinning/reference.cpp
   src/core/skinning/fast.cpp
   src/core/skinning/palette.cpp
+  src/core/skinning/method_registry.cpp
+  src/core/skinning/lbs_method.cpp
+  src/core/skinning/dqs_method.cpp
   src/core/skinning/skin_model.cpp
   src/core/skinning/influence_packing.cpp
   src/core/skinning/compare.cpp
@@ -86,8 +89,12 @@ set_source_files_properties(src/core/weights/heat.cpp src/core/weights/bbw.cpp P
 add_subdirectory(src/render)
 add_subdirectory(src/app)
 
-add_executable(skinlab src/main.cpp src/cli/commands.cpp src/cli/render_command.cpp src/cli/view_command.cpp src/cli/weights_command.cpp src/cli/autoweights_command.cpp src/cli/args.cpp)
-target_link_libraries(skinlab PRIVATE skin_core skin_render skin_viewer)
+# The headless commands, a library so that tests can run them in-process.
+add_library(skin_cli STATIC src/cli/commands.cpp src/cli/render_command.cpp src/cli/view_command.cpp
+  src/cli/weights_command.cpp src/cli/autoweights_command.cpp src/cli/args.cpp)
+target_link_libraries(skin_cli PUBLIC skin_core skin_render skin_viewer)
+add_executable(skinlab src/main.cpp)
+target_link_libraries(skinlab PRIVATE skin_cli)
 
 if(SKINLAB_TESTS)
   enable_testing()

@@ -2,20 +2,17 @@
 // The draw shader: skins (or places rigid meshes with their node matrix) and passes what the
 // fragment shader shades.
 #include "skinning.glsl"
+#include "skinning_methods"
+#include "skin_input.glsl"
 
-layout(location = 0) in vec3 a_position;
-layout(location = 1) in vec3 a_normal;
-layout(location = 2) in vec2 a_texcoord;
-layout(location = 3) in uvec4 a_joints0;
-layout(location = 4) in uvec4 a_joints1;
-layout(location = 5) in vec4 a_weights0;
-layout(location = 6) in vec4 a_weights1;
+layout(location = ATTR_TEXCOORD) in vec2 a_texcoord;
 
-uniform int u_method;      // 0 rigid (u_model), 1 LBS, 2 DQS
+uniform int u_method;      // SKIN_UNSKINNED (placed by u_model) or a SKIN_METHOD_* value
 uniform mat4 u_model;      // world from mesh, for rigid meshes only (skinning ignores the node)
 uniform mat4 u_viewProj;
 uniform int u_weightJoint; // the joint whose weight the weight view shows, -1 for none
-uniform bool u_difference; // colour by the distance between the LBS and DQS positions
+uniform bool u_difference; // colour by the distance between two methods' positions
+uniform int u_differenceA, u_differenceB;  // the two SKIN_METHOD_* values compared
 uniform float u_differenceScale;  // the distance that maps to the top of the ramp
 
 out vec3 v_world;
@@ -34,10 +31,10 @@ float weightOf(uint joint) {
 
 void main() {
   Skinned s;
-  if (u_method == 1) {
-    s = lbs(a_position, a_normal, a_joints0, a_joints1, a_weights0, a_weights1);
-  } else if (u_method == 2) {
-    s = dqs(a_position, a_normal, a_joints0, a_joints1, a_weights0, a_weights1);
+  SkinInput v = skinInput();
+  bool skinned = u_method != SKIN_UNSKINNED;
+  if (skinned) {
+    s = skinWith(u_method, v);
   } else {
     s.position = (u_model * vec4(a_position, 1.0)).xyz;
     s.normal = normalize(transpose(inverse(mat3(u_model))) * a_normal);
@@ -45,13 +42,12 @@ void main() {
   v_world = s.position;
   v_normal = s.normal;
   v_texcoord = a_texcoord;
-  v_weight = u_weightJoint >= 0 && u_method != 0 ? weightOf(uint(u_weightJoint)) : -1.0;
+  v_weight = u_weightJoint >= 0 && skinned ? weightOf(uint(u_weightJoint)) : -1.0;
   if (u_difference) {
-    // Skinned both ways from the same inputs: exactly what the CPU comparison measures.
-    Skinned other = u_method == 1 ? dqs(a_position, a_normal, a_joints0, a_joints1, a_weights0, a_weights1)
-                  : u_method == 2 ? lbs(a_position, a_normal, a_joints0, a_joints1, a_weights0, a_weights1)
-                                  : s;
-    v_weight = u_method != 0 ? length(s.position - other.position) / u_differenceScale : -1.0;
+    // Both methods from the same inputs: exactly what the CPU comparison measures.
+    v_weight = skinned ? length(skinWith(u_differenceA, v).position - skinWith(u_differenceB, v).position) /
+                             u_differenceScale
+                       : -1.0;
   }
   gl_Position = u_viewProj * vec4(s.position, 1.0);
 }

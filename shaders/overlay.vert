@@ -1,7 +1,7 @@
 #version 330 core
 // Skeleton overlay: joints as points, bones as lines, coloured per vertex.
-layout(location = 0) in vec3 a_position;
-layout(location = 7) in vec4 a_color;
+layout(location = ATTR_POSITION) in vec3 a_position;
+layout(location = ATTR_COLOR) in vec4 a_color;
 uniform mat4 u_viewProj;
 uniform float u_pointSize;
 out vec4 v_color;

@@ -12,7 +12,6 @@ uniform bool u_hasTexture;
 uniform sampler2D u_baseColorTexture;  // sRGB texture: sampled values are linear
 uniform vec3 u_eye;
 uniform float u_exposure;
-uniform int u_tonemap;   // 0 none, 1 Reinhard, 2 ACES (Narkowicz fit)
 uniform bool u_weightView;
 uniform float u_alphaCutoff;  // < 0: opaque
 uniform bool u_flatNormals;   // the primitive has no normals: glTF asks for flat ones
@@ -30,11 +29,7 @@ vec3 weightRamp(float w) {
   return pow(srgb, vec3(2.2));  // the ramp is defined in display colours
 }
 
-vec3 tonemap(vec3 c) {
-  if (u_tonemap == 1) return c / (1.0 + c);
-  if (u_tonemap == 2) return clamp((c * (2.51 * c + 0.03)) / (c * (2.43 * c + 0.59) + 0.14), 0.0, 1.0);
-  return clamp(c, 0.0, 1.0);
-}
+#include "tonemap_operators"
 
 vec3 srgbEncode(vec3 c) {
   return mix(12.92 * c, 1.055 * pow(c, vec3(1.0 / 2.4)) - 0.055, step(vec3(0.0031308), c));

@@ -25,6 +25,8 @@ endfunction()
 skinlab_add_tests(core skin_core 120)
 skinlab_add_tests(render skin_render 300)
 skinlab_add_tests(app skin_app 120)
+# Tests that extend skinlab from outside (a skinning method registered in the test binary).
+skinlab_add_tests(extension skin_cli 120)
 
 # The command line as a user runs it.
 add_test(NAME cli_bake_every_shared_model
@@ -33,7 +35,7 @@ set_tests_properties(cli_bake_every_shared_model PROPERTIES TIMEOUT 300)
 add_test(NAME cli_errors COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/errors.sh $<TARGET_FILE:skinlab>)
 
 # The real window under Xvfb, driven by scripts of input events (tests/ui).
-foreach(ui candy_wrapper shared_model ik_and_files paint autoweights)
+foreach(ui candy_wrapper shared_model ik_and_files paint autoweights grid_views)
   set(dir ${CMAKE_CURRENT_BINARY_DIR}/ui/${ui})
   file(MAKE_DIRECTORY ${dir})
   set(model "")
@@ -77,4 +79,4 @@ set_tests_properties(ui_recovery PROPERTIES TIMEOUT 300)
 # `xvfb-run -a` picks a free display by looking for lock files, which races when two start at
 # once: the window tests take turns.
 set_tests_properties(ui_candy_wrapper ui_shared_model ui_ik_and_files ui_file_browser ui_real_input
-                     ui_layout_persists ui_paint ui_recovery ui_autoweights PROPERTIES RESOURCE_LOCK xvfb)
+                     ui_layout_persists ui_paint ui_recovery ui_autoweights ui_grid_views PROPERTIES RESOURCE_LOCK xvfb)

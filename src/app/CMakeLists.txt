@@ -26,6 +26,9 @@ add_library(skin_app STATIC
   animation_player.cpp
   settings.cpp
   file_listing.cpp
+  view_options.cpp
+  actions.cpp
+  queries.cpp
   viewer_state.cpp
   paint_session.cpp
   autosave.cpp

@@ -28,6 +28,16 @@ void OrbitController::zoom(float steps) {
   camera_.farPlane = std::max(camera_.farPlane, camera_.distance * 10.0f);
 }
 
+void OrbitController::keepFraming(const Bounds& bounds, float oldAspect, float newAspect) {
+  if (bounds.empty() || oldAspect <= 0 || newAspect <= 0 || oldAspect == newAspect) return;
+  const float before = render::frame(bounds, camera_.yawDegrees, camera_.pitchDegrees, oldAspect).distance;
+  const float after = render::frame(bounds, camera_.yawDegrees, camera_.pitchDegrees, newAspect).distance;
+  if (before <= 0) return;
+  camera_.distance = std::max(camera_.distance * after / before, 1e-4f);
+  camera_.nearPlane = std::min(camera_.nearPlane, camera_.distance * 1e-3f);
+  camera_.farPlane = std::max(camera_.farPlane, camera_.distance + 2.0f * bounds.diagonal());
+}
+
 void OrbitController::frame(const Bounds& bounds, float aspect) {
   camera_ = render::frame(bounds, camera_.yawDegrees, camera_.pitchDegrees, aspect);
 }

@@ -22,6 +22,10 @@ class OrbitController {
   void zoom(float steps);
   // Frames a box at the current angles (F), for the viewport's aspect.
   void frame(const Bounds& bounds, float aspect);
+  // The viewport's shape changed (a split, a 2x2 grid): keeps the view the user set (angles,
+  // target, zoom) and scales the distance by what framing `bounds` needs at the new aspect
+  // against the old, so what fitted still fits and a zoom stays a zoom.
+  void keepFraming(const Bounds& bounds, float oldAspect, float newAspect);
 
  private:
   render::Camera camera_;

@@ -21,11 +21,11 @@ void PaintSession::clearCaches() {
 }
 
 void PaintSession::refresh(const ViewerState& s) {
-  const int method = static_cast<int>(s.view.left);
+  const Method method = s.view.methods[0];  // the brush works on the surface the first viewport shows
   if (posedVersion_ == s.poseVersion && posedWeights_ == s.weightVersion && posedMethod_ == method &&
       posed_.size() == s.draws.size())
     return;
-  posed_ = deformDraws(s.doc.model, s.draws, s.doc.pose, {s.view.left, Kernel::Fast, 0});
+  posed_ = deformDraws(s.doc.model, s.draws, s.doc.pose, {method, Kernel::Fast, 0});
   if (triangles_.size() != s.draws.size()) {
     triangles_.clear();
     for (const auto& d : s.draws)

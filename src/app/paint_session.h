@@ -105,7 +105,7 @@ class PaintSession {
   void record(ViewerState& s, const std::string& label, std::map<std::pair<int, int>, std::vector<paint::VertexChange>> parts);
 
   size_t posedVersion_ = 0, posedWeights_ = 0;
-  int posedMethod_ = -1;
+  std::optional<Method> posedMethod_;
   std::vector<DeformedPrimitive> posed_;
   std::vector<std::vector<uint32_t>> triangles_;  // per draw
   std::map<std::pair<int, int>, paint::Topology> topology_;

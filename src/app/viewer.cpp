@@ -19,6 +19,7 @@
 #include <map>
 #include <sstream>
 
+#include "app/actions.h"
 #include "app/autosave.h"
 #include "app/key_codes.h"
 #include "app/panels/panels.h"
@@ -62,24 +63,27 @@ std::string readText(const std::string& path, std::string& error) {
   return ss.str();
 }
 
-std::string onOff(bool b) { return b ? "on" : "off"; }
-
-bool parseOnOff(const std::string& a, bool current) {
-  if (a == "on" || a == "true" || a == "1") return true;
-  if (a == "off" || a == "false" || a == "0") return false;
-  return !current;  // no argument: toggle
-}
-
-std::string fixed(float v, int digits) {
-  char b[64];
-  std::snprintf(b, sizeof b, "%.*f", digits, v);
-  return b;
-}
-
-class Viewer {
+class Viewer final : public ViewerHost {
  public:
   explicit Viewer(const ViewerOptions& o) : options_(o) {}
   int run();
+
+  // What the actions need of the window.
+  bool openModel(const std::string& path) override { return open(path); }
+  void dropFile(const std::string& path) override { g_dropped.push_back(path); }
+  void closeWindow() override {
+    closeRequested_ = true;
+    glfwSetWindowShouldClose(window_, GLFW_TRUE);
+  }
+  void autosaveNow() override { autosaveIfDue(true); }
+  void saveSettings() override;
+  bool realInput() const override { return realInput_; }
+  void setRealInput(bool on) override { realInput_ = on; }
+  std::string windowSize() const override {
+    int w = 0, h = 0;
+    glfwGetWindowSize(window_, &w, &h);
+    return std::to_string(w) + "x" + std::to_string(h);
+  }
 
  private:
   bool open(const std::string& path);
@@ -88,10 +92,8 @@ class Viewer {
   // The window's pixels, or only the viewports' area (what the 3D views show, without the
   // panels whose text changes every frame, such as the frame time).
   Status screenshot(const std::string& path, bool viewportOnly);
-  Status command(const std::string& name, const std::string& arg);
-  std::string state(const std::string& name);
+  ActionContext actionContext() { return {s_, ui_, marks_, viewports_, this}; }
   void applyScriptInput();
-  void saveSettings();
   void updateTitle();
 
   ViewerOptions options_;
@@ -106,7 +108,8 @@ class Viewer {
   std::vector<ui::ViewportRect> viewports_;
   std::string settingsPath_, iniPath_;
   bool framedOnce_ = false;
-  bool lastSplit_ = false;
+  size_t framedViewports_ = 0;  // how many viewports the camera's framing was made for
+  float framedAspect_ = 1.0f;
   bool realInput_ = false;
   bool closeRequested_ = false;  // the script asked to close the window as a user would
   std::string lastRenderError_;
@@ -114,7 +117,7 @@ class Viewer {
   double lastAutosave_ = 0;
   void autosaveIfDue(bool now);
   void recoveryPopup();
-  std::vector<std::vector<paint::Influences>> markedWeights_;  // `mark-weights`, per primitive
+  ScriptMarks marks_;  // what `command mark` and `mark-weights` remembered
   int letterAt_[512] = {};  // the letter a physical key gives in the user's layout (0: itself)  // a script that lets the devices through (tests driving X with xdotool)
   std::vector<double> frameTimes_;
 };
@@ -141,6 +144,7 @@ bool Viewer::open(const std::string& path) {
   for (const auto& w : loaded.warnings.items) std::cerr << "skinlab: warning: " << w << "\n";
   const std::string adopted = path == ":candy_wrapper" ? "" : path;
   adoptModel(s_, std::move(loaded), adopted);
+  ui_.jointFilter[0] = 0;  // the search belonged to the previous model's names
   gpuPoseVersion_ = 0;
   framedOnce_ = false;
   if (!adopted.empty()) {
@@ -331,8 +335,14 @@ void Viewer::frame(float dt) {
       if (node < 0 || viewports_.empty()) return std::nullopt;
       return jointWindowPixel(s_, viewports_[0], node);
     };
-    hooks.command = [&](const std::string& n, const std::string& a) { return command(n, a); };
-    hooks.state = [&](const std::string& n) { return state(n); };
+    hooks.command = [&](const std::string& n, const std::string& a) {
+      ActionContext c = actionContext();
+      return runAction(c, n, a);
+    };
+    hooks.state = [&](const std::string& n) {
+      ActionContext c = actionContext();
+      return runQuery(c, n);
+    };
     script_->beginFrame(hooks);
   }
   for (auto& f : g_dropped) {
@@ -360,14 +370,20 @@ void Viewer::frame(float dt) {
     evaluateAnimation(s_);
   }
   const float aspect = viewports_.empty() ? 1.0f : viewports_[0].size.x / std::max(viewports_[0].size.y, 1.0f);
-  // Splitting halves the width: frame again so both halves show the model whole.
-  const bool splitChanged = s_.view.split != lastSplit_;
-  lastSplit_ = s_.view.split;
-  if (!framedOnce_ || s_.frameRequested || splitChanged) {
-    frameView(s_, aspect, !framedOnce_ || splitChanged);
+  // A new layout (split, 2x2) changes the viewports' shape: this frame's viewports already have
+  // it (they are laid out before the shortcuts run), so the view keeps what the user set and
+  // only its distance follows the new aspect.
+  if (framedOnce_ && viewports_.size() != framedViewports_ && !viewports_.empty()) {
+    Bounds b = posedBounds(s_.doc.model, s_.doc.pose, s_.view.methods[0]);
+    s_.camera.keepFraming(b.empty() ? s_.restBounds : b, framedAspect_, aspect);
+  }
+  if (!framedOnce_ || s_.frameRequested) {
+    frameView(s_, aspect, !framedOnce_);
     framedOnce_ = true;
     s_.frameRequested = false;
   }
+  framedViewports_ = viewports_.size();
+  framedAspect_ = aspect;
   if (!s_.pendingOpen.empty()) {
     const std::string path = s_.pendingOpen;
     s_.pendingOpen.clear();
@@ -409,7 +425,7 @@ void Viewer::frame(float dt) {
     gpu_->updateInfluences(s_.doc.model, s_.draws, t.mesh, t.primitive, t.first, t.last);
   s_.doc.touched.clear();
   if (gpuPoseVersion_ != s_.poseVersion) {
-    gpu_->update(s_.doc.model, s_.doc.pose);
+    gpu_->update(s_.doc.model, s_.doc.pose, measuredMethods(s_.view));
     gpuPoseVersion_ = s_.poseVersion;
   }
   if (s_.comparisonWanted || s_.view.difference) refreshComparison(s_);
@@ -442,6 +458,8 @@ void Viewer::renderViewports(const std::vector<ui::ViewportRect>& viewports) {
     d.selectedNode = s_.selected;
     d.exposure = s_.view.exposure;
     d.tonemap = s_.view.tonemap;
+    d.white = s_.view.white;
+    d.difference = s_.view.differencePair;
     d.samples = s_.view.antialias ? 4 : 1;
     d.overlayScale = ui_.uiScale * sx;
     d.differenceView = s_.view.difference && !s_.draws.empty();
@@ -470,8 +488,9 @@ void Viewer::autosaveIfDue(bool now) {
   const double t = glfwGetTime();
   if (!s_.weightsModified || s_.painter->stroking() || (!now && t - lastAutosave_ < 60.0)) return;
   lastAutosave_ = t;
-  if (Status st = autosave(s_); !st) s_.info = "Autosave failed: " + st.error().message;
-  else s_.info = "Autosaved unsaved weights";
+  // A note of its own in the status bar: the last message (say, what automatic weights did) stays.
+  if (Status st = autosave(s_); !st) s_.autosaveNote = "autosave failed: " + st.error().message;
+  else s_.autosaveNote = "autosaved";
 }
 
 void Viewer::recoveryPopup() {
@@ -539,306 +558,6 @@ Status Viewer::screenshot(const std::string& path, bool viewportOnly) {
   if (auto parent = std::filesystem::path(path).parent_path(); !parent.empty())
     std::filesystem::create_directories(parent, ec);
   return render::writePng(im, path);
-}
-
-Status Viewer::command(const std::string& n, const std::string& a) {
-  auto method = [](const std::string& m, Method& out) {
-    if (m == "lbs") out = Method::Lbs;
-    else if (m == "dqs") out = Method::Dqs;
-    else return false;
-    return true;
-  };
-  auto number = [&](float& out) {
-    char* end = nullptr;
-    out = std::strtof(a.c_str(), &end);
-    return !a.empty() && *end == 0 && std::isfinite(out);
-  };
-  float f = 0;
-  if (n == "select") {
-    const int node = a.empty() ? -1 : findNode(s_, a);
-    if (!a.empty() && node < 0) return Error{"no node named '" + a + "'"};
-    select(s_, node);
-  } else if (n == "method" || n == "left" || n == "right") {
-    Method m;
-    if (!method(a, m)) return Error{n + " needs lbs or dqs"};
-    (n == "right" ? s_.view.right : s_.view.left) = m;
-  } else if (n == "split") {
-    s_.view.split = parseOnOff(a, s_.view.split);
-  } else if (n == "difference") {
-    s_.view.difference = parseOnOff(a, s_.view.difference);
-  } else if (n == "skeleton") {
-    s_.view.skeleton = parseOnOff(a, s_.view.skeleton);
-  } else if (n == "grid") {
-    s_.view.grid = parseOnOff(a, s_.view.grid);
-  } else if (n == "antialias") {
-    s_.view.antialias = parseOnOff(a, s_.view.antialias);
-  } else if (n == "animation") {
-    if (a == "none") {
-      setAnimation(s_, -1);
-      return Ok{};
-    }
-    const auto& anims = s_.doc.model.animations;
-    for (size_t i = 0; i < anims.size(); ++i)
-      if (anims[i].name == a || std::to_string(i) == a) {
-        setAnimation(s_, static_cast<int>(i));
-        return Ok{};
-      }
-    if (a == "recorded") {
-      setAnimation(s_, static_cast<int>(anims.size()));
-      return Ok{};
-    }
-    return Error{"no animation '" + a + "'"};
-  } else if (n == "time") {
-    if (!number(f)) return Error{"time needs seconds"};
-    setTime(s_, f);
-  } else if (n == "play") {
-    s_.player.play();
-  } else if (n == "pause") {
-    s_.player.pause();
-  } else if (n == "loop") {
-    s_.player.setLoop(parseOnOff(a, s_.player.loop()));
-  } else if (n == "speed") {
-    if (!number(f)) return Error{"speed needs a number"};
-    s_.player.setSpeed(f);
-  } else if (n == "undo") {
-    undo(s_);
-  } else if (n == "redo") {
-    redo(s_);
-  } else if (n == "open") {
-    open(a);  // an error stays in the UI (and `expect error ...` can check it)
-  } else if (n == "tool") {
-    if (a == "rotate") s_.tool = DragTool::Rotate;
-    else if (a == "ik") s_.tool = DragTool::Ik;
-    else return Error{"tool needs rotate or ik"};
-  } else if (n == "rotate-mode") {
-    if (a == "view") s_.rotateMode = RotateMode::View;
-    else if (a == "trackball") s_.rotateMode = RotateMode::Trackball;
-    else return Error{"rotate-mode needs view or trackball"};
-  } else if (n == "chain") {
-    if (!number(f) || f < 1) return Error{"chain needs a length of 1 or more"};
-    s_.ikChain = static_cast<int>(f);
-  } else if (n == "frame") {
-    s_.frameRequested = true;
-  } else if (n == "reset") {
-    if (a == "joint") resetJoint(s_);
-    else if (a == "rest") resetToRest(s_);
-    else if (a == "bind") resetToBind(s_);
-    else return Error{"reset needs joint, rest or bind"};
-  } else if (n == "savepose") {
-    return savePoseFile(s_, a, false);
-  } else if (n == "loadpose") {
-    return loadPoseFile(s_, a);
-  } else if (n == "key") {
-    setKeyNow(s_);
-  } else if (n == "keytime") {
-    if (!number(f) || f < 0) return Error{"keytime needs seconds"};
-    s_.keyTime = f;
-  } else if (n == "exportkeys") {
-    return exportKeys(s_, a);
-  } else if (n == "exposure") {
-    if (!number(f) || f <= 0) return Error{"exposure needs a positive number"};
-    s_.view.exposure = f;
-  } else if (n == "mark") {
-    s_.mark = s_.doc.pose;
-  } else if (n == "dismiss") {
-    s_.error.clear();
-  } else if (n == "browse") {
-    const std::map<std::string, BrowseFor> purposes = {{"open", BrowseFor::OpenModel},
-                                                       {"load-pose", BrowseFor::LoadPose},
-                                                       {"save-pose", BrowseFor::SavePose},
-                                                       {"export-keys", BrowseFor::ExportKeys}};
-    auto it = purposes.find(a);
-    if (it == purposes.end()) return Error{"browse needs open, load-pose, save-pose or export-keys"};
-    ui::openBrowser(ui_, it->second, ".");
-  } else if (n == "drop") {
-    g_dropped.push_back(a);  // what GLFW's drop callback does when a file lands on the window
-  } else if (n == "close-window") {
-    closeRequested_ = true;
-    glfwSetWindowShouldClose(window_, GLFW_TRUE);
-  } else if (n == "paint") {
-    s_.paintMode = parseOnOff(a, s_.paintMode);
-  } else if (n == "brush") {
-    const std::map<std::string, paint::BrushMode> modes = {{"add", paint::BrushMode::Add},
-                                                           {"subtract", paint::BrushMode::Subtract},
-                                                           {"set", paint::BrushMode::Set},
-                                                           {"smooth", paint::BrushMode::Smooth}};
-    auto it = modes.find(a);
-    if (it == modes.end()) return Error{"brush needs add, subtract, set or smooth"};
-    s_.paint.brush.mode = it->second;
-  } else if (n == "strength" || n == "radius" || n == "weight") {
-    if (!number(f) || f < 0) return Error{n + " needs a number"};
-    if (n == "strength") s_.paint.brush.strength = std::min(f, 1.0f);
-    else if (n == "radius") s_.paint.radiusPixels = f;
-    else s_.paint.brush.value = std::min(f, 1.0f);
-  } else if (n == "mirror") {
-    s_.paint.mirror = parseOnOff(a, s_.paint.mirror);
-  } else if (n == "lock" || n == "unlock") {
-    const int node = findNode(s_, a), skin = activeSkin(s_);
-    if (node < 0 || skin < 0) return Error{"no joint '" + a + "'"};
-    const auto& joints = s_.doc.model.skins[skin].joints;
-    auto it = std::find(joints.begin(), joints.end(), node);
-    if (it == joints.end()) return Error{"'" + a + "' is not a joint of the skin"};
-    const auto slot = static_cast<uint16_t>(it - joints.begin());
-    if (n == "lock") s_.paint.rules.locked.insert(slot);
-    else s_.paint.rules.locked.erase(slot);
-  } else if (n == "weights-op") {
-    const std::map<std::string, PaintSession::Operation> ops = {{"normalize", PaintSession::Operation::Normalize},
-                                                                {"prune", PaintSession::Operation::Prune},
-                                                                {"smooth", PaintSession::Operation::Smooth},
-                                                                {"limit", PaintSession::Operation::Limit}};
-    auto it = ops.find(a);
-    if (it == ops.end()) return Error{"weights-op needs normalize, prune, smooth or limit"};
-    s_.painter->applyToAll(s_, it->second);
-  } else if (n == "autoweights") {
-    const std::map<std::string, AutoMethod> methods = {{"envelope", AutoMethod::Envelope},
-                                                       {"heat", AutoMethod::Heat},
-                                                       {"bbw", AutoMethod::Bbw}};
-    auto it = methods.find(a);
-    if (it == methods.end()) return Error{"autoweights needs envelope, heat or bbw"};
-    s_.paint.autoMethod = it->second;
-    s_.painter->startAutoWeights(s_);
-  } else if (n == "envelope") {  // envelope JOINT INNER OUTER
-    std::istringstream in(a);
-    std::string joint;
-    float inner = 0, outer = 0;
-    if (!(in >> joint >> inner >> outer) || inner < 0 || outer < inner) return Error{"envelope needs JOINT INNER OUTER"};
-    const int node = findNode(s_, joint), skin = activeSkin(s_);
-    const auto& joints = skin >= 0 ? s_.doc.model.skins[skin].joints : std::vector<int>{};
-    auto it = std::find(joints.begin(), joints.end(), node);
-    if (it == joints.end()) return Error{"'" + joint + "' is not a joint of the skin"};
-    s_.paint.envelopes[static_cast<int>(it - joints.begin())] = {inner, outer};
-  } else if (n == "cancel-autoweights") {
-    s_.painter->cancelAutoWeights();
-  } else if (n == "fill") {
-    s_.painter->floodFill(s_, nullptr, s_.paint.brush.value);
-  } else if (n == "save") {
-    if (a.empty()) s_.saveRequested = true;
-    else s_.saveAsPath = a;  // as the Save As dialog does (it has asked about replacing)
-  } else if (n == "autosave-now") {
-    autosaveIfDue(true);
-  } else if (n == "mark-weights") {
-    markedWeights_.clear();
-    for (const auto& m : s_.doc.model.meshes)
-      for (const auto& p : m.primitives) {
-        std::vector<paint::Influences> rows;
-        for (size_t v = 0; v < p.vertexCount(); ++v) rows.push_back(paint::read(p, v));
-        markedWeights_.push_back(std::move(rows));
-      }
-  } else if (n == "save-settings") {
-    saveSettings();  // scripted runs leave the settings alone unless told
-  } else if (n == "real-input") {
-    realInput_ = parseOnOff(a, realInput_);
-  } else if (n == "print-joint") {
-    // For tests that drive the real X pointer: where a joint is on screen (window pixels).
-    const int node = findNode(s_, a);
-    if (node < 0 || viewports_.empty()) return Error{"no joint '" + a + "' on screen"};
-    auto p = jointWindowPixel(s_, viewports_[0], node);
-    if (!p) return Error{"joint '" + a + "' is behind the camera"};
-    std::printf("joint %s at %d %d\n", a.c_str(), static_cast<int>(std::lround(p->x)), static_cast<int>(std::lround(p->y)));
-    std::fflush(stdout);
-  } else {
-    return Error{"unknown command '" + n + "'"};
-  }
-  return Ok{};
-}
-
-std::string Viewer::state(const std::string& n) {
-  if (n == "selected") return s_.selected < 0 ? "none" : nodeName(s_.doc.model, s_.selected);
-  if (n == "pose_at_mark") {
-    const auto& a = s_.mark.local;
-    const auto& b = s_.doc.pose.local;
-    if (a.size() != b.size()) return "false";
-    for (size_t i = 0; i < a.size(); ++i)
-      if (glm::length(a[i].translation - b[i].translation) > 1e-6f * s_.modelSize ||
-          std::abs(std::abs(glm::dot(a[i].rotation, b[i].rotation)) - 1.0f) > 1e-6f ||
-          glm::length(a[i].scale - b[i].scale) > 1e-6f)
-        return "false";
-    return "true";
-  }
-  if (n == "pose_modified") return poseModified(s_) ? "true" : "false";
-  if (n == "undo") return std::to_string(s_.history.undoCount());
-  if (n == "redo") return std::to_string(s_.history.redoCount());
-  if (n == "undo_label") return s_.history.undoLabel();
-  if (n == "method") return methodName(s_.view.left);
-  if (n == "right") return methodName(s_.view.right);
-  if (n == "split") return onOff(s_.view.split);
-  if (n == "difference") return onOff(s_.view.difference);
-  if (n == "animation") {
-    const Animation* an = currentAnimation(s_);
-    return an ? (an->name.empty() ? std::to_string(s_.animation) : an->name) : "none";
-  }
-  if (n == "time") return fixed(s_.player.time(), 2);
-  if (n == "playing") return s_.player.playing() ? "true" : "false";
-  if (n == "model") return s_.displayName;
-  if (n == "error") return s_.error.empty() ? "none" : s_.error;
-  if (n == "has_error") return s_.error.empty() ? "false" : "true";
-  if (n == "tool") return s_.tool == DragTool::Rotate ? "rotate" : "ik";
-  if (n == "keys") return std::to_string(s_.recorded.samplers.empty() ? 0 : s_.recorded.samplers[0].times.size());
-  if (n == "joints") return std::to_string(s_.joints.size());
-  if (n == "closed") return s_.comparison.closed ? "true" : "false";
-  if (n == "panels") return std::to_string(std::lround(ui_.leftWidth)) + " " + std::to_string(std::lround(ui_.rightWidth));
-  if (n == "window") {
-    int w = 0, h = 0;
-    glfwGetWindowSize(window_, &w, &h);
-    return std::to_string(w) + "x" + std::to_string(h);
-  }
-  if (n == "prompt") return ui_.prompt;
-  if (n == "paint") return onOff(s_.paintMode);
-  if (n == "autoweights") return s_.painter->job() ? "running" : "idle";
-  if (n == "recovered") return s_.path.rfind(autosaveFolder(), 0) == 0 ? "true" : "false";
-  if (n.rfind("weight:", 0) == 0) {  // weight:JOINT:VERTEX, of the first skinned primitive
-    const auto colon = n.find(':', 7);
-    if (colon == std::string::npos || s_.draws.empty()) return "none";
-    const int node = findNode(s_, n.substr(7, colon - 7));
-    const auto& d = s_.draws[0];
-    const auto& joints = s_.doc.model.skins[d.skin].joints;
-    auto it = std::find(joints.begin(), joints.end(), node);
-    const Primitive& prim = s_.doc.model.meshes[s_.doc.model.nodes[d.node].mesh].primitives[d.primitive];
-    const size_t v = std::strtoul(n.c_str() + colon + 1, nullptr, 10);
-    if (it == joints.end() || v >= prim.vertexCount()) return "none";
-    return fixed(paint::weightOf(paint::read(prim, v), static_cast<uint16_t>(it - joints.begin())), 3);
-  }
-  if (n == "weights_modified") return s_.weightsModified ? "true" : "false";
-  if (n == "weights_at_mark" || n == "changed_outside_stroke") {
-    // Compared with `mark-weights`; "outside": changed vertices farther from every dab of the
-    // last stroke than its radius (on the posed surface), which must be none.
-    size_t i = 0, changed = 0, outside = 0;
-    const auto& path = s_.painter->strokePath();
-    const float r = s_.painter->strokeRadius() * 1.001f;
-    s_.painter->refresh(s_);
-    for (size_t m = 0; m < s_.doc.model.meshes.size(); ++m)
-      for (size_t p = 0; p < s_.doc.model.meshes[m].primitives.size(); ++p, ++i) {
-        const Primitive& prim = s_.doc.model.meshes[m].primitives[p];
-        if (i >= markedWeights_.size() || markedWeights_[i].size() != prim.vertexCount()) return "no mark";
-        const std::vector<glm::vec3>* posed = nullptr;
-        for (size_t d = 0; d < s_.draws.size(); ++d)
-          if (s_.doc.model.nodes[s_.draws[d].node].mesh == static_cast<int>(m) && s_.draws[d].primitive == static_cast<int>(p))
-            posed = &s_.painter->posed()[d].positions;
-        for (size_t v = 0; v < prim.vertexCount(); ++v) {
-          const auto now = paint::read(prim, v);
-          const auto& then = markedWeights_[i][v];
-          bool same = now.size() == then.size();
-          for (size_t k = 0; same && k < now.size(); ++k)
-            same = now[k].joint == then[k].joint && std::abs(now[k].weight - then[k].weight) <= 1e-6f;
-          if (same) continue;
-          ++changed;
-          bool near = false;
-          for (const auto& c : path) near = near || (posed && glm::length((*posed)[v] - c) <= r);
-          if (!near) ++outside;
-        }
-      }
-    if (n == "weights_at_mark") return changed == 0 ? "true" : "false";
-    return std::to_string(outside);
-  }
-  if (n.rfind("widget:", 0) == 0) {  // where a widget was drawn, for debugging scripts
-    auto it = ui_.widgets.find(n.substr(7));
-    return it == ui_.widgets.end() ? "none" : std::to_string(std::lround(it->second.x)) + " " + std::to_string(std::lround(it->second.y));
-  }
-  if (n == "browser") return ui_.browser.purpose == BrowseFor::None ? "closed" : "open";
-  if (n == "browser_folder") return ui_.browser.folder;
-  if (n == "recent") return s_.settings.recentFiles.empty() ? "none" : s_.settings.recentFiles.front();
-  if (n == "differs") return s_.comparison.largest > 1e-4f * s_.modelSize ? "true" : "false";
-  return "unknown state '" + n + "'";
 }
 
 }  // namespace

@@ -43,6 +43,7 @@ void adoptModel(ViewerState& s, LoadedModel loaded, const std::string& path) {
   std::set<int> joints;
   for (const auto& skin : s.doc.model.skins) joints.insert(skin.joints.begin(), skin.joints.end());
   s.joints.assign(joints.begin(), joints.end());
+  s.posable = posableNodes(s.doc.model);
   s.restBounds = posedBounds(s.doc.model, s.doc.pose, Method::Lbs);
   s.modelSize = std::max(s.restBounds.diagonal(), 1e-6f);
   s.vertexCount = 0;
@@ -62,6 +63,7 @@ void adoptModel(ViewerState& s, LoadedModel loaded, const std::string& path) {
   if (!s.doc.model.animations.empty()) setAnimation(s, 0);
   s.view.differenceScale = 0.01f * s.modelSize;
   s.comparer = std::make_shared<const MethodComparer>(s.doc.model, s.draws);
+  s.methodData.invalidate();
   s.painter->clearCaches();
   s.hover = RayHit{};  // of the previous model
   s.hoverVersion = 0;
@@ -71,6 +73,7 @@ void adoptModel(ViewerState& s, LoadedModel loaded, const std::string& path) {
   s.paint.childChoice.clear();
   s.weightsModified = false;
   s.poseEditsUnsaved = false;
+  s.autosaveNote.clear();
   s.doc.touched.clear();
   s.comparison = MethodComparison{};
   s.comparisonVersion = 0;
@@ -86,6 +89,7 @@ void weightsChanged(ViewerState& s) {
   ++s.weightVersion;
   ++s.poseVersion;  // the deformation changed: the comparison and the GPU follow
   s.comparer.reset();
+  s.methodData.invalidate();
 }
 
 namespace {
@@ -122,14 +126,14 @@ void recordGesture(ViewerState& s, const std::string& label, const Pose& start) 
 }
 
 void setJointTrs(ViewerState& s, int node, const Trs& trs, const std::string& label) {
-  if (node < 0 || node >= static_cast<int>(s.doc.pose.local.size())) return;
+  if (!isPosable(s, node)) return;
   Pose p = s.doc.pose;
   setLocal(p, node, trs);
   applyPose(s, label, p);
 }
 
 void resetJoint(ViewerState& s) {
-  if (s.selected < 0) return;
+  if (!isPosable(s, s.selected)) return;
   setJointTrs(s, s.selected, s.doc.model.nodes[s.selected].rest, "Reset " + nodeName(s.doc.model, s.selected));
 }
 
@@ -153,15 +157,13 @@ void resetToBind(ViewerState& s) {
 namespace {
 
 bool stepHistory(ViewerState& s, bool forward) {
-  const size_t touched = s.doc.touched.size();
   if (gestureActive(s) || s.painter->stroking()) return false;
-  if (!(forward ? s.history.redo(s.doc) : s.history.undo(s.doc))) return false;
-  if (s.doc.touched.size() != touched) {  // a weight edit
-    weightsChanged(s);
-    s.weightsModified = true;
-  } else {
-    s.poseEditsUnsaved = true;
-  }
+  const std::optional<EditKind> kind = forward ? s.history.redoKind() : s.history.undoKind();
+  if (!kind || !(forward ? s.history.redo(s.doc) : s.history.undo(s.doc))) return false;
+  if (*kind == EditKind::Weights) weightsChanged(s);
+  // Back at the saved state (or away from it), the unsaved flags say so.
+  s.weightsModified = s.history.modified(EditKind::Weights);
+  s.poseEditsUnsaved = s.history.modified(EditKind::Pose);
   poseChanged(s);
   return true;
 }
@@ -177,6 +179,7 @@ Status saveModel(ViewerState& s, const std::string& path) {
   if (path.empty()) return Error{"the built-in rig has no file yet: use File > Save As"};
   Status st = s.path.empty() ? exportGltf(s.doc.model, path) : saveEdited(s.path, s.doc.model, path);
   if (!st) return st;
+  s.history.markSaved(EditKind::Weights);
   s.weightsModified = false;
   if (path != s.path) {
     s.path = path;
@@ -201,6 +204,10 @@ void endPoseGesture(ViewerState& s, const std::string& label) {
 
 void select(ViewerState& s, int node) {
   s.selected = node >= 0 && node < static_cast<int>(s.doc.model.nodes.size()) ? node : -1;
+}
+
+bool isPosable(const ViewerState& s, int node) {
+  return node >= 0 && node < static_cast<int>(s.posable.size()) && s.posable[node];
 }
 
 std::string nodeName(const Model& model, int node) {
@@ -289,6 +296,7 @@ Status savePoseFile(ViewerState& s, const std::string& path, bool overwrite) {
     return Error{path + ": the file exists; confirm to replace it"};
   if (Status st = savePose(s.doc.model, s.doc.pose, path); !st) return st;
   s.history.markSaved();
+  s.history.markSaved(EditKind::Pose);
   s.poseEditsUnsaved = false;
   s.info = "Saved pose to " + path;
   return Ok{};
@@ -305,10 +313,15 @@ Status loadPoseFile(ViewerState& s, const std::string& path) {
 
 void refreshComparison(ViewerState& s) {
   // Mid-stroke the figures wait for the stroke to end (the rest volume depends on the weights).
-  if (s.comparisonVersion == s.poseVersion || s.painter->stroking()) return;
+  ComparisonRequest request{measuredMethods(s.view), s.view.differencePair};
+  if ((s.comparisonVersion == s.poseVersion && s.comparison.methods == request.methods &&
+       s.comparedPair == request.difference) ||
+      s.painter->stroking())
+    return;
   if (!s.comparer) s.comparer = std::make_shared<const MethodComparer>(s.doc.model, s.draws);
-  s.comparison = s.comparer->compare(s.doc.model, s.draws, s.doc.pose);
+  s.comparison = s.comparer->compare(s.doc.model, s.draws, s.doc.pose, request, &s.methodData);
   s.comparisonVersion = s.poseVersion;
+  s.comparedPair = request.difference;
 }
 
 float differenceScale(const ViewerState& s) {

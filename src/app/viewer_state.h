@@ -13,6 +13,7 @@
 #include "app/orbit_controller.h"
 #include "app/paint_session.h"
 #include "app/settings.h"
+#include "app/view_options.h"
 #include "core/doc/document.h"
 #include "core/mesh/bounds.h"
 #include "core/skinning/compare.h"
@@ -27,19 +28,6 @@ enum class DragTool { Rotate, Ik };
 // view axis, drag inside it for a trackball. Radius in pixels before the UI scale.
 constexpr float kGizmoRadius = 70.0f;
 constexpr float kGizmoRingHalfWidth = 9.0f;
-
-struct ViewOptions {
-  Method left = Method::Lbs, right = Method::Dqs;  // single view shows `left`
-  bool split = false;
-  bool difference = false;
-  bool autoDifferenceScale = true;
-  float differenceScale = 0.01f;  // model units at the top of the ramp when not automatic
-  bool skeleton = true;
-  bool grid = true;
-  float exposure = 1.0f;
-  render::Tonemap tonemap = render::Tonemap::Reinhard;
-  bool antialias = true;  // 4x MSAA; off roughly halves the frame time on llvmpipe
-};
 
 // A loaded model, ready to become the document: import happens off to the side so a file
 // that fails leaves the open one as it was.
@@ -75,6 +63,7 @@ struct ViewerState {
   size_t modelVersion = 0;  // bumps when a model is adopted: the GL side re-uploads
   std::vector<SkinnedDraw> draws;
   std::vector<int> joints;  // nodes used as joints by any skin, ascending
+  std::vector<char> posable;  // per node: its transform moves something drawn (posableNodes)
   Bounds restBounds;
   float modelSize = 1.0f;
   size_t vertexCount = 0;
@@ -104,11 +93,14 @@ struct ViewerState {
   std::shared_ptr<const MethodComparer> comparer;  // per model
   MethodComparison comparison;
   size_t comparisonVersion = 0;
+  std::pair<Method, Method> comparedPair{Method::Lbs, Method::Dqs};
+  MethodDataCache methodData;  // the methods' precomputations for this model and its weights
   bool comparisonWanted = true;  // panels or the difference view show it
 
   // Messages for the user: the last error stays until dismissed; info fades in the status bar.
   std::string error;
   std::string info;
+  std::string autosaveNote;  // the last autosave's outcome, beside the message
   float frameMs = 0;
 
   // Requests the GL side carries out at the start of the next frame.
@@ -119,7 +111,6 @@ struct ViewerState {
   std::string saveAsPath;         // Save As chosen in the dialog
   bool discardConfirmed = false;  // the user agreed to drop unsaved pose edits (quit, open)
   std::string openAfterConfirm;   // a model to open once the user agrees
-  Pose mark;                      // `command mark` in scripts: a pose to compare against
 
   Settings settings;
 
@@ -171,6 +162,8 @@ void recordGesture(ViewerState& s, const std::string& label, const Pose& start);
 bool gestureActive(const ViewerState& s);
 
 void select(ViewerState& s, int node);
+// Whether the node's transform moves anything drawn; others are shown, not edited.
+bool isPosable(const ViewerState& s, int node);
 int findNode(const ViewerState& s, const std::string& name);
 std::string nodeName(const Model& model, int node);
 // The skin whose bind pose "Reset to bind" restores: the selected joint's, else the first.
@@ -191,7 +184,8 @@ Status exportKeys(const ViewerState& s, const std::string& path);
 Status savePoseFile(ViewerState& s, const std::string& path, bool overwrite);
 Status loadPoseFile(ViewerState& s, const std::string& path);
 
-// The LBS/DQS comparison for the current pose (recomputed only when the pose changed).
+// The comparison of the methods shown for the current pose (recomputed only when the pose or
+// the methods changed).
 void refreshComparison(ViewerState& s);
 float differenceScale(const ViewerState& s);
 

@@ -55,7 +55,7 @@ float gizmoScale() { return g_gizmoScale; }
 void setGizmoScale(float scale) { g_gizmoScale = scale; }
 
 GizmoHit gizmoHit(const ViewerState& s, const ui::ViewportRect& v, glm::vec2 cursor) {
-  if (s.tool != DragTool::Rotate || s.selected < 0 || s.paintMode) return GizmoHit::None;
+  if (s.tool != DragTool::Rotate || !isPosable(s, s.selected) || s.paintMode) return GizmoHit::None;
   auto center = jointWindowPixel(s, v, s.selected);
   if (!center) return GizmoHit::None;
   const float d = glm::length(cursor - *center);
@@ -88,7 +88,7 @@ void frameView(ViewerState& s, float aspect, bool wholeModel) {
     b.add(p - glm::vec3(r));
     b.add(p + glm::vec3(r));
   } else {
-    b = posedBounds(s.doc.model, s.doc.pose, s.view.left);
+    b = posedBounds(s.doc.model, s.doc.pose, s.view.methods[0]);
     if (b.empty()) b = s.restBounds;
   }
   if (!b.empty()) s.camera.frame(b, aspect);
@@ -259,7 +259,7 @@ void handleShortcuts(ViewerState& s, UiState& ui) {
   if (keyPressed(keys::letter('f'))) s.frameRequested = true;
   if (keyPressed(keys::letter('r'))) s.tool = DragTool::Rotate;
   if (keyPressed(keys::letter('i'))) s.tool = DragTool::Ik;
-  if (keyPressed(keys::letter('s'))) s.view.split = !s.view.split;
+  if (keyPressed(keys::letter('s'))) s.view.viewportCount = s.view.split() ? 1 : 2;
   if (keyPressed(keys::letter('d'))) s.view.difference = !s.view.difference;
   if (keyPressed(keys::letter('k'))) setKeyNow(s);
   if (keyPressed(keys::letter('w'))) s.paintMode = !s.paintMode;

@@ -24,18 +24,25 @@ const char* kInfoHelp =
     "  counts, maximum influences per vertex), animations (names, channels, durations) and the\n"
     "  warnings the importer raised. Exit 0 on success, 1 when the model cannot be loaded.\n";
 
-const char* kBakeHelp =
-    "usage: skinlab bake MODEL [--method lbs|dqs] [--animation INDEX|NAME] [--time SECONDS]\n"
+std::string methodList() {
+  std::string s;
+  for (Method m : skinningMethods()) s += "                  " + m.id() + ": " + m->longName + "\n";
+  return s;
+}
+
+std::string bakeHelp() {
+  return "usage: skinlab bake MODEL [--method " + methodIds() + "] [--animation INDEX|NAME] [--time SECONDS]\n"
     "                   [--reference] [--threads N] -o OUT.obj\n"
     "  Writes the skinned mesh in world space as Wavefront OBJ: one 'o node<N>_prim<P>' per\n"
     "  skinned (node, primitive) of the default scene, ascending; 'v' per vertex in accessor\n"
     "  order (9 significant digits), 'vn' unit normals where the primitive has normals, 'f'\n"
     "  triangles with 1-based indices over all 'v' lines.\n"
-    "  --method      lbs (default) or dqs (dual quaternion skinning, two-phase for scale)\n"
+    "  --method      the skinning method (default lbs):\n" + methodList() +
     "  --animation   animation index or name; without it the pose is the rest pose\n"
     "  --time        seconds on the animation's timeline (default: its start); clamps to its keys\n"
     "  --reference   use the reference kernels instead of the fast ones\n"
     "  --threads     worker threads for the fast kernels (default 1, 0 = all cores)\n";
+}
 
 const char* kMakeRigsHelp =
     "usage: skinlab make-rigs [--output-dir DIR]\n"
@@ -64,13 +71,15 @@ int findAnimation(const Model& m, const std::string& key, std::string& error) {
 
 
 void printUsage() {
-  std::cout << "skinlab: linear blend and dual quaternion skinning of rigged glTF 2.0 models\n\n"
+  std::cout << "skinlab: skinning methods side by side on rigged glTF 2.0 models\n\n"
                "usage: skinlab [MODEL] [--script FILE]   the viewer (the candy-wrapper rig without MODEL)\n"
                "       skinlab COMMAND [ARGS]           (skinlab COMMAND --help for details)\n"
                "  view [MODEL]               the viewer (see view --help)\n"
                "  info MODEL                 what the model holds, and the importer's warnings\n"
                "  bake MODEL -o OUT.obj      the skinned mesh at a pose, as OBJ (see bake --help)\n"
+               "                             --method " << methodIds() << "\n"
                "  render MODEL -o OUT.png    a GPU-skinned picture, headless (see render --help)\n"
+               "                             --method one of those, or several: " << methodIds(",") << "\n"
                "  weights MODEL -o OUT.glb   smooth, normalize, prune, limit weights (see weights --help)\n"
                "  autoweights MODEL --method envelope|heat -o OUT.glb   weights from the skeleton\n"
                "  make-rigs [--output-dir D] write the project's own test rigs\n";
@@ -94,10 +103,12 @@ int runInfo(int argc, char** argv) {
 }
 
 int runBake(int argc, char** argv) {
+  const std::string help = bakeHelp();
+  const char* kBakeHelp = help.c_str();
   if (wantsHelp(argc, argv)) return std::cout << kBakeHelp, 0;
   std::string error;
   auto args = parseArgs(argc, argv, 2,
-                        {{"--method", true, "lbs|dqs"},
+                        {{"--method", true, methodIds()},
                          {"--animation", true, "INDEX|NAME"},
                          {"--time", true, "SECONDS"},
                          {"--output", true, "OUT.obj"},
@@ -108,10 +119,9 @@ int runBake(int argc, char** argv) {
   if (args->positional.size() != 1) return usageError("bake", "expected one MODEL (.gltf or .glb)", kBakeHelp);
   if (!args->has("--output")) return usageError("bake", "missing -o OUT.obj", kBakeHelp);
   DeformOptions opt;
-  std::string method = args->get("--method").value_or("lbs");
-  if (method == "lbs") opt.method = Method::Lbs;
-  else if (method == "dqs") opt.method = Method::Dqs;
-  else return usageError("bake", "--method '" + method + "': expected lbs or dqs", kBakeHelp);
+  const std::string method = args->get("--method").value_or(Method::Lbs.id());
+  if (auto m = findMethod(method)) opt.method = *m;
+  else return usageError("bake", "--method '" + method + "': expected " + methodChoices(), kBakeHelp);
   if (args->has("--reference")) opt.kernel = Kernel::Reference;
   if (auto t = args->get("--threads")) {
     if (!parseIndex(*t, opt.threads) || opt.threads > 256)
@@ -147,7 +157,7 @@ int runBake(int argc, char** argv) {
   size_t verts = 0;
   for (const auto& d : deformed) verts += d.positions.size();
   std::cout << "wrote " << out << ": " << draws.size() << " skinned primitive" << (draws.size() == 1 ? "" : "s") << ", "
-            << verts << " vertices (" << methodName(opt.method) << ")\n";
+            << verts << " vertices (" << opt.method.id() << ")\n";
   return 0;
 }
 

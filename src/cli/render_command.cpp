@@ -14,32 +14,62 @@
 #include "render/context/context.h"
 #include "render/gpu_model.h"
 #include "render/renderer.h"
+#include "render/tonemap.h"
 
 namespace skin::cli {
 namespace {
 
-const char* kRenderHelp =
-    "usage: skinlab render MODEL [--method lbs|dqs|both] [--animation INDEX|NAME] [--time SECONDS]\n"
+std::string renderHelp() {
+  std::string methods;
+  for (Method m : skinningMethods()) methods += "                 " + m.id() + ": " + m->longName + "\n";
+  return
+    "usage: skinlab render MODEL [--method M[,M...]|both] [--animation INDEX|NAME] [--time SECONDS]\n"
     "                     [--width W --height H] [--view shaded|weights] [--joint INDEX|NAME]\n"
-    "                     [--skeleton] [--exposure E] [--tonemap reinhard|aces|none]\n"
+    "                     [--skeleton] [--exposure E] [--tonemap " + render::tonemapIds() + "] [--white LW]\n"
     "                     [--yaw DEG --pitch DEG --distance D] [--frames N | --turntable N]\n"
     "                     [--backend auto|osmesa|egl] -o OUT.png\n"
     "  Renders the model skinned on the GPU, headless, to a PNG.\n"
-    "  --method     lbs (default), dqs, or both side by side with labels (same camera and pose)\n"
+    "  --method     one method (default lbs), or several separated by commas: two side by side,\n"
+    "               three or four in a 2x2 grid, each labelled, same camera and pose; both = lbs,dqs\n" + methods +
     "  --animation  animation index or name (default: rest pose); --time in seconds (default: start)\n"
     "  --view       shaded (default) or weights: colours each vertex by the weight of --joint\n"
     "               (index into the first skin's joints, or a node name; default: the joint\n"
     "               with the most blended vertices), blue 0 to red 1, with a legend\n"
     "  --skeleton   draws joints as points and bones as lines on top\n"
     "  --exposure   linear scale before tone mapping (default 1); --tonemap (default reinhard)\n"
+    "  --white      the white point of reinhard-ext (default 4): that linear value maps to 1\n"
     "  --yaw --pitch  camera angles in degrees (default 30, 15); --distance overrides framing\n"
     "  --frames N   a contact sheet of N frames spread over the animation\n"
     "  --turntable N  N views around the model\n"
     "  --backend    auto (default: egl, then osmesa), osmesa or egl\n";
+}
 
 int usage(const std::string& m) {
-  std::cerr << "skinlab render: " << m << "\n" << kRenderHelp;
+  std::cerr << "skinlab render: " << m << "\n" << renderHelp();
   return 2;
+}
+
+// "lbs", "lbs,dqs,lbs,dqs", or "both" (lbs,dqs): at most four methods, each registered.
+bool parseMethods(const std::string& text, std::vector<Method>& out, std::string& error) {
+  const std::string list = text == "both" ? "lbs,dqs" : text;
+  size_t start = 0;
+  while (start <= list.size()) {
+    const size_t comma = std::min(list.find(',', start), list.size());
+    const std::string id = list.substr(start, comma - start);
+    auto m = findMethod(id);
+    if (!m) {
+      error = "--method '" + text + "': '" + id + "' is not a method; expected " + methodChoices() +
+              ", several separated by commas, or both";
+      return false;
+    }
+    out.push_back(*m);
+    start = comma + 1;
+  }
+  if (out.size() > 4) {
+    error = "--method '" + text + "': at most four methods (a 2x2 grid)";
+    return false;
+  }
+  return true;
 }
 
 bool number(const ParsedArgs& a, const char* opt, double& out, double lo, double hi, std::string& error) {
@@ -91,13 +121,13 @@ void drawLegend(render::RgbaImage& im, const std::string& joint) {
 
 int runRender(int argc, char** argv) {
   for (int i = 2; i < argc; ++i)
-    if (std::string(argv[i]) == "--help" || std::string(argv[i]) == "-h") return std::cout << kRenderHelp, 0;
+    if (std::string(argv[i]) == "--help" || std::string(argv[i]) == "-h") return std::cout << renderHelp(), 0;
   std::string error;
   auto args = parseArgs(argc, argv, 2,
-                        {{"--method", true, "lbs|dqs|both"}, {"--animation", true, "INDEX|NAME"},
+                        {{"--method", true, "M[,M...]"}, {"--animation", true, "INDEX|NAME"},
                          {"--time", true, "SECONDS"}, {"--width", true, "W"}, {"--height", true, "H"},
                          {"--view", true, "shaded|weights"}, {"--joint", true, "INDEX|NAME"},
-                         {"--skeleton", false, ""}, {"--exposure", true, "E"}, {"--tonemap", true, "reinhard|aces|none"},
+                         {"--skeleton", false, ""}, {"--exposure", true, "E"}, {"--tonemap", true, render::tonemapIds()}, {"--white", true, "LW"},
                          {"--backend", true, "auto|osmesa|egl"}, {"--yaw", true, "DEG"}, {"--pitch", true, "DEG"},
                          {"--distance", true, "D"}, {"--frames", true, "N"}, {"--turntable", true, "N"},
                          {"--output", true, "OUT.png"}},
@@ -105,20 +135,21 @@ int runRender(int argc, char** argv) {
   if (!args) return usage(error);
   if (args->positional.size() != 1) return usage("expected one MODEL (.gltf or .glb)");
   if (!args->has("--output")) return usage("missing -o OUT.png");
-  const std::string method = args->get("--method").value_or("lbs");
-  if (method != "lbs" && method != "dqs" && method != "both") return usage("--method '" + method + "': expected lbs, dqs or both");
+  std::vector<Method> methods;
+  if (!parseMethods(args->get("--method").value_or(Method::Lbs.id()), methods, error)) return usage(error);
   const std::string view = args->get("--view").value_or("shaded");
   if (view != "shaded" && view != "weights") return usage("--view '" + view + "': expected shaded or weights");
   const std::string tm = args->get("--tonemap").value_or("reinhard");
-  if (tm != "reinhard" && tm != "aces" && tm != "none") return usage("--tonemap '" + tm + "': expected reinhard, aces or none");
+  if (render::findTonemap(tm) < 0) return usage("--tonemap '" + tm + "': expected " + render::tonemapIds(", "));
   const std::string backend = args->get("--backend").value_or("auto");
   if (backend != "auto" && backend != "osmesa" && backend != "egl") return usage("--backend '" + backend + "': expected auto, osmesa or egl");
-  double width = 800, height = 600, time = 0, exposure = 1, yaw = 30, pitch = 15, distance = 0, frames = 0, turntable = 0;
+  double width = 800, height = 600, time = 0, exposure = 1, yaw = 30, pitch = 15, distance = 0, frames = 0, turntable = 0,
+         white = 4;
   if (!number(*args, "--width", width, 16, 8192, error) || !number(*args, "--height", height, 16, 8192, error) ||
       !number(*args, "--time", time, -1e6, 1e6, error) || !number(*args, "--exposure", exposure, 0, 1e3, error) ||
       !number(*args, "--yaw", yaw, -3600, 3600, error) || !number(*args, "--pitch", pitch, -89, 89, error) ||
       !number(*args, "--distance", distance, 0, 1e9, error) || !number(*args, "--frames", frames, 0, 256, error) ||
-      !number(*args, "--turntable", turntable, 0, 256, error))
+      !number(*args, "--turntable", turntable, 0, 256, error) || !number(*args, "--white", white, 1e-3, 1e6, error))
     return usage(error);
   if (args->has("--time") && !args->has("--animation")) return usage("--time needs --animation");
   if (frames > 0 && !args->has("--animation")) return usage("--frames needs --animation");
@@ -138,7 +169,10 @@ int runRender(int argc, char** argv) {
   render::DrawSettings settings;
   settings.skeleton = args->has("--skeleton");
   settings.exposure = static_cast<float>(exposure);
-  settings.tonemap = tm == "none" ? render::Tonemap::None : tm == "aces" ? render::Tonemap::Aces : render::Tonemap::Reinhard;
+  settings.tonemap = tm;
+  settings.white = static_cast<float>(white);
+  if (args->has("--white") && !render::tonemapOperators()[render::findTonemap(tm)].usesWhite)
+    return usage("--white: the " + tm + " operator takes no white point (reinhard-ext does)");
   settings.weightView = view == "weights";
   std::string jointLabel;
   if (settings.weightView) {
@@ -170,10 +204,9 @@ int runRender(int argc, char** argv) {
   auto renderer = render::Renderer::create();
   if (!renderer) return std::cerr << "error: " << renderer.error().message << "\n", 1;
 
-  const std::vector<Method> methods = method == "both" ? std::vector<Method>{Method::Lbs, Method::Dqs}
-                                      : method == "dqs" ? std::vector<Method>{Method::Dqs}
-                                                        : std::vector<Method>{Method::Lbs};
-  const int panelW = static_cast<int>(width) / static_cast<int>(methods.size()), panelH = static_cast<int>(height);
+  // One panel, two side by side, or a 2x2 grid (three leave the last cell empty): W x H overall.
+  const int columns = methods.size() == 1 ? 1 : 2, rows = methods.size() > 2 ? 2 : 1;
+  const int panelW = static_cast<int>(width) / columns, panelH = static_cast<int>(height) / rows;
   // One frame: a time and a yaw. Contact sheets vary the time, turntables the yaw.
   auto renderFrame = [&](float t, float frameYaw, render::RgbaImage& out) -> Status {
     Pose pose = restPose(*model);
@@ -198,11 +231,12 @@ int runRender(int argc, char** argv) {
       auto im = (*renderer)->renderImage(*model, **gpu, pose, cam, settings, panelW, panelH);
       if (!im) return im.error();
       const int scale = std::max(1, panelH / 200);
-      if (methods.size() > 1) render::drawText(*im, 10 * scale, 8 * scale, m == Method::Lbs ? "LBS" : "DQS", 2 * scale, {255, 255, 255, 255});
+      if (methods.size() > 1) render::drawText(*im, 10 * scale, 8 * scale, m->shortName, 2 * scale, {255, 255, 255, 255});
       if (settings.weightView) drawLegend(*im, jointLabel);
       panels.push_back(std::move(*im));
     }
-    out = panels.size() == 1 ? std::move(panels[0]) : render::besideEachOther(panels);
+    while (panels.size() > 2 && panels.size() < 4) panels.emplace_back(panelW, panelH, glm::u8vec4(settings.background * 255.0f, 255));
+    out = panels.size() == 1 ? std::move(panels[0]) : render::grid(panels, columns);
     return Ok{};
   };
 

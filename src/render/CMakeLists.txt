@@ -27,6 +27,8 @@ add_library(skin_render STATIC
   context/egl_context.cpp
   context/glfw_context.cpp
   gl/program.cpp
+  gl/shader_contract.cpp
+  tonemap.cpp
   ${CMAKE_BINARY_DIR}/generated/shaders_embedded.cpp
   joint_texture.cpp
   gpu_model.cpp

@@ -1,6 +1,7 @@
 #include "render/capture.h"
 
 #include "render/gl/program.h"
+#include "render/gl/shader_contract.h"
 
 namespace skin::render {
 
@@ -18,7 +19,8 @@ Status SkinCapture::capture(const GpuModel& gpu, const GpuDraw& draw, Method met
   const size_t n = draw.vertexCount;
   glUseProgram(program_.id());
   gpu.joints(draw.skin).bind(program_.id(), 0);
-  gl::Uniforms(program_.id()).set("u_method", method == Method::Dqs ? 2 : 1);
+  gl::Uniforms(program_.id()).set("u_method", gl::shaderMethodValue(method));
+  gpu.bindMethodData(program_.id(), draw, {method});
   glBindBuffer(GL_TRANSFORM_FEEDBACK_BUFFER, feedback_.id());
   glBufferData(GL_TRANSFORM_FEEDBACK_BUFFER, static_cast<GLsizeiptr>(n * 6 * sizeof(float)), nullptr, GL_STREAM_READ);
   glBindBufferBase(GL_TRANSFORM_FEEDBACK_BUFFER, 0, feedback_.id());

@@ -7,6 +7,7 @@
 #include "core/skinning/palette.h"
 #include "core/util/text.h"
 #include "render/gl/attributes.h"
+#include "render/gl/shader_contract.h"
 
 namespace skin::render {
 namespace {
@@ -131,7 +132,13 @@ Result<std::unique_ptr<GpuModel>> GpuModel::upload(const Model& model, Warnings&
     gpu->draws_.push_back(std::move(d));
   };
 
-  for (const SkinnedDraw& s : skinnedDraws(model)) add(s.node, s.primitive, s.skin, s.joints(model));
+  gpu->skinned_ = skinnedDraws(model);
+  for (size_t i = 0; i < gpu->skinned_.size(); ++i) {
+    const SkinnedDraw& s = gpu->skinned_[i];
+    const size_t before = gpu->draws_.size();
+    add(s.node, s.primitive, s.skin, s.joints(model));
+    if (gpu->draws_.size() > before) gpu->draws_.back().skinned = static_cast<int>(i);
+  }
   // Everything else the default scene holds is drawn rigidly with its node (RobotExpressive's
   // body parts hang under joints this way).
   for (int n : model.sceneNodes()) {
@@ -147,7 +154,8 @@ Result<std::unique_ptr<GpuModel>> GpuModel::upload(const Model& model, Warnings&
   return gpu;
 }
 
-void GpuModel::update(const Model& model, const Pose& pose) {
+void GpuModel::update(const Model& model, const Pose& pose, const std::vector<Method>& methods) {
+  prepareMethods(model, methods);
   const std::vector<glm::mat4> world = worldTransforms(model, pose);
   for (auto& [skin, texture] : jointTextures_) {
     std::vector<glm::mat4> m = jointMatrices(model, skin, world);
@@ -169,6 +177,46 @@ void GpuModel::update(const Model& model, const Pose& pose) {
     }
   }
   glBindBuffer(GL_ARRAY_BUFFER, 0);
+}
+
+void GpuModel::prepareMethods(const Model& model, const std::vector<Method>& methods) {
+  for (Method m : methods) {
+    if (!m->precompute) continue;
+    for (size_t i = 0; i < draws_.size(); ++i) {
+      const GpuDraw& d = draws_[i];
+      if (d.skinned < 0 || methodBuffers_.count({m, static_cast<int>(i)})) continue;
+      const MethodData* data = methodData_.get(m, model, skinned_, static_cast<size_t>(d.skinned));
+      if (!data || data->gpuVertexData.empty()) continue;
+      MethodBuffer b{gl::makeBuffer(), gl::makeTexture()};
+      glBindBuffer(GL_TEXTURE_BUFFER, b.buffer.id());
+      glBufferData(GL_TEXTURE_BUFFER, static_cast<GLsizeiptr>(data->gpuVertexData.size() * sizeof(glm::vec4)),
+                   data->gpuVertexData.data(), GL_STATIC_DRAW);
+      glBindTexture(GL_TEXTURE_BUFFER, b.texture.id());
+      glTexBuffer(GL_TEXTURE_BUFFER, GL_RGBA32F, b.buffer.id());
+      glBindBuffer(GL_TEXTURE_BUFFER, 0);
+      methodBuffers_.emplace(std::pair{m, static_cast<int>(i)}, std::move(b));
+    }
+  }
+}
+
+void GpuModel::bindMethodData(GLuint program, const GpuDraw& draw, const std::vector<Method>& methods) const {
+  const int index = static_cast<int>(&draw - draws_.data());
+  int unit = kMethodDataUnit;
+  for (Method m : methods) {
+    auto it = methodBuffers_.find({m, index});
+    if (it == methodBuffers_.end()) continue;
+    glActiveTexture(GL_TEXTURE0 + unit);
+    glBindTexture(GL_TEXTURE_BUFFER, it->second.texture.id());
+    glUniform1i(glGetUniformLocation(program, gl::methodDataSampler(m).c_str()), unit);
+    ++unit;
+  }
+  glActiveTexture(GL_TEXTURE0);
+}
+
+void GpuModel::invalidateMethodData(const Model& model) {
+  skinned_ = skinnedDraws(model);  // vertices that gained or lost every weight resolve again
+  methodData_.invalidate();
+  methodBuffers_.clear();
 }
 
 GLuint GpuModel::texture(int t) const {

@@ -29,6 +29,7 @@ struct GpuDraw {
   bool morphed = false;  // positions/normals re-uploaded per pose
   bool hasNormals = true;  // false: the fragment shader derives flat normals
   glm::mat4 world{1.0f};  // rigid draws: world from mesh, refreshed by update()
+  int skinned = -1;       // skinned draws: the index in skinnedDraws(model)
 };
 
 class GpuModel {
@@ -38,7 +39,17 @@ class GpuModel {
   static Result<std::unique_ptr<GpuModel>> upload(const Model& model, Warnings& warnings);
 
   // Joint textures and morphed vertices for `pose`; rigid draws get their node's world matrix.
-  void update(const Model& model, const Pose& pose);
+  // The per-vertex data of `methods` that have some is made and uploaded on first use (the
+  // precomputation is cached until the weights change).
+  void update(const Model& model, const Pose& pose, const std::vector<Method>& methods = skinningMethods());
+  // The per-vertex data of `methods`, made and uploaded where missing (cheap when it is there).
+  void prepareMethods(const Model& model, const std::vector<Method>& methods);
+  // Binds the per-vertex data of each of `methods` that has some, for `draw`, to texture units
+  // from kMethodDataUnit on, and points the program's samplers at them.
+  void bindMethodData(GLuint program, const GpuDraw& draw, const std::vector<Method>& methods) const;
+  // The weights changed: method data is made again on the next update().
+  void invalidateMethodData(const Model& model);
+  static constexpr int kMethodDataUnit = 2;  // 0: joints, 1: base colour
 
   // Re-uploads the influences of vertices [first, last] of one mesh primitive, in every draw of
   // it (weight painting touches a few vertices; nothing else moves). `draws` resolves the
@@ -51,7 +62,14 @@ class GpuModel {
   GLuint texture(int textureIndex) const;  // 0 when the texture has no decodable image
 
  private:
+  struct MethodBuffer {
+    gl::Buffer buffer;
+    gl::Texture texture;
+  };
   std::vector<GpuDraw> draws_;
+  std::vector<SkinnedDraw> skinned_;  // what the methods' precomputations read
+  MethodDataCache methodData_;
+  std::map<std::pair<Method, int>, MethodBuffer> methodBuffers_;  // (method, draw index)
   std::map<int, std::unique_ptr<JointTexture>> jointTextures_;
   std::vector<gl::Texture> images_;  // per model image; 0-name when undecodable
   std::vector<int> textureImage_;    // model texture -> image

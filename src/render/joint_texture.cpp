@@ -14,12 +14,12 @@ void JointTexture::upload(const std::vector<glm::mat4>& m, const DqsPalette& dqs
   staging_.resize(m.size() * kTexelsPerJoint);
   for (size_t j = 0; j < m.size(); ++j) {
     glm::vec4* t = &staging_[j * kTexelsPerJoint];
-    for (int c = 0; c < 4; ++c) t[c] = m[j][c];
+    for (int c = 0; c < 4; ++c) t[kTexelMatrix + c] = m[j][c];
     const DualQuat& q = dqs.rigid[j];
-    t[4] = glm::vec4(q.real.x, q.real.y, q.real.z, q.real.w);
-    t[5] = glm::vec4(q.dual.x, q.dual.y, q.dual.z, q.dual.w);
-    for (int c = 0; c < 3; ++c) t[6 + c] = glm::vec4(dqs.stretch[j][c], 0.0f);
-    t[6].w = dqs.reflected[j] ? 1.0f : 0.0f;
+    t[kTexelDqReal] = glm::vec4(q.real.x, q.real.y, q.real.z, q.real.w);
+    t[kTexelDqDual] = glm::vec4(q.dual.x, q.dual.y, q.dual.z, q.dual.w);
+    for (int c = 0; c < 3; ++c) t[kTexelStretch + c] = glm::vec4(dqs.stretch[j][c], 0.0f);
+    t[kTexelStretch].w = dqs.reflected[j] ? 1.0f : 0.0f;
   }
   stretchKind_ = static_cast<int>(dqs.stretchKind);
   uniformScale_ = dqs.uniformScale;

@@ -1,6 +1,6 @@
 #pragma once
-// Per-skin joint data on the GPU: one RGBA32F texture buffer, 9 texels per joint (see
-// shaders/skinning.glsl), written once per frame per skin from the same palettes the CPU
+// Per-skin joint data on the GPU: one RGBA32F texture buffer, kTexelsPerJoint texels per joint
+// (the layout below), written once per frame per skin from the same palettes the CPU
 // kernels use. A buffer texture has no practical joint limit (RecursiveSkeletons: 84 skins).
 #include <vector>
 
@@ -11,6 +11,11 @@
 
 namespace skin::render {
 
+// The texel layout of one joint, written here only: the shaders get it as JOINT_TEXEL_* defines.
+constexpr int kTexelMatrix = 0;   // 4 texels: the joint matrix, columns 0..3
+constexpr int kTexelDqReal = 4;   // the dual quaternion of the rigid part: real
+constexpr int kTexelDqDual = 5;   // and dual
+constexpr int kTexelStretch = 6;  // 3 texels: the stretch's columns in xyz; .w of the first: mirrors
 constexpr int kTexelsPerJoint = 9;
 
 class JointTexture {

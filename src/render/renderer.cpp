@@ -7,6 +7,7 @@
 
 #include "render/gl/attributes.h"
 #include "render/gl/program.h"
+#include "render/gl/shader_contract.h"
 
 namespace skin::render {
 
@@ -86,15 +87,19 @@ void Renderer::drawRect(const Model& model, GpuModel& gpu, const Pose& pose, con
   u.set("u_viewProj", viewProj);
   u.set("u_eye", camera.eye());
   u.set("u_exposure", s.exposure);
-  u.set("u_tonemap", static_cast<int>(s.tonemap));
+  u.set("u_tonemap", std::max(findTonemap(s.tonemap), 0));
+  u.set("u_white", std::max(s.white, 1e-6f));
   u.set("u_weightView", s.weightView || s.differenceView ? 1 : 0);
   u.set("u_difference", s.differenceView ? 1 : 0);
+  u.set("u_differenceA", gl::shaderMethodValue(s.difference.first));
+  u.set("u_differenceB", gl::shaderMethodValue(s.difference.second));
   u.set("u_differenceScale", std::max(s.differenceScale, 1e-12f));
   u.set("u_baseColorTexture", 1);
   for (GpuDraw& d : gpu.draws()) {
     const bool skinned = d.skin >= 0 && s.skinning;
     if (skinned) gpu.joints(d.skin).bind(shaded_.id(), 0);
-    u.set("u_method", skinned ? (s.method == Method::Dqs ? 2 : 1) : 0);
+    u.set("u_method", skinned ? gl::shaderMethodValue(s.method) : gl::kShaderUnskinned);
+    if (skinned) gpu.bindMethodData(shaded_.id(), d, {s.method, s.difference.first, s.difference.second});
     // Unskinned, a skinned mesh stays in its bind space: where skinning at the bind pose puts it.
     u.set("u_model", d.skin >= 0 ? glm::mat4(1.0f) : d.world);
     // Skins number their joints themselves; find the chosen node's slot in this draw's skin.

@@ -10,10 +10,9 @@
 #include "render/gl/objects.h"
 #include "render/gpu_model.h"
 #include "render/image.h"
+#include "render/tonemap.h"
 
 namespace skin::render {
-
-enum class Tonemap { None = 0, Reinhard = 1, Aces = 2 };
 
 struct DrawSettings {
   Method method = Method::Lbs;
@@ -23,9 +22,10 @@ struct DrawSettings {
   bool skeleton = false;     // joints as points, bones as lines, on top
   int selectedNode = -1;     // drawn larger and highlighted in the skeleton overlay
   float overlayScale = 1.0f; // joint point sizes, for HiDPI screens
-  // Difference view: colour by |p_lbs - p_dqs| / differenceScale on the weight ramp (the
-  // surface itself is placed by `method`).
+  // Difference view: colour by |p_a - p_b| / differenceScale on the weight ramp for the two
+  // methods of `difference` (the surface itself is placed by `method`).
   bool differenceView = false;
+  std::pair<Method, Method> difference{Method::Lbs, Method::Dqs};
   float differenceScale = 1.0f;
   // A ground grid in the plane y = gridHeight, lines every gridSpacing (every tenth brighter).
   bool grid = false;
@@ -33,7 +33,8 @@ struct DrawSettings {
   int gridLines = 20;        // lines each side of the centre
   glm::vec3 gridCenter{0.0f};
   float exposure = 1.0f;
-  Tonemap tonemap = Tonemap::Reinhard;
+  std::string tonemap = "reinhard";  // an id of tonemapOperators()
+  float white = 4.0f;                // white point of the operators that take one
   glm::vec3 background{0.32f, 0.34f, 0.37f};  // neutral grey, display values
   int samples = 4;           // multisampling of the offscreen target (1: none), capped by the driver
 };

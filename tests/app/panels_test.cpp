@@ -91,7 +91,7 @@ void exerciseEveryPanel(app::ViewerState& s) {
   std::snprintf(ui.jointFilter, sizeof ui.jointFilter, "%s", "no-such-joint-zz");
   imgui.frame(s, ui);
   ui.jointFilter[0] = 0;
-  s.view.split = true;
+  s.view.viewportCount = 2;
   s.view.difference = true;
   v = imgui.frame(s, ui);
   EXPECT_EQ(v.size(), 2u);
@@ -99,7 +99,7 @@ void exerciseEveryPanel(app::ViewerState& s) {
   s.tool = app::DragTool::Ik;
   imgui.frame(s, ui);
   // Weight paint mode: a stroke across the middle of the viewport, then every option.
-  s.view.split = false;
+  s.view.viewportCount = 1;
   s.view.difference = false;
   s.paintMode = true;
   if (!s.joints.empty()) app::select(s, s.joints[s.joints.size() / 2]);
@@ -303,7 +303,7 @@ TEST_F(ViewportMouse, EmptySpaceOrbitsShiftPansWheelZooms) {
 TEST_F(ViewportMouse, ShortcutsToggleViews) {
   imgui.key('s');
   imgui.frame(s, ui);
-  EXPECT_TRUE(s.view.split);
+  EXPECT_TRUE(s.view.split());
   imgui.key('d');
   imgui.frame(s, ui);
   EXPECT_TRUE(s.view.difference);

@@ -238,7 +238,7 @@ TEST(ViewerState, ComparisonFollowsThePose) {
   app::applyPose(s, "twist", p);
   app::refreshComparison(s);
   EXPECT_GT(s.comparison.largest, 0.1f);  // the candy wrapper: LBS collapses, DQS does not
-  EXPECT_LT(s.comparison.lbsVolume / s.comparison.restVolume, s.comparison.dqsVolume / s.comparison.restVolume);
+  EXPECT_LT(s.comparison.volumeOf(Method::Lbs) / s.comparison.restVolume, s.comparison.volumeOf(Method::Dqs) / s.comparison.restVolume);
   EXPECT_FLOAT_EQ(app::differenceScale(s), s.comparison.largest);
   s.view.autoDifferenceScale = false;
   s.view.differenceScale = 0.05f;

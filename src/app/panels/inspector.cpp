@@ -7,6 +7,7 @@
 
 #include "app/panels/panels.h"
 #include "core/math/euler.h"
+#include "render/tonemap.h"
 
 namespace skin::app::ui {
 namespace {
@@ -19,6 +20,7 @@ void trackGesture(ViewerState& s, const std::string& label) {
 }
 
 void setLive(ViewerState& s, int node, const Trs& trs) {
+  if (node < 0) return;
   setLocal(s.doc.pose, node, trs);
   poseChanged(s);
 }
@@ -26,25 +28,30 @@ void setLive(ViewerState& s, int node, const Trs& trs) {
 }  // namespace
 
 void jointSection(ViewerState& s, UiState& ui) {
-  if (s.selected < 0) {
-    ImGui::TextWrapped("Select a joint in the tree, or click one in the viewport.");
-    return;
-  }
+  // The section has the same rows whatever is selected (disabled when nothing is), so selecting
+  // a joint never moves the widgets below it under the pointer.
   const Model& m = s.doc.model;
   const int n = s.selected;
-  const std::string name = nodeName(m, n);
-  ImGui::Text("%s", name.c_str());
-  if (m.nodes[n].parent >= 0) {
-    ImGui::SameLine();
-    ImGui::TextDisabled("child of %s", nodeName(m, m.nodes[n].parent).c_str());
+  if (n < 0) {
+    ImGui::TextDisabled("No joint selected: click one in the tree or the viewport.");
+  } else {
+    const std::string title = nodeName(m, n) + (isPosable(s, n) ? "" : "  (not posable)");
+    ImGui::Text("%s", title.c_str());
+    if (m.nodes[n].parent >= 0) {
+      ImGui::SameLine();
+      ImGui::TextDisabled("child of %s", nodeName(m, m.nodes[n].parent).c_str());
+    }
   }
+  const bool posable = isPosable(s, n);
+  ImGui::BeginDisabled(!posable);
   ImGui::PushID(n);  // widget state belongs to this joint, not to whichever is selected next
-  Trs trs = s.doc.pose.local[n];
+  Trs trs = n >= 0 ? s.doc.pose.local[n] : Trs{};
+  const std::string name = n >= 0 ? nodeName(m, n) : "";
   const float step = std::max(s.modelSize * 0.001f, 1e-5f);
   if (ImGui::DragFloat3("Translation", &trs.translation.x, step, 0, 0, "%.4f")) setLive(s, n, trs);
   trackGesture(s, "Move " + name);
 
-  if (ui.eulerNode != n || !(ui.eulerFor == trs.rotation)) {
+  if (n >= 0 && (ui.eulerNode != n || !(ui.eulerFor == trs.rotation))) {
     ui.eulerNode = n;
     ui.eulerFor = trs.rotation;
     ui.euler = eulerXyzDegrees(trs.rotation);
@@ -52,7 +59,7 @@ void jointSection(ViewerState& s, UiState& ui) {
   if (ImGui::DragFloat3("Rotation XYZ", &ui.euler.x, 0.5f, 0, 0, "%.2f\xc2\xb0")) {
     trs.rotation = quatFromEulerXyzDegrees(ui.euler);
     setLive(s, n, trs);
-    ui.eulerFor = s.doc.pose.local[n].rotation;
+    if (n >= 0) ui.eulerFor = s.doc.pose.local[n].rotation;
   }
   trackGesture(s, "Rotate " + name);
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("Euler angles in degrees, Blender's XYZ order (x first)");
@@ -69,35 +76,42 @@ void jointSection(ViewerState& s, UiState& ui) {
   trackGesture(s, "Scale " + name);
 
   if (ImGui::Button("Reset joint")) resetJoint(s);
+  ImGui::PopID();
+  ImGui::EndDisabled();
+  if (n >= 0 && !posable && ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
+    ImGui::SetTooltip("%s moves nothing that is drawn (glTF ignores the transform of a skinned mesh's node),\n"
+                      "so it is shown, not edited.", nodeName(m, n).c_str());
   ImGui::SameLine();
   if (ImGui::Button("Rest pose")) resetToRest(s);
   ImGui::SameLine();
   ImGui::BeginDisabled(m.skins.empty());
   if (ImGui::Button("Bind pose")) resetToBind(s);
   ImGui::EndDisabled();
-  ImGui::PopID();
 }
 
-void toolSection(ViewerState& s) {
+void toolSection(ViewerState& s, UiState& ui) {
   int tool = static_cast<int>(s.tool);
+  ImGui::BeginDisabled(s.paintMode);  // the brush has the viewport in paint mode
   ImGui::RadioButton("Rotate (R)", &tool, 0);
+  rememberWidget(ui, "tool-rotate");
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("Drag the ring around the selected joint to turn it about the view axis, inside the ring\n"
+                      "for a trackball. Hold X, Y or Z while dragging to turn about the joint's own axis.");
   ImGui::SameLine();
   ImGui::RadioButton("IK drag (I)", &tool, 1);
+  rememberWidget(ui, "tool-ik");
+  ImGui::EndDisabled();
   s.tool = static_cast<DragTool>(tool);
-  if (s.tool == DragTool::Rotate) {
-    ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyle().Colors[ImGuiCol_TextDisabled]);
-    ImGui::TextWrapped("Drag the ring around the selected joint to turn it about the view axis, inside the ring "
-                       "for a trackball. Hold X, Y or Z while dragging to turn about the joint's own axis.");
-    ImGui::PopStyleColor();
-  } else {
-    ImGui::SliderInt("Chain length", &s.ikChain, 1, 12);
-    if (s.selected >= 0) {
-      std::string chain = nodeName(s.doc.model, s.selected);
-      int p = s.doc.model.nodes[s.selected].parent;
-      for (int k = 0; k < s.ikChain && p >= 0; ++k, p = s.doc.model.nodes[p].parent)
-        chain += " < " + nodeName(s.doc.model, p);
-      ImGui::TextWrapped("Moves: %s", chain.c_str());
-    }
+  // Always one row below, whichever tool: switching tools moves nothing.
+  ImGui::BeginDisabled(s.tool != DragTool::Ik || s.paintMode);
+  ImGui::SliderInt("IK chain", &s.ikChain, 1, 12);
+  ImGui::EndDisabled();
+  if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled) && s.selected >= 0) {
+    std::string chain = nodeName(s.doc.model, s.selected);
+    int p = s.doc.model.nodes[s.selected].parent;
+    for (int k = 0; k < s.ikChain && p >= 0; ++k, p = s.doc.model.nodes[p].parent)
+      chain += " < " + nodeName(s.doc.model, p);
+    ImGui::SetTooltip("Moves: %s", chain.c_str());
   }
 }
 
@@ -165,37 +179,81 @@ void animationSection(ViewerState& s, UiState& ui) {
   ImGui::EndDisabled();
 }
 
-void compareSection(ViewerState& s, UiState& ui) {
-  const char* methods[] = {"LBS", "DQS"};
-  int left = static_cast<int>(s.view.left), right = static_cast<int>(s.view.right);
-  ImGui::SetNextItemWidth(80 * (ImGui::GetFontSize() / 13.0f));
-  if (ImGui::Combo(s.view.split ? "Left" : "Method", &left, methods, 2)) s.view.left = static_cast<Method>(left);
-  if (s.view.split) {
-    ImGui::SameLine();
-    ImGui::SetNextItemWidth(80 * (ImGui::GetFontSize() / 13.0f));
-    if (ImGui::Combo("Right", &right, methods, 2)) s.view.right = static_cast<Method>(right);
+namespace {
+
+// A combo over the registered skinning methods, remembered as `widget` (and each entry, while
+// the list is open, as `widget:ID`); true when the choice changed.
+bool methodCombo(UiState& ui, const char* label, const std::string& widget, Method& m) {
+  bool changed = false;
+  const bool open = ImGui::BeginCombo(label, m->shortName.c_str());
+  rememberWidget(ui, widget);
+  if (open) {
+    for (Method o : skinningMethods()) {
+      if (ImGui::Selectable((o->shortName + "  " + o->longName).c_str(), o == m)) {
+        changed = o != m;
+        m = o;
+      }
+      rememberWidget(ui, widget + ":" + o.id());
+    }
+    ImGui::EndCombo();
+  } else if (ImGui::IsItemHovered()) {
+    ImGui::SetTooltip("%s", m->longName.c_str());
   }
-  ImGui::Checkbox("Split view (S)", &s.view.split);
-  rememberWidget(ui, "split");
-  ImGui::SameLine();
+  return changed;
+}
+
+}  // namespace
+
+void compareSection(ViewerState& s, UiState& ui) {
+  const float em = ImGui::GetFontSize() / 13.0f;
+  // The layouts first, so choosing one never moves the buttons themselves.
+  const char* layoutIds[] = {"single", "split", "quad"};
+  const char* layoutLabels[] = {"Single", "Split (S)", "2x2"};
+  for (size_t i = 0; i < kViewportLayouts.size(); ++i) {
+    if (i > 0) ImGui::SameLine();
+    if (ImGui::RadioButton(layoutLabels[i], s.view.viewportCount == kViewportLayouts[i]))
+      s.view.viewportCount = kViewportLayouts[i];
+    rememberWidget(ui, layoutIds[i]);
+  }
+  for (int i = 0; i < s.view.viewportCount; ++i) {
+    ImGui::PushID(i);
+    if (i % 2 == 1) ImGui::SameLine();
+    ImGui::SetNextItemWidth(80 * em);
+    const char* names[] = {"Left", "Right", "Bottom left", "Bottom right"};
+    methodCombo(ui, s.view.viewportCount == 1 ? "Method" : names[i], "method-" + std::to_string(i), s.view.methods[i]);
+    ImGui::PopID();
+  }
   ImGui::Checkbox("Difference (D)", &s.view.difference);
   rememberWidget(ui, "difference");
-  if (s.view.difference) {
-    ImGui::Checkbox("Automatic scale", &s.view.autoDifferenceScale);
-    if (!s.view.autoDifferenceScale)
-      ImGui::DragFloat("Red at", &s.view.differenceScale, s.modelSize * 1e-4f, 1e-6f, s.modelSize, "%.5f units");
-  }
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(70 * em);
+  methodCombo(ui, "##differenceA", "difference-a", s.view.differencePair.first);
+  ImGui::SameLine();
+  ImGui::TextUnformatted("-");
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(70 * em);
+  methodCombo(ui, "##differenceB", "difference-b", s.view.differencePair.second);
+  ImGui::BeginDisabled(!s.view.difference);
+  ImGui::Checkbox("Automatic scale", &s.view.autoDifferenceScale);
+  ImGui::SameLine();
+  ImGui::BeginDisabled(s.view.autoDifferenceScale);
+  ImGui::SetNextItemWidth(-1);
+  ImGui::DragFloat("##redAt", &s.view.differenceScale, s.modelSize * 1e-4f, 1e-6f, s.modelSize, "red at %.5f units");
+  ImGui::EndDisabled();
+  ImGui::EndDisabled();
   ImGui::Separator();
   const MethodComparison& c = s.comparison;
   if (s.draws.empty()) {
-    ImGui::TextWrapped("This model has no skinned mesh: both methods draw the same.");
+    ImGui::TextWrapped("This model has no skinned mesh: every method draws the same.");
     return;
   }
-  ImGui::Text("Largest LBS-DQS distance");
+  const auto& pair = s.view.differencePair;
+  ImGui::Text("Largest %s-%s distance", pair.first->shortName.c_str(), pair.second->shortName.c_str());
   ImGui::Text("  %.5g units (%.3g%% of the model)", c.largest, 100.0 * c.largest / std::max(c.modelSize, 1e-12f));
   if (c.closed && c.restVolume != 0) {
     ImGui::Text("Volume relative to rest");
-    ImGui::Text("  LBS %.2f%%   DQS %.2f%%", 100.0 * c.lbsVolume / c.restVolume, 100.0 * c.dqsVolume / c.restVolume);
+    for (size_t i = 0; i < c.methods.size() && i < c.volumes.size(); ++i)
+      ImGui::Text("  %-6s %.2f%%", c.methods[i]->shortName.c_str(), 100.0 * c.volumes[i] / c.restVolume);
   } else {
     ImGui::TextWrapped("Volume: not defined, the skinned mesh is open (not a closed manifold surface).");
   }
@@ -203,9 +261,17 @@ void compareSection(ViewerState& s, UiState& ui) {
 
 void viewSection(ViewerState& s) {
   ImGui::SliderFloat("Exposure", &s.view.exposure, 0.1f, 4.0f, "%.2f", ImGuiSliderFlags_Logarithmic);
-  const char* tonemaps[] = {"None (clamp)", "Reinhard", "ACES"};
-  int tm = static_cast<int>(s.view.tonemap);
-  if (ImGui::Combo("Tone mapping", &tm, tonemaps, 3)) s.view.tonemap = static_cast<render::Tonemap>(tm);
+  const auto& tonemaps = render::tonemapOperators();
+  const int current = std::max(render::findTonemap(s.view.tonemap), 0);
+  if (ImGui::BeginCombo("Tone mapping", tonemaps[current].label.c_str())) {
+    for (int i = 0; i < static_cast<int>(tonemaps.size()); ++i)
+      if (ImGui::Selectable(tonemaps[i].label.c_str(), i == current)) s.view.tonemap = tonemaps[i].id;
+    ImGui::EndCombo();
+  }
+  // Always there, so choosing an operator never moves the rows below.
+  ImGui::BeginDisabled(!tonemaps[current].usesWhite);
+  ImGui::SliderFloat("White point", &s.view.white, 1.0f, 64.0f, "%.2f", ImGuiSliderFlags_Logarithmic);
+  ImGui::EndDisabled();
   ImGui::Checkbox("Skeleton", &s.view.skeleton);
   ImGui::SameLine();
   ImGui::Checkbox("Grid", &s.view.grid);
@@ -224,12 +290,13 @@ void inspectorPanel(ViewerState& s, UiState& ui, glm::vec2 pos, glm::vec2 size) 
   if (ImGui::Begin("Inspector", nullptr, flags)) {
     // Dragging the left edge resizes it; the layout keeps its right edge on the window's.
     ui.rightWidth = ImGui::GetWindowWidth() / ui.uiScale;
+    // A fixed order of sections, each always there: what a click aims at stays where it was.
+    if (ImGui::CollapsingHeader("Drag tool", ImGuiTreeNodeFlags_DefaultOpen)) toolSection(s, ui);
     if (ImGui::CollapsingHeader("Joint", ImGuiTreeNodeFlags_DefaultOpen)) jointSection(s, ui);
     if (ImGui::CollapsingHeader("Weight paint", ImGuiTreeNodeFlags_DefaultOpen)) paintSection(s, ui);
-    if (!s.paintMode && ImGui::CollapsingHeader("Drag tool", ImGuiTreeNodeFlags_DefaultOpen)) toolSection(s);
     if (ImGui::CollapsingHeader("Animation", ImGuiTreeNodeFlags_DefaultOpen)) animationSection(s, ui);
     s.comparisonWanted = s.view.difference;
-    if (ImGui::CollapsingHeader("Compare LBS | DQS", ImGuiTreeNodeFlags_DefaultOpen)) {
+    if (ImGui::CollapsingHeader("Compare methods", ImGuiTreeNodeFlags_DefaultOpen)) {
       s.comparisonWanted = true;
       compareSection(s, ui);
     }

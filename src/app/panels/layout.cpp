@@ -29,15 +29,7 @@ std::vector<ViewportRect> drawPanels(ViewerState& s, UiState& ui) {
   left = std::clamp(ui.leftWidth * ui.uiScale, 120.0f, maxSide);
   right = std::clamp(ui.rightWidth * ui.uiScale, 160.0f, maxSide);
   const glm::vec2 area(std::max(display.x - left - right, 1.0f), bodyH);
-  std::vector<ViewportRect> v;
-  if (s.view.split) {
-    const float half = std::floor(area.x / 2.0f);
-    v.push_back({{left, menuH}, {half, area.y}, s.view.left});
-    // Both halves the same size, so they share one offscreen target.
-    v.push_back({{left + half, menuH}, {half, area.y}, s.view.right});
-  } else {
-    v.push_back({{left, menuH}, area, s.view.left});
-  }
+  const std::vector<ViewportRect> v = viewportGrid({left, menuH}, area, shownMethods(s.view));
   viewportOverlays(s, v);
   return v;
 }
@@ -54,6 +46,19 @@ void rememberWidget(UiState& ui, const std::string& name) {
 }  // namespace skin::app
 
 namespace skin::app::ui {
+
+std::vector<ViewportRect> viewportGrid(glm::vec2 origin, glm::vec2 area, const std::vector<Method>& methods) {
+  // One row of one or two, or two rows of two; every cell the same size, so they share one
+  // offscreen target.
+  const int n = static_cast<int>(methods.size());
+  const int columns = n == 1 ? 1 : 2, rows = (n + columns - 1) / columns;
+  const glm::vec2 cell(std::floor(area.x / columns), std::floor(area.y / rows));
+  std::vector<ViewportRect> v;
+  for (int i = 0; i < n; ++i)
+    v.push_back({origin + glm::vec2(static_cast<float>(i % columns) * cell.x, static_cast<float>(i / columns) * cell.y),
+                 n == 1 ? area : cell, methods[i]});
+  return v;
+}
 
 glm::vec3 rampColor(float t) {
   t = std::clamp(t, 0.0f, 1.0f) * 4.0f;

@@ -91,7 +91,9 @@ void menuBar(ViewerState& s, UiState& ui) {
       ImGui::EndMenu();
     }
     if (ImGui::BeginMenu("View")) {
-      ImGui::MenuItem("Split View (LBS | DQS)", "S", &s.view.split);
+      if (ImGui::MenuItem("Single View", nullptr, s.view.viewportCount == 1)) s.view.viewportCount = 1;
+      if (ImGui::MenuItem("Split View (two methods)", "S", s.view.viewportCount == 2)) s.view.viewportCount = 2;
+      if (ImGui::MenuItem("Four Views (2x2)", nullptr, s.view.viewportCount == 4)) s.view.viewportCount = 4;
       ImGui::MenuItem("Difference View", "D", &s.view.difference);
       ImGui::MenuItem("Skeleton", nullptr, &s.view.skeleton);
       ImGui::MenuItem("Grid", nullptr, &s.view.grid);

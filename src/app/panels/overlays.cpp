@@ -25,7 +25,9 @@ void legend(ViewerState& s, ImDrawList* dl, const ViewportRect& v) {
   const ImVec2 origin(v.pos.x + 16, v.pos.y + v.size.y - 52);
   dl->AddRectFilled(ImVec2(origin.x - 8, origin.y - 24), ImVec2(origin.x + w + 8, origin.y + h + 22),
                     IM_COL32(20, 22, 26, 190), 4.0f);
-  outlinedText(dl, ImVec2(origin.x, origin.y - 20), IM_COL32(230, 230, 230, 255), "|LBS - DQS| per vertex");
+  const std::string title = "|" + s.view.differencePair.first->shortName + " - " +
+                            s.view.differencePair.second->shortName + "| per vertex";
+  outlinedText(dl, ImVec2(origin.x, origin.y - 20), IM_COL32(230, 230, 230, 255), title.c_str());
   const int steps = 32;
   for (int i = 0; i < steps; ++i) {
     const float a = static_cast<float>(i) / steps, b = static_cast<float>(i + 1) / steps;
@@ -49,14 +51,18 @@ void viewportOverlays(ViewerState& s, const std::vector<ViewportRect>& viewports
   ImDrawList* dl = ImGui::GetBackgroundDrawList();
   for (size_t i = 0; i < viewports.size(); ++i) {
     const ViewportRect& v = viewports[i];
-    const char* label = v.method == Method::Lbs ? "LBS  linear blend skinning" : "DQS  dual quaternion skinning";
-    outlinedText(dl, ImVec2(v.pos.x + 10, v.pos.y + 8), IM_COL32(255, 255, 255, 255), label);
-    if (i > 0) dl->AddLine(ImVec2(v.pos.x, v.pos.y), ImVec2(v.pos.x, v.pos.y + v.size.y), IM_COL32(15, 15, 18, 255), 2.0f);
+    const std::string label = v.method->shortName + "  " + v.method->longName;
+    outlinedText(dl, ImVec2(v.pos.x + 10, v.pos.y + 8), IM_COL32(255, 255, 255, 255), label.c_str());
+    // Borders between cells: left edges of the right column, top edges of the bottom row.
+    if (v.pos.x > viewports[0].pos.x)
+      dl->AddLine(ImVec2(v.pos.x, v.pos.y), ImVec2(v.pos.x, v.pos.y + v.size.y), IM_COL32(15, 15, 18, 255), 2.0f);
+    if (v.pos.y > viewports[0].pos.y)
+      dl->AddLine(ImVec2(v.pos.x, v.pos.y), ImVec2(v.pos.x + v.size.x, v.pos.y), IM_COL32(15, 15, 18, 255), 2.0f);
     if (s.view.difference) legend(s, dl, v);
   }
   if (viewports.empty()) return;
   // The rotate gizmo of the selected joint: a ring (view axis) around a trackball disc.
-  if (s.tool == DragTool::Rotate && s.selected >= 0 && !s.paintMode) {
+  if (s.tool == DragTool::Rotate && isPosable(s, s.selected) && !s.paintMode) {
     const glm::vec2 mouse(ImGui::GetIO().MousePos.x, ImGui::GetIO().MousePos.y);
     for (const auto& vp : viewports) {
       auto c = jointWindowPixel(s, vp, s.selected);
@@ -206,12 +212,13 @@ void messagePopups(ViewerState& s, UiState& ui) {
     ImGui::EndPopup();
   }
   if (ui.confirmQuit && !anyOpen && s.error.empty()) {
-    ImGui::OpenPopup("Discard pose edits?");
+    ImGui::OpenPopup("Discard unsaved edits?");
     ui.confirmQuit = false;
   }
-  if (ImGui::BeginPopupModal("Discard pose edits?", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
-    if (s.weightsModified) ImGui::Text("The weights have edits that are not saved (File > Save).");
-    else ImGui::Text("The pose has edits that are not saved (File > Save Pose).");
+  if (ImGui::BeginPopupModal("Discard unsaved edits?", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    // Every kind of unsaved edit, each with where it would be saved.
+    if (s.weightsModified) ImGui::BulletText("The weights have edits that are not saved (File > Save).");
+    if (s.poseEditsUnsaved) ImGui::BulletText("The pose has edits that are not saved (File > Save Pose).");
     const bool opening = !s.openAfterConfirm.empty();
     if (opening) ImGui::Text("Open %s and drop them?", s.openAfterConfirm.c_str());
     else ImGui::Text("Quit and drop them?");

@@ -20,6 +20,9 @@ struct ViewportRect {
   }
 };
 
+// The viewports of `methods` in `area`: one, two side by side, or a 2x2 grid.
+std::vector<ViewportRect> viewportGrid(glm::vec2 origin, glm::vec2 area, const std::vector<Method>& methods);
+
 // Draws every panel for this frame and returns where the viewports go (the space they leave).
 std::vector<ViewportRect> drawPanels(ViewerState& s, UiState& ui);
 
@@ -27,7 +30,7 @@ void menuBar(ViewerState& s, UiState& ui);
 void jointTreePanel(ViewerState& s, UiState& ui, glm::vec2 pos, glm::vec2 size);
 void inspectorPanel(ViewerState& s, UiState& ui, glm::vec2 pos, glm::vec2 size);
 void jointSection(ViewerState& s, UiState& ui);
-void toolSection(ViewerState& s);
+void toolSection(ViewerState& s, UiState& ui);
 void animationSection(ViewerState& s, UiState& ui);
 void compareSection(ViewerState& s, UiState& ui);
 void viewSection(ViewerState& s);

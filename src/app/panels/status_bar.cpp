@@ -13,12 +13,17 @@ void statusBar(ViewerState& s, glm::vec2 pos, glm::vec2 size) {
                                  ImGuiWindowFlags_NoFocusOnAppearing;
   ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(8, 2));
   if (ImGui::Begin("##status", nullptr, flags)) {
-    std::string method = s.view.split ? std::string(methodName(s.view.left)) + " | " + methodName(s.view.right)
-                                      : std::string(methodName(s.view.left));
-    if (s.view.difference) method += ", difference";
+    std::string method;
+    for (Method m : shownMethods(s.view)) method += (method.empty() ? "" : " | ") + m->shortName;
+    if (s.view.difference)
+      method += ", difference " + s.view.differencePair.first->shortName + "-" + s.view.differencePair.second->shortName;
     ImGui::Text("%s   %zu vertices   %zu joints   %s   %.1f ms (%.0f fps)%s", s.displayName.c_str(), s.vertexCount,
                 s.joints.size(), method.c_str(), s.frameMs, s.frameMs > 0 ? 1000.0f / s.frameMs : 0.0f,
                 s.weightsModified ? "   weights edited" : s.poseEditsUnsaved ? "   pose edited" : "");
+    if (!s.autosaveNote.empty() && s.weightsModified) {
+      ImGui::SameLine();
+      ImGui::TextDisabled("   (%s)", s.autosaveNote.c_str());
+    }
     if (!s.info.empty()) {
       ImGui::SameLine();
       ImGui::TextDisabled("   %s", s.info.c_str());

@@ -62,15 +62,35 @@ void touch(Document& doc, int mesh, int primitive, const std::vector<paint::Vert
 
 void History::record(std::unique_ptr<Edit> edit) {
   if (!edit) return;
+  // A saved state in the dropped redo branch can no longer be reached; per kind it is the
+  // current state again when the dropped edits between here and there were of other kinds.
+  if (saved_ > next_) saved_ = SIZE_MAX;
+  for (size_t k = 0; k < kEditKinds; ++k) {
+    size_t& saved = savedKind_[k];
+    if (saved == SIZE_MAX || saved <= next_) continue;
+    bool dropsThatKind = false;
+    for (size_t i = next_; i < saved; ++i) dropsThatKind |= edits_[i]->kind() == static_cast<EditKind>(k);
+    saved = dropsThatKind ? SIZE_MAX : next_;
+  }
   edits_.resize(next_);
-  if (saved_ > next_) saved_ = SIZE_MAX;  // the saved state was in the dropped redo branch
   edits_.push_back(std::move(edit));
   ++next_;
   if (edits_.size() > limit_) {
+    // The oldest edit goes: a state saved before it can no longer be reached.
     edits_.erase(edits_.begin());
     --next_;
-    saved_ = saved_ == 0 || saved_ == SIZE_MAX ? SIZE_MAX : saved_ - 1;
+    auto shift = [](size_t& saved) { saved = saved == 0 || saved == SIZE_MAX ? SIZE_MAX : saved - 1; };
+    shift(saved_);
+    for (size_t& k : savedKind_) shift(k);
   }
+}
+
+bool History::modified(EditKind kind) const {
+  const size_t saved = savedKind_[static_cast<size_t>(kind)];
+  if (saved == SIZE_MAX) return true;
+  for (size_t i = std::min(saved, next_); i < std::max(saved, next_); ++i)
+    if (edits_[i]->kind() == kind) return true;
+  return false;
 }
 
 void History::perform(Document& doc, std::unique_ptr<Edit> edit) {

@@ -1,7 +1,9 @@
 #pragma once
 // The open document: the model, the pose the user is editing, and the history of edits. The
 // viewer changes the pose only through edits, so every change can be undone.
+#include <array>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -24,11 +26,17 @@ struct Document {
   std::vector<WeightTouch> touched;  // drained by whoever mirrors the weights (the GPU model)
 };
 
+// What an edit changes: the mirrors of the document (the GPU, the comparison, the unsaved
+// flags) react by kind.
+enum class EditKind { Pose, Weights };
+constexpr size_t kEditKinds = 2;
+
 // One undoable change. Edits keep what they need to go both ways (before and after values),
 // so undo and redo never recompute anything.
 class Edit {
  public:
   virtual ~Edit() = default;
+  virtual EditKind kind() const = 0;
   virtual const std::string& label() const = 0;
   virtual void redo(Document& doc) const = 0;
   virtual void undo(Document& doc) const = 0;
@@ -41,6 +49,7 @@ class PoseEdit final : public Edit {
   PoseEdit(std::string label, std::vector<int> nodes, std::vector<Trs> before, std::vector<Trs> after);
   // The edit that takes `doc.pose` to `target` on the nodes where they differ; null when none.
   static std::unique_ptr<PoseEdit> between(std::string label, const Pose& current, const Pose& target);
+  EditKind kind() const override { return EditKind::Pose; }
   const std::string& label() const override { return label_; }
   void redo(Document& doc) const override;
   void undo(Document& doc) const override;
@@ -61,6 +70,7 @@ class WeightEdit final : public Edit {
     std::vector<paint::VertexChange> changes;
   };
   WeightEdit(std::string label, std::vector<Part> parts);
+  EditKind kind() const override { return EditKind::Weights; }
   const std::string& label() const override { return label_; }
   void redo(Document& doc) const override { apply(doc, false); }
   void undo(Document& doc) const override { apply(doc, true); }
@@ -94,14 +104,22 @@ class History {
   size_t redoCount() const { return edits_.size() - next_; }
   std::string undoLabel() const { return canUndo() ? edits_[next_ - 1]->label() : ""; }
   std::string redoLabel() const { return canRedo() ? edits_[next_]->label() : ""; }
+  // What the last undo or redo changed (nullopt when it did nothing).
+  std::optional<EditKind> undoKind() const { return canUndo() ? std::optional(edits_[next_ - 1]->kind()) : std::nullopt; }
+  std::optional<EditKind> redoKind() const { return canRedo() ? std::optional(edits_[next_]->kind()) : std::nullopt; }
   // True when edits were made since the last markSaved() (an undo back to it counts as clean).
   bool modified() const { return next_ != saved_; }
   void markSaved() { saved_ = next_; }
+  // The same for one kind of edit (the pose file and the model file are saved apart): true when
+  // an edit of that kind lies between the state last saved and now.
+  bool modified(EditKind kind) const;
+  void markSaved(EditKind kind) { savedKind_[static_cast<size_t>(kind)] = next_; }
 
  private:
   std::vector<std::unique_ptr<Edit>> edits_;
   size_t next_ = 0;    // edits_[0, next_) are applied
   size_t saved_ = 0;   // next_ when last saved; SIZE_MAX once that state can no longer be reached
+  std::array<size_t, kEditKinds> savedKind_{};  // the same per kind
   size_t limit_;
 };
 

@@ -96,4 +96,21 @@ void setLocal(Pose& pose, int node, const Trs& trs) {
 
 void setRotation(Pose& pose, int node, const glm::quat& rotation) { pose.local[node].rotation = safeNormalize(rotation); }
 
+std::vector<char> posableNodes(const Model& model) {
+  std::vector<char> posable(model.nodes.size(), 0);
+  auto markWithAncestors = [&](int n) {
+    for (; n >= 0 && !posable[n]; n = model.nodes[n].parent) posable[n] = 1;
+  };
+  for (const auto& skin : model.skins)
+    for (int j : skin.joints) markWithAncestors(j);
+  for (size_t n = 0; n < model.nodes.size(); ++n) {
+    const Node& node = model.nodes[n];
+    if (node.mesh < 0) continue;
+    bool rigid = node.skin < 0;
+    for (const auto& p : model.meshes[node.mesh].primitives) rigid = rigid || !p.influences;
+    if (rigid) markWithAncestors(static_cast<int>(n));
+  }
+  return posable;
+}
+
 }  // namespace skin

@@ -38,6 +38,11 @@ std::vector<glm::mat4> jointMatrices(const Model& model, int skinIndex, const st
 // joint of the skin. `roots` receives every such joint (more than one: no common root).
 int findRootJoint(const Model& model, const Skin& skin, std::vector<int>* roots = nullptr);
 
+// Per node, whether its transform moves anything drawn: a skin's joint, a node drawing a mesh
+// rigidly (no skin, or primitives without influences), or an ancestor of either. A skinned
+// mesh's own node is not (glTF ignores its transform), nor a camera or an empty leaf.
+std::vector<char> posableNodes(const Model& model);
+
 // Setters the viewer's joint drag goes through; rotations are kept unit length.
 void setLocal(Pose& pose, int node, const Trs& trs);
 void setRotation(Pose& pose, int node, const glm::quat& rotation);

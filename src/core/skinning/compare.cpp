@@ -1,5 +1,9 @@
 #include "core/skinning/compare.h"
 
+#include <algorithm>
+#include <cmath>
+#include <map>
+
 #include "core/mesh/bounds.h"
 #include "core/mesh/measure.h"
 
@@ -12,8 +16,15 @@ const Primitive& primitiveOf(const Model& model, const SkinnedDraw& d) {
 
 }  // namespace
 
+double MethodComparison::volumeOf(Method m) const {
+  for (size_t i = 0; i < methods.size(); ++i)
+    if (methods[i] == m) return volumes[i];
+  return std::nan("");
+}
+
 MethodComparer::MethodComparer(const Model& model, const std::vector<SkinnedDraw>& draws) {
   const Pose rest = restPose(model);
+  // At rest every method gives the rest shape, whichever measures it.
   const auto atRest = deformDraws(model, draws, rest, {Method::Lbs, Kernel::Fast, 0});
   modelSize_ = posedBounds(model, rest, Method::Lbs).diagonal();
   allClosed_ = !draws.empty();
@@ -31,30 +42,43 @@ MethodComparer::MethodComparer(const Model& model, const std::vector<SkinnedDraw
   }
 }
 
-MethodComparison MethodComparer::compare(const Model& model, const std::vector<SkinnedDraw>& draws,
-                                         const Pose& pose) const {
+MethodComparison MethodComparer::compare(const Model& model, const std::vector<SkinnedDraw>& draws, const Pose& pose,
+                                         const ComparisonRequest& request, MethodDataCache* cache) const {
   MethodComparison c;
-  const auto lbs = deformDraws(model, draws, pose, {Method::Lbs, Kernel::Fast, 0});
-  const auto dqs = deformDraws(model, draws, pose, {Method::Dqs, Kernel::Fast, 0});
+  c.methods = request.methods;
   c.modelSize = modelSize_;
   c.closed = allClosed_;
   c.restVolume = restVolume_;
+  // Each method deforms once, whether it is measured, one side of the pair, or both.
+  std::map<Method, std::vector<DeformedPrimitive>> deformed;
+  auto shape = [&](Method m) -> const std::vector<DeformedPrimitive>& {
+    auto it = deformed.find(m);
+    if (it == deformed.end()) it = deformed.emplace(m, deformDraws(model, draws, pose, {m, Kernel::Fast, 0, cache})).first;
+    return it->second;
+  };
+  for (Method m : c.methods) {
+    const auto& d = shape(m);
+    double volume = 0;
+    for (size_t i = 0; i < draws.size(); ++i)
+      if (closed_[i]) volume += enclosedVolume(d[i].positions, triangles_[i]);
+    c.volumes.push_back(volume);
+  }
+  const auto& a = shape(request.difference.first);
+  const auto& b = shape(request.difference.second);
   for (size_t i = 0; i < draws.size(); ++i) {
-    std::vector<float> d(lbs[i].positions.size());
+    std::vector<float> d(a[i].positions.size());
     for (size_t v = 0; v < d.size(); ++v) {
-      d[v] = glm::length(lbs[i].positions[v] - dqs[i].positions[v]);
+      d[v] = glm::length(a[i].positions[v] - b[i].positions[v]);
       c.largest = std::max(c.largest, d[v]);
     }
     c.distance.push_back(std::move(d));
-    if (!closed_[i]) continue;
-    c.lbsVolume += enclosedVolume(lbs[i].positions, triangles_[i]);
-    c.dqsVolume += enclosedVolume(dqs[i].positions, triangles_[i]);
   }
   return c;
 }
 
-MethodComparison compareMethods(const Model& model, const std::vector<SkinnedDraw>& draws, const Pose& pose) {
-  return MethodComparer(model, draws).compare(model, draws, pose);
+MethodComparison compareMethods(const Model& model, const std::vector<SkinnedDraw>& draws, const Pose& pose,
+                                const ComparisonRequest& request) {
+  return MethodComparer(model, draws).compare(model, draws, pose, request);
 }
 
 }  // namespace skin

@@ -4,13 +4,15 @@
 #include <map>
 
 #include "core/mesh/morph.h"
-#include "core/skinning/fast.h"
-#include "core/skinning/palette.h"
-#include "core/skinning/reference.h"
-
 namespace skin {
 
-const char* methodName(Method m) { return m == Method::Lbs ? "lbs" : "dqs"; }
+const MethodData* MethodDataCache::get(Method m, const Model& model, const std::vector<SkinnedDraw>& draws,
+                                       size_t draw, const MethodProgress& progress) {
+  if (!m->precompute || draw >= draws.size()) return nullptr;
+  auto& slot = data_[{m, draw}];
+  if (!slot) slot = m->precompute(model, draws[draw], progress);
+  return slot.get();
+}
 
 const uint16_t* SkinnedDraw::joints(const Model& m) const {
   if (!resolvedJoints.empty()) return resolvedJoints.data();
@@ -46,13 +48,11 @@ std::vector<DeformedPrimitive> deformDraws(const Model& model, const std::vector
                                            const DeformOptions& opt) {
   const std::vector<glm::mat4> world = worldTransforms(model, pose);
   // Joint data once per skin per frame, shared by every draw of that skin.
-  std::map<int, std::vector<glm::mat4>> matrices;
-  std::map<int, DqsPalette> dqs;
-  for (const auto& d : draws) {
-    if (matrices.count(d.skin)) continue;
-    matrices[d.skin] = jointMatrices(model, d.skin, world);
-    if (opt.method == Method::Dqs) dqs[d.skin] = makeDqsPalette(matrices[d.skin]);
-  }
+  std::map<int, JointFrame> frames;
+  for (const auto& d : draws)
+    if (!frames.count(d.skin)) frames.emplace(d.skin, JointFrame(jointMatrices(model, d.skin, world)));
+  MethodDataCache local;
+  MethodDataCache& cache = opt.cache ? *opt.cache : local;
   std::vector<DeformedPrimitive> out(draws.size());
   MorphedAttributes morphed;
   for (size_t i = 0; i < draws.size(); ++i) {
@@ -74,14 +74,8 @@ std::vector<DeformedPrimitive> deformDraws(const Model& model, const std::vector
     job.outPositions = o.positions.data();
     job.outNormals = job.normals ? o.normals.data() : nullptr;
     job.outTangents = job.tangents ? o.tangents.data() : nullptr;
-    const auto& m = matrices[d.skin];
-    if (opt.method == Method::Lbs) {
-      if (opt.kernel == Kernel::Reference) skinLbsReference(job, m);
-      else skinLbs(job, m, opt.threads);
-    } else {
-      if (opt.kernel == Kernel::Reference) skinDqsReference(job, dqs[d.skin]);
-      else skinDqs(job, dqs[d.skin], opt.threads);
-    }
+    runMethod(opt.method, job, frames.at(d.skin), cache.get(opt.method, model, draws, i),
+              opt.kernel == Kernel::Reference, opt.threads);
   }
   return out;
 }

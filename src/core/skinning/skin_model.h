@@ -1,15 +1,15 @@
 #pragma once
 // Skinning a whole model: every skinned (node, primitive) of the default scene, posed, in
 // world space. This is what `skinlab bake` writes and what the GPU path must reproduce.
+#include <map>
+#include <memory>
 #include <vector>
 
 #include "core/model.h"
 #include "core/rig/pose.h"
+#include "core/skinning/method.h"
 
 namespace skin {
-
-enum class Method { Lbs, Dqs };
-const char* methodName(Method m);
 
 // One skinned (node, primitive) pair and its joint indices resolved for its skin.
 struct SkinnedDraw {
@@ -33,10 +33,24 @@ struct DeformedPrimitive {
 
 enum class Kernel { Reference, Fast };
 
+// The precomputations of the methods that have one, per draw: made on first use, dropped when
+// the weights or the mesh change (invalidate), so a pose change costs only the kernels.
+class MethodDataCache {
+ public:
+  const MethodData* get(Method m, const Model& model, const std::vector<SkinnedDraw>& draws, size_t draw,
+                        const MethodProgress& progress = {});
+  void invalidate() { data_.clear(); }
+  size_t size() const { return data_.size(); }
+
+ private:
+  std::map<std::pair<Method, size_t>, std::shared_ptr<const MethodData>> data_;
+};
+
 struct DeformOptions {
   Method method = Method::Lbs;
   Kernel kernel = Kernel::Fast;
   int threads = 1;
+  MethodDataCache* cache = nullptr;  // null: precomputations are made for this call only
 };
 
 // Deforms every draw for `pose` (morph targets first, then skinning). out[i] matches draws[i].

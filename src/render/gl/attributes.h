@@ -1,6 +1,7 @@
 #pragma once
 // Fixed vertex attribute locations, one place for every shader (draw, capture, overlay): one
-// vertex array layout serves them all. JOINTS are integer attributes (uvec4), never floats.
+// vertex array layout serves them all. The shaders get them as ATTR_* defines (shader_contract),
+// so a location is written nowhere else. JOINTS are integer attributes (uvec4), never floats.
 namespace skin::render::attr {
 constexpr unsigned kPosition = 0;
 constexpr unsigned kNormal = 1;

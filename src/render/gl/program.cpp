@@ -2,6 +2,8 @@
 
 #include <sstream>
 
+#include "render/gl/shader_contract.h"
+
 namespace skin::render::gl {
 
 std::string errorString() {
@@ -17,6 +19,7 @@ std::string errorString() {
 }
 
 Result<std::string> expandIncludes(const std::string& name) {
+  if (isGeneratedSource(name)) return generatedSource(name);
   const char* src = shaderSource(name);
   if (!src) return Error{"shaders/" + name + ": no such shader in the binary"};
   std::istringstream in(src);
@@ -84,12 +87,23 @@ Result<Program> buildProgramFromSource(const std::string& vertex, const std::str
   return p;
 }
 
+namespace {
+// The contract's #defines go right after the #version line, which must come first.
+Result<std::string> withDefines(const std::string& name) {
+  auto text = expandIncludes(name);
+  if (!text) return text.error();
+  const size_t eol = text->rfind("#version", 0) == 0 ? text->find('\n') : std::string::npos;
+  if (eol == std::string::npos) return Error{"shaders/" + name + ": the first line must be #version"};
+  return text->substr(0, eol + 1) + shaderDefines() + "#line 2\n" + text->substr(eol + 1);
+}
+}  // namespace
+
 Result<Program> buildProgram(const ProgramSpec& spec) {
-  auto vs = expandIncludes(spec.vertex);
+  auto vs = withDefines(spec.vertex);
   if (!vs) return vs.error();
   std::string fs;
   if (!spec.fragment.empty()) {
-    auto f = expandIncludes(spec.fragment);
+    auto f = withDefines(spec.fragment);
     if (!f) return f.error();
     fs = std::move(*f);
   }

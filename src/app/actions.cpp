@@ -1,0 +1,449 @@
+// The action table. Each entry parses its argument and calls the viewer's state functions,
+// the same ones the panels call, so a script step and a click take one path.
+#include "app/actions.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <sstream>
+
+#include "app/viewport_input.h"
+#include "render/tonemap.h"
+
+namespace skin::app {
+namespace {
+
+bool parseOnOff(const std::string& a, bool current) {
+  if (a == "on" || a == "true" || a == "1") return true;
+  if (a == "off" || a == "false" || a == "0") return false;
+  return !current;  // no argument: toggle
+}
+
+bool number(const std::string& a, float& out) {
+  char* end = nullptr;
+  out = std::strtof(a.c_str(), &end);
+  return !a.empty() && *end == 0 && std::isfinite(out);
+}
+
+Status needsHost(const ActionContext& c, const std::string& name) {
+  if (c.host) return Ok{};
+  return Error{name + " needs the viewer's window"};
+}
+
+// A choice among named values: `what` names the action in the error.
+template <class T>
+Status choose(const std::map<std::string, T>& values, const std::string& a, const std::string& what, T& out) {
+  auto it = values.find(a);
+  if (it != values.end()) {
+    out = it->second;
+    return Ok{};
+  }
+  std::string names;
+  for (const auto& [k, v] : values) names += (names.empty() ? "" : ", ") + k;
+  return Error{what + " needs one of " + names};
+}
+
+Status methodArgument(const std::string& a, const std::string& what, Method& out) {
+  if (auto m = findMethod(a)) {
+    out = *m;
+    return Ok{};
+  }
+  return Error{what + " needs a method: " + methodChoices()};
+}
+
+Status skinSlot(const ActionContext& c, const std::string& joint, uint16_t& slot) {
+  const int node = findNode(c.s, joint), skin = activeSkin(c.s);
+  if (node < 0 || skin < 0) return Error{"no joint '" + joint + "'"};
+  const auto& joints = c.s.doc.model.skins[skin].joints;
+  auto it = std::find(joints.begin(), joints.end(), node);
+  if (it == joints.end()) return Error{"'" + joint + "' is not a joint of the skin"};
+  slot = static_cast<uint16_t>(it - joints.begin());
+  return Ok{};
+}
+
+Status toggle(bool& flag, const std::string& a) {
+  flag = parseOnOff(a, flag);
+  return Ok{};
+}
+
+std::vector<Action> makeActions() {
+  using C = ActionContext;
+  using A = const std::string&;
+  return {
+      // Selection and tools.
+      {"select", "JOINT", "select a node by name (no argument: none)", false,
+       [](C& c, A a) -> Status {
+         const int node = a.empty() ? -1 : findNode(c.s, a);
+         if (!a.empty() && node < 0) return Error{"no node named '" + a + "'"};
+         select(c.s, node);
+         return Ok{};
+       }},
+      {"tool", "rotate|ik", "the drag tool", false,
+       [](C& c, A a) { return choose<DragTool>({{"rotate", DragTool::Rotate}, {"ik", DragTool::Ik}}, a, "tool", c.s.tool); }},
+      {"rotate-mode", "view|trackball", "how a drag inside the gizmo turns the joint", false,
+       [](C& c, A a) {
+         return choose<RotateMode>({{"view", RotateMode::View}, {"trackball", RotateMode::Trackball}}, a, "rotate-mode",
+                                   c.s.rotateMode);
+       }},
+      {"chain", "N", "IK chain length", false,
+       [](C& c, A a) -> Status {
+         float f = 0;
+         if (!number(a, f) || f < 1) return Error{"chain needs a length of 1 or more"};
+         c.s.ikChain = static_cast<int>(f);
+         return Ok{};
+       }},
+      {"frame", "", "frame the selected joint, or the model", false,
+       [](C& c, A) -> Status {
+         c.s.frameRequested = true;
+         return Ok{};
+       }},
+      // Methods and views.
+      {"method", "METHOD", "the first viewport's skinning method", false,
+       [](C& c, A a) { return methodArgument(a, "method", c.s.view.methods[0]); }},
+      {"left", "METHOD", "the first viewport's skinning method", false,
+       [](C& c, A a) { return methodArgument(a, "left", c.s.view.methods[0]); }},
+      {"right", "METHOD", "the second viewport's skinning method", false,
+       [](C& c, A a) { return methodArgument(a, "right", c.s.view.methods[1]); }},
+      {"viewport", "I METHOD", "viewport I's method (0 to 3, left to right, top to bottom)", false,
+       [](C& c, A a) -> Status {
+         std::istringstream in(a);
+         int i = -1;
+         std::string id;
+         if (!(in >> i >> id) || i < 0 || i >= kMaxViewports) return Error{"viewport needs I METHOD with I from 0 to 3"};
+         return methodArgument(id, "viewport", c.s.view.methods[i]);
+       }},
+      {"viewports", "1|2|4", "one view, two side by side, or a 2x2 grid", false,
+       [](C& c, A a) -> Status {
+         float f = 0;
+         if (!number(a, f) || !validViewportCount(static_cast<int>(f))) return Error{"viewports needs 1, 2 or 4"};
+         c.s.view.viewportCount = static_cast<int>(f);
+         return Ok{};
+       }},
+      {"split", "[on|off]", "two viewports side by side (toggles without an argument)", false,
+       [](C& c, A a) -> Status {
+         c.s.view.viewportCount = parseOnOff(a, c.s.view.split()) ? 2 : 1;
+         return Ok{};
+       }},
+      {"difference", "[on|off]", "colour by the distance between the difference pair", false,
+       [](C& c, A a) { return toggle(c.s.view.difference, a); }},
+      {"difference-methods", "A B", "the two methods the difference view compares", false,
+       [](C& c, A a) -> Status {
+         std::istringstream in(a);
+         std::string x, y;
+         if (!(in >> x >> y)) return Error{"difference-methods needs two methods: " + methodChoices()};
+         Method ma = Method::Lbs, mb = Method::Dqs;
+         if (Status st = methodArgument(x, "difference-methods", ma); !st) return st;
+         if (Status st = methodArgument(y, "difference-methods", mb); !st) return st;
+         c.s.view.differencePair = {ma, mb};
+         return Ok{};
+       }},
+      {"skeleton", "[on|off]", "the skeleton overlay", false, [](C& c, A a) { return toggle(c.s.view.skeleton, a); }},
+      {"grid", "[on|off]", "the ground grid", false, [](C& c, A a) { return toggle(c.s.view.grid, a); }},
+      {"antialias", "[on|off]", "4x multisampling", false, [](C& c, A a) { return toggle(c.s.view.antialias, a); }},
+      {"exposure", "E", "linear exposure before tone mapping", false,
+       [](C& c, A a) -> Status {
+         float f = 0;
+         if (!number(a, f) || f <= 0) return Error{"exposure needs a positive number"};
+         c.s.view.exposure = f;
+         return Ok{};
+       }},
+      {"tonemap", render::tonemapIds(), "the tone-mapping operator", false,
+       [](C& c, A a) -> Status {
+         if (render::findTonemap(a) < 0) return Error{"tonemap needs " + render::tonemapIds(", ")};
+         c.s.view.tonemap = a;
+         return Ok{};
+       }},
+      {"white", "LW", "the white point of the operators that take one", false,
+       [](C& c, A a) -> Status {
+         float f = 0;
+         if (!number(a, f) || f <= 0) return Error{"white needs a positive number"};
+         c.s.view.white = f;
+         return Ok{};
+       }},
+      // Animation.
+      {"animation", "NAME|INDEX|none|recorded", "the clip to play", false,
+       [](C& c, A a) -> Status {
+         if (a == "none") {
+           setAnimation(c.s, -1);
+           return Ok{};
+         }
+         const auto& anims = c.s.doc.model.animations;
+         for (size_t i = 0; i < anims.size(); ++i)
+           if (anims[i].name == a || std::to_string(i) == a) {
+             setAnimation(c.s, static_cast<int>(i));
+             return Ok{};
+           }
+         if (a == "recorded") {
+           setAnimation(c.s, static_cast<int>(anims.size()));
+           return Ok{};
+         }
+         return Error{"no animation '" + a + "'"};
+       }},
+      {"time", "T", "the time on the clip's timeline", true,
+       [](C& c, A a) -> Status {
+         float f = 0;
+         if (!number(a, f)) return Error{"time needs seconds"};
+         setTime(c.s, f);
+         return Ok{};
+       }},
+      {"play", "", "play the clip", false,
+       [](C& c, A) -> Status {
+         c.s.player.play();
+         return Ok{};
+       }},
+      {"pause", "", "pause the clip", false,
+       [](C& c, A) -> Status {
+         c.s.player.pause();
+         return Ok{};
+       }},
+      {"loop", "[on|off]", "loop the clip", false,
+       [](C& c, A a) -> Status {
+         c.s.player.setLoop(parseOnOff(a, c.s.player.loop()));
+         return Ok{};
+       }},
+      {"speed", "S", "playback speed (negative plays backwards)", false,
+       [](C& c, A a) -> Status {
+         float f = 0;
+         if (!number(a, f)) return Error{"speed needs a number"};
+         c.s.player.setSpeed(f);
+         return Ok{};
+       }},
+      {"key", "", "record every joint at the current time", false,
+       [](C& c, A) -> Status {
+         setKeyNow(c.s);
+         return Ok{};
+       }},
+      {"keytime", "T", "where keys go without a clip", false,
+       [](C& c, A a) -> Status {
+         float f = 0;
+         if (!number(a, f) || f < 0) return Error{"keytime needs seconds"};
+         c.s.keyTime = f;
+         return Ok{};
+       }},
+      {"exportkeys", "PATH", "write the recorded keys", false, [](C& c, A a) { return exportKeys(c.s, a); }},
+      // Edits and history.
+      {"undo", "", "undo the last edit", false,
+       [](C& c, A) -> Status {
+         undo(c.s);
+         return Ok{};
+       }},
+      {"redo", "", "redo the edit undone last", false,
+       [](C& c, A) -> Status {
+         redo(c.s);
+         return Ok{};
+       }},
+      {"reset", "joint|rest|bind", "reset the selected joint, the pose to rest, or the skin to its bind pose", true,
+       [](C& c, A a) -> Status {
+         if (a == "joint") resetJoint(c.s);
+         else if (a == "rest") resetToRest(c.s);
+         else if (a == "bind") resetToBind(c.s);
+         else return Error{"reset needs joint, rest or bind"};
+         return Ok{};
+       }},
+      {"savepose", "PATH", "write the pose (never over a file)", false,
+       [](C& c, A a) { return savePoseFile(c.s, a, false); }},
+      {"loadpose", "PATH", "read a pose", true, [](C& c, A a) { return loadPoseFile(c.s, a); }},
+      // Files and the window.
+      {"open", "PATH", "open a model (the error stays in the viewer)", false,
+       [](C& c, A a) -> Status {
+         if (Status st = needsHost(c, "open"); !st) return st;
+         c.host->openModel(a);
+         return Ok{};
+       }},
+      {"drop", "PATH", "as a file dropped on the window", false,
+       [](C& c, A a) -> Status {
+         if (Status st = needsHost(c, "drop"); !st) return st;
+         c.host->dropFile(a);
+         return Ok{};
+       }},
+      {"browse", "open|load-pose|save-pose|export-keys", "the file browser for a purpose", false,
+       [](C& c, A a) -> Status {
+         BrowseFor purpose = BrowseFor::None;
+         if (Status st = choose<BrowseFor>({{"open", BrowseFor::OpenModel},
+                                            {"load-pose", BrowseFor::LoadPose},
+                                            {"save-pose", BrowseFor::SavePose},
+                                            {"export-keys", BrowseFor::ExportKeys}},
+                                           a, "browse", purpose);
+             !st)
+           return st;
+         ui::openBrowser(c.ui, purpose, ".");
+         return Ok{};
+       }},
+      {"save", "[PATH]", "write the model (Save), or Save As PATH", false,
+       [](C& c, A a) -> Status {
+         if (a.empty()) c.s.saveRequested = true;
+         else c.s.saveAsPath = a;  // as the Save As dialog does (it has asked about replacing)
+         return Ok{};
+       }},
+      {"close-window", "", "close the window as a user would (asks about unsaved edits)", false,
+       [](C& c, A) -> Status {
+         if (Status st = needsHost(c, "close-window"); !st) return st;
+         c.host->closeWindow();
+         return Ok{};
+       }},
+      {"dismiss", "", "dismiss the error message", false,
+       [](C& c, A) -> Status {
+         c.s.error.clear();
+         return Ok{};
+       }},
+      {"autosave-now", "", "autosave unsaved weights now", false,
+       [](C& c, A) -> Status {
+         if (Status st = needsHost(c, "autosave-now"); !st) return st;
+         c.host->autosaveNow();
+         return Ok{};
+       }},
+      {"save-settings", "", "write the settings file (scripted runs leave it alone unless told)", false,
+       [](C& c, A) -> Status {
+         if (Status st = needsHost(c, "save-settings"); !st) return st;
+         c.host->saveSettings();
+         return Ok{};
+       }},
+      {"real-input", "[on|off]", "let the real devices through (tests that drive X with xdotool)", false,
+       [](C& c, A a) -> Status {
+         if (Status st = needsHost(c, "real-input"); !st) return st;
+         c.host->setRealInput(parseOnOff(a, c.host->realInput()));
+         return Ok{};
+       }},
+      {"print-joint", "JOINT", "print where a joint is on screen (window pixels)", false,
+       [](C& c, A a) -> Status {
+         const int node = findNode(c.s, a);
+         if (node < 0 || c.viewports.empty()) return Error{"no joint '" + a + "' on screen"};
+         auto p = jointWindowPixel(c.s, c.viewports[0], node);
+         if (!p) return Error{"joint '" + a + "' is behind the camera"};
+         std::printf("joint %s at %d %d\n", a.c_str(), static_cast<int>(std::lround(p->x)),
+                     static_cast<int>(std::lround(p->y)));
+         std::fflush(stdout);
+         return Ok{};
+       }},
+      // Script marks.
+      {"mark", "", "remember the pose (pose_at_mark compares with it)", false,
+       [](C& c, A) -> Status {
+         c.marks.pose = c.s.doc.pose;
+         return Ok{};
+       }},
+      {"mark-weights", "", "remember every weight (weights_at_mark compares with them)", false,
+       [](C& c, A) -> Status {
+         c.marks.weights.clear();
+         for (const auto& m : c.s.doc.model.meshes)
+           for (const auto& p : m.primitives) {
+             std::vector<paint::Influences> rows;
+             for (size_t v = 0; v < p.vertexCount(); ++v) rows.push_back(paint::read(p, v));
+             c.marks.weights.push_back(std::move(rows));
+           }
+         return Ok{};
+       }},
+      // Weight painting.
+      {"paint", "[on|off]", "weight paint mode", false, [](C& c, A a) { return toggle(c.s.paintMode, a); }},
+      {"brush", "add|subtract|set|smooth", "the brush", false,
+       [](C& c, A a) {
+         return choose<paint::BrushMode>({{"add", paint::BrushMode::Add},
+                                          {"subtract", paint::BrushMode::Subtract},
+                                          {"set", paint::BrushMode::Set},
+                                          {"smooth", paint::BrushMode::Smooth}},
+                                         a, "brush", c.s.paint.brush.mode);
+       }},
+      {"strength", "S", "brush strength (0 to 1)", false,
+       [](C& c, A a) -> Status {
+         float f = 0;
+         if (!number(a, f) || f < 0) return Error{"strength needs a number"};
+         c.s.paint.brush.strength = std::min(f, 1.0f);
+         return Ok{};
+       }},
+      {"radius", "PX", "brush radius in screen pixels", false,
+       [](C& c, A a) -> Status {
+         float f = 0;
+         if (!number(a, f) || f < 0) return Error{"radius needs a number"};
+         c.s.paint.radiusPixels = f;
+         return Ok{};
+       }},
+      {"weight", "W", "the weight Set and the fill paint toward", false,
+       [](C& c, A a) -> Status {
+         float f = 0;
+         if (!number(a, f) || f < 0) return Error{"weight needs a number"};
+         c.s.paint.brush.value = std::min(f, 1.0f);
+         return Ok{};
+       }},
+      {"mirror", "[on|off]", "X-mirror painting", false, [](C& c, A a) { return toggle(c.s.paint.mirror, a); }},
+      {"lock", "JOINT", "lock a joint's weights", false,
+       [](C& c, A a) -> Status {
+         uint16_t slot = 0;
+         if (Status st = skinSlot(c, a, slot); !st) return st;
+         c.s.paint.rules.locked.insert(slot);
+         return Ok{};
+       }},
+      {"unlock", "JOINT", "unlock a joint's weights", false,
+       [](C& c, A a) -> Status {
+         uint16_t slot = 0;
+         if (Status st = skinSlot(c, a, slot); !st) return st;
+         c.s.paint.rules.locked.erase(slot);
+         return Ok{};
+       }},
+      {"weights-op", "normalize|prune|smooth|limit", "a whole-mesh weight operation", true,
+       [](C& c, A a) -> Status {
+         PaintSession::Operation op{};
+         if (Status st = choose<PaintSession::Operation>({{"normalize", PaintSession::Operation::Normalize},
+                                                          {"prune", PaintSession::Operation::Prune},
+                                                          {"smooth", PaintSession::Operation::Smooth},
+                                                          {"limit", PaintSession::Operation::Limit}},
+                                                         a, "weights-op", op);
+             !st)
+           return st;
+         c.s.painter->applyToAll(c.s, op);
+         return Ok{};
+       }},
+      {"fill", "", "fill the selected joint's weight over the whole mesh", true,
+       [](C& c, A) -> Status {
+         c.s.painter->floodFill(c.s, nullptr, c.s.paint.brush.value);
+         return Ok{};
+       }},
+      {"autoweights", "envelope|heat|bbw", "compute weights from the skeleton (a worker thread)", true,
+       [](C& c, A a) -> Status {
+         if (Status st = choose<AutoMethod>(
+                 {{"envelope", AutoMethod::Envelope}, {"heat", AutoMethod::Heat}, {"bbw", AutoMethod::Bbw}}, a,
+                 "autoweights", c.s.paint.autoMethod);
+             !st)
+           return st;
+         c.s.painter->startAutoWeights(c.s);
+         return Ok{};
+       }},
+      {"cancel-autoweights", "", "cancel the automatic weights being computed", false,
+       [](C& c, A) -> Status {
+         c.s.painter->cancelAutoWeights();
+         return Ok{};
+       }},
+      {"envelope", "JOINT INNER OUTER", "a bone's envelope radii", false,
+       [](C& c, A a) -> Status {
+         std::istringstream in(a);
+         std::string joint;
+         float inner = 0, outer = 0;
+         if (!(in >> joint >> inner >> outer) || inner < 0 || outer < inner)
+           return Error{"envelope needs JOINT INNER OUTER"};
+         uint16_t slot = 0;
+         if (Status st = skinSlot(c, joint, slot); !st) return st;
+         c.s.paint.envelopes[slot] = {inner, outer};
+         return Ok{};
+       }},
+  };
+}
+
+}  // namespace
+
+const std::vector<Action>& actions() {
+  static const std::vector<Action> table = makeActions();
+  return table;
+}
+
+const Action* findAction(const std::string& name) {
+  for (const auto& a : actions())
+    if (a.name == name) return &a;
+  return nullptr;
+}
+
+Status runAction(ActionContext& c, const std::string& name, const std::string& argument) {
+  const Action* a = findAction(name);
+  if (!a) return Error{"unknown command '" + name + "'"};
+  return a->apply(c, argument);
+}
+
+}  // namespace skin::app

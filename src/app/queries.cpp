@@ -1,0 +1,192 @@
+// The query table behind script `expect` and `waitfor`: each entry reads the viewer's state and
+// gives the text a script compares.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "app/actions.h"
+#include "app/autosave.h"
+
+namespace skin::app {
+namespace {
+
+std::string onOff(bool b) { return b ? "on" : "off"; }
+std::string yesNo(bool b) { return b ? "true" : "false"; }
+
+std::string fixed(float v, int digits) {
+  char b[64];
+  std::snprintf(b, sizeof b, "%.*f", digits, v);
+  return b;
+}
+
+bool samePose(const Pose& a, const Pose& b, float modelSize) {
+  if (a.local.size() != b.local.size()) return false;
+  for (size_t i = 0; i < a.local.size(); ++i)
+    if (glm::length(a.local[i].translation - b.local[i].translation) > 1e-6f * modelSize ||
+        std::abs(std::abs(glm::dot(a.local[i].rotation, b.local[i].rotation)) - 1.0f) > 1e-6f ||
+        glm::length(a.local[i].scale - b.local[i].scale) > 1e-6f)
+      return false;
+  return true;
+}
+
+// Weights compared with `mark-weights`: how many vertices changed, and how many of those lie
+// farther from every dab of the last stroke than its radius (on the posed surface).
+struct WeightChanges {
+  bool marked = true;
+  size_t changed = 0, outsideStroke = 0;
+};
+
+WeightChanges weightChanges(ActionContext& c) {
+  WeightChanges w;
+  ViewerState& s = c.s;
+  const auto& path = s.painter->strokePath();
+  const float r = s.painter->strokeRadius() * 1.001f;
+  s.painter->refresh(s);
+  size_t i = 0;
+  for (size_t m = 0; m < s.doc.model.meshes.size(); ++m)
+    for (size_t p = 0; p < s.doc.model.meshes[m].primitives.size(); ++p, ++i) {
+      const Primitive& prim = s.doc.model.meshes[m].primitives[p];
+      if (i >= c.marks.weights.size() || c.marks.weights[i].size() != prim.vertexCount()) {
+        w.marked = false;
+        return w;
+      }
+      const std::vector<glm::vec3>* posed = nullptr;
+      for (size_t d = 0; d < s.draws.size(); ++d)
+        if (s.doc.model.nodes[s.draws[d].node].mesh == static_cast<int>(m) && s.draws[d].primitive == static_cast<int>(p))
+          posed = &s.painter->posed()[d].positions;
+      for (size_t v = 0; v < prim.vertexCount(); ++v) {
+        const auto now = paint::read(prim, v);
+        const auto& then = c.marks.weights[i][v];
+        bool same = now.size() == then.size();
+        for (size_t k = 0; same && k < now.size(); ++k)
+          same = now[k].joint == then[k].joint && std::abs(now[k].weight - then[k].weight) <= 1e-6f;
+        if (same) continue;
+        ++w.changed;
+        bool near = false;
+        for (const auto& centre : path) near = near || (posed && glm::length((*posed)[v] - centre) <= r);
+        if (!near) ++w.outsideStroke;
+      }
+    }
+  return w;
+}
+
+std::vector<Query> makeQueries() {
+  using C = ActionContext;
+  using A = const std::string&;
+  return {
+      {"selected", "the selected node's name, or none",
+       [](C& c, A) { return c.s.selected < 0 ? std::string("none") : nodeName(c.s.doc.model, c.s.selected); }},
+      {"pose_at_mark", "the pose equals the one `command mark` remembered",
+       [](C& c, A) { return yesNo(samePose(c.marks.pose, c.s.doc.pose, c.s.modelSize)); }},
+      {"pose_modified", "the pose differs from rest", [](C& c, A) { return yesNo(poseModified(c.s)); }},
+      {"undo", "steps that can be undone", [](C& c, A) { return std::to_string(c.s.history.undoCount()); }},
+      {"redo", "steps that can be redone", [](C& c, A) { return std::to_string(c.s.history.redoCount()); }},
+      {"undo_label", "what Edit > Undo would undo", [](C& c, A) { return c.s.history.undoLabel(); }},
+      {"method", "the first viewport's method", [](C& c, A) { return c.s.view.methods[0].id(); }},
+      {"right", "the second viewport's method", [](C& c, A) { return c.s.view.methods[1].id(); }},
+      {"methods", "every shown viewport's method, comma separated",
+       [](C& c, A) {
+         std::string s;
+         for (Method m : shownMethods(c.s.view)) s += (s.empty() ? "" : ",") + m.id();
+         return s;
+       }},
+      {"viewports", "how many viewports are shown", [](C& c, A) { return std::to_string(c.s.view.viewportCount); }},
+      {"split", "two viewports side by side", [](C& c, A) { return onOff(c.s.view.split()); }},
+      {"difference", "the difference view", [](C& c, A) { return onOff(c.s.view.difference); }},
+      {"camera_distance", "the camera's distance to its target (model units, 4 digits)",
+       [](C& c, A) { return fixed(c.s.camera.camera().distance, 4); }},
+      {"in_view", "every viewport shows the whole posed model (its bounding box projects inside)",
+       [](C& c, A) {
+         if (c.viewports.empty()) return std::string("false");
+         const Bounds b = posedBounds(c.s.doc.model, c.s.doc.pose, c.s.view.methods[0]);
+         for (const auto& v : c.viewports) {
+           const glm::mat4 vp = c.s.camera.camera().projection(v.size.x / std::max(v.size.y, 1.0f)) * c.s.camera.camera().view();
+           for (int k = 0; k < 8; ++k) {
+             const glm::vec4 p = vp * glm::vec4((k & 1) ? b.max.x : b.min.x, (k & 2) ? b.max.y : b.min.y,
+                                                (k & 4) ? b.max.z : b.min.z, 1.0f);
+             if (p.w <= 0 || std::abs(p.x / p.w) > 1.0f || std::abs(p.y / p.w) > 1.0f) return std::string("false");
+           }
+         }
+         return std::string("true");
+       }},
+      {"animation", "the clip's name, or none",
+       [](C& c, A) {
+         const Animation* an = currentAnimation(c.s);
+         return an ? (an->name.empty() ? std::to_string(c.s.animation) : an->name) : std::string("none");
+       }},
+      {"time", "the time on the timeline (2 decimals)", [](C& c, A) { return fixed(c.s.player.time(), 2); }},
+      {"playing", "the clip plays", [](C& c, A) { return yesNo(c.s.player.playing()); }},
+      {"model", "the model's display name", [](C& c, A) { return c.s.displayName; }},
+      {"error", "the error shown, or none", [](C& c, A) { return c.s.error.empty() ? std::string("none") : c.s.error; }},
+      {"has_error", "an error is shown", [](C& c, A) { return yesNo(!c.s.error.empty()); }},
+      {"tool", "the drag tool", [](C& c, A) { return std::string(c.s.tool == DragTool::Rotate ? "rotate" : "ik"); }},
+      {"keys", "recorded keys",
+       [](C& c, A) { return std::to_string(c.s.recorded.samplers.empty() ? 0 : c.s.recorded.samplers[0].times.size()); }},
+      {"joints", "nodes used as joints", [](C& c, A) { return std::to_string(c.s.joints.size()); }},
+      {"closed", "the skinned meshes are closed surfaces", [](C& c, A) { return yesNo(c.s.comparison.closed); }},
+      {"differs", "the difference pair differs at this pose",
+       [](C& c, A) { return yesNo(c.s.comparison.largest > 1e-4f * c.s.modelSize); }},
+      {"panels", "the side panels' widths",
+       [](C& c, A) { return std::to_string(std::lround(c.ui.leftWidth)) + " " + std::to_string(std::lround(c.ui.rightWidth)); }},
+      {"window", "the window's size", [](C& c, A) { return c.host ? c.host->windowSize() : std::string("none"); }},
+      {"prompt", "the message popup showing", [](C& c, A) { return c.ui.prompt; }},
+      {"paint", "weight paint mode", [](C& c, A) { return onOff(c.s.paintMode); }},
+      {"autoweights", "running or idle", [](C& c, A) { return std::string(c.s.painter->job() ? "running" : "idle"); }},
+      {"recovered", "the document is an autosaved copy",
+       [](C& c, A) { return yesNo(c.s.path.rfind(autosaveFolder(), 0) == 0); }},
+      {"weight", "weight:JOINT:VERTEX, of the first skinned primitive (3 decimals)",
+       [](C& c, A a) -> std::string {
+         const auto colon = a.rfind(':');
+         if (colon == std::string::npos || c.s.draws.empty()) return "none";
+         const int node = findNode(c.s, a.substr(0, colon));
+         const auto& d = c.s.draws[0];
+         const auto& joints = c.s.doc.model.skins[d.skin].joints;
+         auto it = std::find(joints.begin(), joints.end(), node);
+         const Primitive& prim = c.s.doc.model.meshes[c.s.doc.model.nodes[d.node].mesh].primitives[d.primitive];
+         const size_t v = std::strtoul(a.c_str() + colon + 1, nullptr, 10);
+         if (it == joints.end() || v >= prim.vertexCount()) return "none";
+         return fixed(paint::weightOf(paint::read(prim, v), static_cast<uint16_t>(it - joints.begin())), 3);
+       }},
+      {"weights_modified", "weight edits are unsaved", [](C& c, A) { return yesNo(c.s.weightsModified); }},
+      {"weights_at_mark", "every weight equals the marked one",
+       [](C& c, A) {
+         const WeightChanges w = weightChanges(c);
+         return w.marked ? yesNo(w.changed == 0) : std::string("no mark");
+       }},
+      {"changed_outside_stroke", "vertices changed farther from the last stroke than its radius",
+       [](C& c, A) {
+         const WeightChanges w = weightChanges(c);
+         return w.marked ? std::to_string(w.outsideStroke) : std::string("no mark");
+       }},
+      {"widget", "widget:NAME, where a widget was drawn (for debugging scripts)",
+       [](C& c, A a) {
+         auto it = c.ui.widgets.find(a);
+         return it == c.ui.widgets.end() ? std::string("none")
+                                         : std::to_string(std::lround(it->second.x)) + " " +
+                                               std::to_string(std::lround(it->second.y));
+       }},
+      {"browser", "the file browser is open or closed",
+       [](C& c, A) { return std::string(c.ui.browser.purpose == BrowseFor::None ? "closed" : "open"); }},
+      {"browser_folder", "the file browser's folder", [](C& c, A) { return c.ui.browser.folder; }},
+      {"recent", "the most recent file",
+       [](C& c, A) { return c.s.settings.recentFiles.empty() ? std::string("none") : c.s.settings.recentFiles.front(); }},
+  };
+}
+
+}  // namespace
+
+const std::vector<Query>& queries() {
+  static const std::vector<Query> table = makeQueries();
+  return table;
+}
+
+std::string runQuery(ActionContext& c, const std::string& nameAndArgument) {
+  const auto colon = nameAndArgument.find(':');
+  const std::string name = nameAndArgument.substr(0, colon);
+  const std::string argument = colon == std::string::npos ? "" : nameAndArgument.substr(colon + 1);
+  for (const auto& q : queries())
+    if (q.name == name) return q.get(c, argument);
+  return "unknown state '" + nameAndArgument + "'";
+}
+
+}  // namespace skin::app
