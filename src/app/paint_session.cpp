@@ -66,6 +66,26 @@ const std::vector<uint32_t>& PaintSession::mirrorOf(const Model& model, int mesh
   return it->second;
 }
 
+void PaintSession::syncMirrorAxis(ViewerState& s) {
+  if (axisSet_ >= 0 && s.paint.mirrorAxis != axisSet_) axisChosen_ = true;  // the user's choice stays
+  const int skin = activeSkin(s);
+  if (axisChosen_ || skin < 0 || skin == axisSkin_) return;
+  axisSkin_ = skin;
+  axisSet_ = s.paint.mirrorAxis = paint::detectMirrorAxis(s.doc.model, skin);
+}
+
+std::string PaintSession::mirrorDescription(const ViewerState& s, paint::JointMirror* mirror) const {
+  const int skin = activeSkin(s);
+  if (skin < 0 || s.selected < 0) return "";
+  const Skin& sk = s.doc.model.skins[skin];
+  const auto it = std::find(sk.joints.begin(), sk.joints.end(), s.selected);
+  if (it == sk.joints.end()) return "";
+  const auto m = paint::mirrorJoints(s.doc.model, sk, s.paint.mirrorAxis);
+  const int j = static_cast<int>(it - sk.joints.begin());
+  if (mirror) *mirror = m.joints[j];
+  return paint::describeMirror(s.doc.model, sk, m, j);
+}
+
 int PaintSession::jointSlot(const ViewerState& s, size_t draw) {
   if (s.selected < 0 || draw >= s.draws.size()) return -1;
   const auto& joints = s.doc.model.skins[s.draws[draw].skin].joints;
@@ -109,6 +129,7 @@ size_t PaintSession::dab(ViewerState& s, const RayHit& hit, float radius, const 
   refresh(s);
   if (!hit.hit || s.selected < 0) return 0;
   if (!stroking_) {
+    syncMirrorAxis(s);
     stroking_ = true;
     stroke_.clear();
     path_.clear();
@@ -147,10 +168,12 @@ size_t PaintSession::dab(ViewerState& s, const RayHit& hit, float radius, const 
     const int slotsBefore = prim.influences;
     auto changes = paint::applyBrush(prim, topo, fp, s.paint.brush, static_cast<uint16_t>(slot), s.paint.rules);
     paint::applyChanges(prim, changes);
-    if (s.paint.mirror) {
-      // The same dab on the other side, for the mirrored joint, at the mirrored points.
-      const auto pairs = paint::mirrorJoints(s.doc.model, s.doc.model.skins[s.draws[d].skin]);
-      const uint16_t other = pairs[slot];
+    // A sided joint without a partner is never written onto the other side: mirroring skips it.
+    const int partner =
+        s.paint.mirror ? paint::mirrorJoints(s.doc.model, s.doc.model.skins[s.draws[d].skin], s.paint.mirrorAxis).joints[slot].partner : -1;
+    if (partner >= 0) {
+      // The same dab on the other side, for the mirrored joint (a centre joint: itself), at the mirrored points.
+      const uint16_t other = static_cast<uint16_t>(partner);
       glm::vec3 lo(1e30f), hi(-1e30f);  // tolerance from the primitive's own (mesh-space) size
       for (const auto& q : prim.positions) {
         lo = glm::min(lo, q);

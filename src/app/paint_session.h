@@ -95,6 +95,12 @@ class PaintSession {
   std::vector<weights::Bone> bones(const ViewerState& s) const;
   std::vector<weights::Envelope> envelopes(const ViewerState& s, const std::vector<weights::Bone>& bones);
 
+  // X-mirror: the axis detected from the active skin's bind pose goes into s.paint.mirrorAxis
+  // when a skin is first painted (or shown in the panel) for this model, unless the user chose
+  // another axis for it. The selected joint's mirror (paint::JointMirror) and the panel's line.
+  void syncMirrorAxis(ViewerState& s);
+  std::string mirrorDescription(const ViewerState& s, paint::JointMirror* mirror = nullptr) const;
+
   const std::vector<DeformedPrimitive>& posed() const { return posed_; }
   const paint::Topology& topology(const Model& model, int mesh, int primitive);
 
@@ -111,6 +117,8 @@ class PaintSession {
   std::map<std::pair<int, int>, paint::Topology> topology_;
   std::map<std::pair<int, int>, std::vector<uint32_t>> mirror_;
   int mirrorAxis_ = -1;
+  int axisSkin_ = -1, axisSet_ = -1;  // the skin the axis was detected for, and the axis set
+  bool axisChosen_ = false;           // the user changed the axis for this model
   bool stroking_ = false;
   std::map<std::pair<int, int>, std::vector<paint::VertexChange>> stroke_;
   std::vector<glm::vec3> path_;

@@ -164,5 +164,115 @@ TEST_F(Painting, SaveAsWritesTheFileAndClearsTheFlag) {
   fs::remove(out);
 }
 
+// X-mirror (issue 10) on the candy wrapper, mirrored front to back: the tube is round.
+TEST_F(Painting, MirrorPaintsACentreJointOnItselfButNeverASidedJointWithoutPartner) {
+  s.paint.mirror = true;
+  s.painter->syncMirrorAxis(s);
+  EXPECT_EQ(s.paint.mirrorAxis, 0);  // nothing on the candy wrapper pairs: x
+  s.paint.mirrorAxis = 2;            // the user's choice stays
+  s.paint.brush.mode = paint::BrushMode::Add;
+  s.paint.brush.strength = 0.5f;
+  auto backChanged = [&](const Primitive& before) {
+    size_t front = 0, back = 0;
+    for (uint32_t v = 0; v < prim().vertexCount(); ++v) {
+      if (tipWeight(v) == paint::weightOf(paint::read(before, v), 1)) continue;
+      (prim().positions[v].z > 0 ? front : back)++;
+    }
+    EXPECT_GT(front, 10u);
+    return back;
+  };
+  // Tip has no side and lies on the plane: a centre joint, painted symmetrically.
+  const Primitive before = prim();
+  EXPECT_EQ(s.painter->mirrorDescription(s), "Mirror: centre joint, painted symmetrically on itself");
+  s.painter->dab(s, pickCenter(), 0.15f, cam.eye());
+  s.painter->endStroke(s);
+  EXPECT_EQ(s.paint.mirrorAxis, 2);
+  EXPECT_GT(backChanged(before), 10u);
+  ASSERT_TRUE(app::undo(s));
+  // Named for one side with no partner: the mirrored dab leaves it out.
+  s.doc.model.nodes[s.selected].name = "Tip.L";
+  paint::JointMirror m;
+  EXPECT_EQ(s.painter->mirrorDescription(s, &m), "Mirror: no partner, mirroring skips it");
+  EXPECT_EQ(m.kind, paint::JointMirror::Kind::Unpaired);
+  s.painter->dab(s, pickCenter(), 0.15f, cam.eye());
+  s.painter->endStroke(s);
+  EXPECT_EQ(backChanged(before), 0u);
+}
+
+struct CesiumManMirror : ::testing::Test {
+  void SetUp() override {
+    const std::string path = std::string(SKINLAB_SHARED_DIR) + "/assets/CesiumMan/CesiumMan.glb";
+    auto loaded = app::loadModelFile(path);
+    ASSERT_TRUE(loaded) << loaded.error().message;
+    app::adoptModel(s, std::move(*loaded), path);
+    s.paintMode = true;
+    s.paint.mirror = true;
+  }
+  int slotOf(const std::string& name) {
+    const auto& joints = s.doc.model.skins[0].joints;
+    for (size_t j = 0; j < joints.size(); ++j)
+      if (s.doc.model.nodes[joints[j]].name == name) return static_cast<int>(j);
+    return -1;
+  }
+  const Primitive& prim() { return s.doc.model.meshes[s.doc.model.nodes[s.draws[0].node].mesh].primitives[s.draws[0].primitive]; }
+  app::ViewerState s;
+};
+
+TEST_F(CesiumManMirror, TheAxisComesFromTheBindPoseUnlessTheUserChoseOne) {
+  ASSERT_EQ(s.paint.mirrorAxis, 0);
+  s.painter->syncMirrorAxis(s);
+  EXPECT_EQ(s.paint.mirrorAxis, 1);  // CesiumMan's left-right axis is y in bind space
+  s.paint.mirrorAxis = 2;
+  s.painter->syncMirrorAxis(s);
+  EXPECT_EQ(s.paint.mirrorAxis, 2);
+  // Another model (here the same file again): detected afresh.
+  const std::string path = s.path;
+  auto loaded = app::loadModelFile(path);
+  ASSERT_TRUE(loaded);
+  app::adoptModel(s, std::move(*loaded), path);
+  s.painter->syncMirrorAxis(s);
+  EXPECT_EQ(s.paint.mirrorAxis, 1);
+}
+
+TEST_F(CesiumManMirror, AMirroredDabOnTheLeftLegWritesTheRightLegOnTheRightSide) {
+  const int left = slotOf("leg_joint_L_2"), right = slotOf("leg_joint_R_2");
+  ASSERT_GE(left, 0);
+  ASSERT_GE(right, 0);
+  app::select(s, s.doc.model.skins[0].joints[left]);
+  // The vertex that leg_joint_L_2 moves most, as the hit (posed space).
+  uint32_t v0 = 0;
+  for (uint32_t v = 1; v < prim().vertexCount(); ++v)
+    if (paint::weightOf(paint::read(prim(), v), left) > paint::weightOf(paint::read(prim(), v0), left)) v0 = v;
+  ASSERT_GT(prim().positions[v0].y, 0.0f);  // the left side is +y in bind space
+  s.painter->refresh(s);
+  RayHit hit;
+  hit.hit = true;
+  hit.part = 0;
+  hit.nearestVertex = v0;
+  hit.point = s.painter->posed()[0].positions[v0];
+  s.paint.frontFacesOnly = false;
+  s.paint.brush.mode = paint::BrushMode::Add;
+  s.paint.brush.strength = 0.5f;
+  const Primitive before = prim();
+  ASSERT_GT(s.painter->dab(s, hit, 0.04f * s.modelSize, glm::vec3(0, 0, 10)), 0u);
+  s.painter->endStroke(s);
+  EXPECT_EQ(s.paint.mirrorAxis, 1);  // detected when the stroke began
+  EXPECT_EQ(s.painter->mirrorDescription(s), "Mirror: leg_joint_R_2");
+  size_t rightGained = 0, leftGained = 0;
+  for (uint32_t v = 0; v < prim().vertexCount(); ++v) {
+    const auto now = paint::read(prim(), v), was = paint::read(before, v);
+    const float y = prim().positions[v].y;
+    if (y < -1e-3f) {
+      EXPECT_LE(paint::weightOf(now, left), paint::weightOf(was, left) + 1e-6f) << "leg_joint_L_2 written on the right, vertex " << v;
+      rightGained += paint::weightOf(now, right) > paint::weightOf(was, right) + 1e-6f;
+    } else if (y > 1e-3f) {
+      leftGained += paint::weightOf(now, left) > paint::weightOf(was, left) + 1e-6f;
+      EXPECT_LE(paint::weightOf(now, right), paint::weightOf(was, right) + 1e-6f) << "leg_joint_R_2 written on the left, vertex " << v;
+    }
+  }
+  EXPECT_GT(leftGained, 10u);
+  EXPECT_GT(rightGained, 10u);
+}
+
 }  // namespace
 }  // namespace skin

@@ -245,8 +245,8 @@ TEST(Mirror, NamesPair) {
   EXPECT_EQ(paint::mirroredName("hand.L"), "hand.R");
   EXPECT_EQ(paint::mirroredName("leg_r"), "leg_l");
   EXPECT_EQ(paint::mirroredName("L_foot"), "R_foot");
-  EXPECT_EQ(paint::mirroredName("Skeleton_arm_joint_L__3_"), "");  // no side at an end: no pair
-  EXPECT_EQ(paint::mirroredName("leg_joint_L_1"), "");
+  EXPECT_EQ(paint::mirroredName("Skeleton_arm_joint_L__3_"), "Skeleton_arm_joint_R__3_");  // a side token inside
+  EXPECT_EQ(paint::mirroredName("leg_joint_L_1"), "leg_joint_R_1");
   EXPECT_EQ(paint::mirroredName("Spine"), "");
 }
 

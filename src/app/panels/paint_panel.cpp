@@ -16,6 +16,7 @@ void paintSection(ViewerState& s, UiState& ui) {
     return;
   }
   PaintSettings& p = s.paint;
+  s.painter->syncMirrorAxis(s);  // the axis detected from the bind pose, unless the user chose one
   const int skin = activeSkin(s);
   const bool paintable = skin >= 0 && s.selected >= 0 &&
                          std::count(s.doc.model.skins[skin].joints.begin(), s.doc.model.skins[skin].joints.end(), s.selected);
@@ -62,6 +63,11 @@ void paintSection(ViewerState& s, UiState& ui) {
     const char* axes[] = {"x", "y", "z"};
     ImGui::SetNextItemWidth(50 * (ImGui::GetFontSize() / 13.0f));
     ImGui::Combo("axis", &p.mirrorAxis, axes, 3);
+    paint::JointMirror m;
+    if (const std::string line = s.painter->mirrorDescription(s, &m); !line.empty()) {
+      if (m.kind == paint::JointMirror::Kind::Unpaired) ImGui::TextColored(ImVec4(1, 0.75f, 0.4f, 1), "%s", line.c_str());
+      else ImGui::TextDisabled("%s", line.c_str());
+    }
   }
   if (skin >= 0 && ImGui::TreeNode("locks", "Locked joints (%zu)", p.rules.locked.size())) {
     const auto& joints = s.doc.model.skins[skin].joints;
