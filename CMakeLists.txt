@@ -23,7 +23,8 @@ find_package(glm REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_path(TINYGLTF_INCLUDE_DIR tiny_gltf.h REQUIRED)
 find_package(Threads REQUIRED)
-# Sparse Cholesky for bone heat weights (Debian's libeigen3-dev, header-only).
+# Sparse matrices for the cotangent Laplacian, sparse Cholesky for bone heat and BBW (Debian's
+# libeigen3-dev, header-only; public because core/mesh/laplacian.h hands out Eigen matrices).
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
 # Core: GL-free. glm + tinygltf (tinygltf only inside src/core/gltf/*.cpp).
@@ -48,7 +49,6 @@ add_library(skin_core STATIC
   src/core/rig/pose_file.cpp
   src/core/doc/document.cpp
   src/core/paint/influences.cpp
-  src/core/paint/topology.cpp
   src/core/paint/brush.cpp
   src/core/paint/mesh_ops.cpp
   src/core/paint/mirror.cpp
@@ -68,6 +68,10 @@ add_library(skin_core STATIC
   src/core/mesh/obj_writer.cpp
   src/core/mesh/measure.cpp
   src/core/mesh/bounds.cpp
+  src/core/mesh/topology.cpp
+  src/core/mesh/surface.cpp
+  src/core/mesh/components.cpp
+  src/core/mesh/laplacian.cpp
   src/core/mesh/raycast.cpp
   src/core/rig/generate.cpp
   src/core/model_info.cpp
@@ -77,11 +81,12 @@ target_include_directories(skin_core PRIVATE ${TINYGLTF_INCLUDE_DIR})
 # Images stay encoded in core (the renderer decodes them), so tinygltf needs no stb here.
 target_compile_definitions(skin_core PRIVATE TINYGLTF_NO_STB_IMAGE TINYGLTF_NO_STB_IMAGE_WRITE TINYGLTF_NO_INCLUDE_STB_IMAGE TINYGLTF_NO_INCLUDE_STB_IMAGE_WRITE)
 target_compile_definitions(skin_core PUBLIC GLM_FORCE_XYZW_ONLY GLM_ENABLE_EXPERIMENTAL)
-target_link_libraries(skin_core PUBLIC glm::glm Threads::Threads PRIVATE nlohmann_json::nlohmann_json Eigen3::Eigen)
+target_link_libraries(skin_core PUBLIC glm::glm Threads::Threads Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json)
 # The SIMD kernels pick AVX2+FMA at run time; the rest stays baseline x86-64.
 set_source_files_properties(src/core/skinning/fast.cpp PROPERTIES COMPILE_OPTIONS "-O3;-fno-math-errno")
 # Eigen's sparse solvers are unusably slow unoptimised: these stay optimised in Debug builds too.
-set_source_files_properties(src/core/weights/heat.cpp src/core/weights/bbw.cpp PROPERTIES COMPILE_OPTIONS "-O2")
+set_source_files_properties(src/core/weights/heat.cpp src/core/weights/bbw.cpp src/core/mesh/laplacian.cpp
+                            PROPERTIES COMPILE_OPTIONS "-O2")
 
 add_subdirectory(src/render)
 add_subdirectory(src/app)

@@ -68,13 +68,7 @@ int runWeights(int argc, char** argv) {
       if (prim.influences == 0) continue;
       ++primitives;
       if (smooth > 0) {
-        glm::vec3 lo(1e30f), hi(-1e30f);
-        for (const auto& q : prim.positions) {
-          lo = glm::min(lo, q);
-          hi = glm::max(hi, q);
-        }
-        const auto c = paint::smoothAll(prim, paint::buildTopology(prim, std::max(1e-6f * glm::length(hi - lo), 1e-12f)),
-                                        smooth, rules);
+        const auto c = paint::smoothAll(prim, paint::weldTopology(prim), smooth, rules);
         changed[0] += c.size();
         paint::applyChanges(prim, c);
       }

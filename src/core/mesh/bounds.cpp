@@ -2,6 +2,12 @@
 
 namespace skin {
 
+Bounds boundsOf(const std::vector<glm::vec3>& points) {
+  Bounds b;
+  for (const auto& p : points) b.add(p);
+  return b;
+}
+
 Bounds posedBounds(const Model& model, const Pose& pose, Method method) {
   Bounds b;
   auto draws = skinnedDraws(model);

@@ -1,6 +1,8 @@
 #pragma once
-// The box around everything the default scene draws at a pose: skinned meshes deformed on the
-// CPU, rigid meshes placed by their nodes. What camera framing needs.
+// Axis-aligned boxes: around a point set (what tolerances relative to a mesh's size start from)
+// and around everything the default scene draws at a pose (what camera framing needs).
+#include <vector>
+
 #include <glm/glm.hpp>
 
 #include "core/model.h"
@@ -21,6 +23,10 @@ struct Bounds {
   float diagonal() const { return empty() ? 0.0f : glm::length(max - min); }
 };
 
+// The box around `points` (empty when there are none).
+Bounds boundsOf(const std::vector<glm::vec3>& points);
+
+// Skinned meshes deformed on the CPU, rigid meshes placed by their nodes.
 Bounds posedBounds(const Model& model, const Pose& pose, Method method);
 
 }  // namespace skin

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/mesh/bounds.h"
+
 namespace skin {
 namespace {
 
@@ -29,12 +31,8 @@ RayHit raycast(const std::vector<RayPart>& parts, const glm::vec3& origin, const
     const auto& pos = *parts[p].positions;
     const auto& tri = *parts[p].triangles;
     if (pos.empty() || tri.empty()) continue;
-    glm::vec3 lo(1e30f), hi(-1e30f);
-    for (const auto& v : pos) {
-      lo = glm::min(lo, v);
-      hi = glm::max(hi, v);
-    }
-    if (!hitsBox(lo, hi, origin, inv, bestT)) continue;
+    const Bounds box = boundsOf(pos);
+    if (!hitsBox(box.min, box.max, origin, inv, bestT)) continue;
     for (size_t i = 0; i + 2 < tri.size(); i += 3) {
       // Möller-Trumbore, both faces (open meshes show their inside).
       const glm::vec3 a = pos[tri[i]], b = pos[tri[i + 1]], c = pos[tri[i + 2]];

@@ -5,7 +5,9 @@
 #include <algorithm>
 #include <cmath>
 
-#include "core/paint/topology.h"
+#include "core/mesh/components.h"
+#include "core/mesh/laplacian.h"
+#include "core/mesh/surface.h"
 
 namespace skin::weights {
 namespace {
@@ -31,46 +33,19 @@ BbwResult bbwWeights(const Primitive& prim, const std::vector<Bone>& bones, int 
   r.weights.resize(nv);
   if (bones.empty() || nv == 0) return r;
   auto report = [&](float share) { return !progress || progress(share); };
-  glm::vec3 lo(1e30f), hi(-1e30f);
-  for (const auto& p : prim.positions) {
-    lo = glm::min(lo, p);
-    hi = glm::max(hi, p);
-  }
-  const float size = std::max(glm::length(hi - lo), 1e-9f);
-  const paint::Topology topo = paint::buildTopology(prim, size * 1e-6f);
+  const WeldedSurface surface = weldSurface(prim);
+  const Topology& topo = surface.topology;
+  const std::vector<glm::vec3>& pts = surface.points;
+  const float size = surface.size;
   const int n = static_cast<int>(topo.points());
-  std::vector<glm::vec3> pts(n);
-  for (int p = 0; p < n; ++p) pts[p] = prim.positions[topo.members[p][0]];
+  if (surface.degenerate) r.notes.push_back(std::to_string(surface.degenerate) + " degenerate triangles left out of the energy");
 
   // Cotangent Laplacian L and lumped mass M; Q = L M^-1 L (the bilaplacian energy).
-  std::vector<Eigen::Triplet<double>> lt;
-  std::vector<double> mass(n, 0.0);
-  const auto raw = prim.triangles();
-  size_t degenerate = 0;
-  for (size_t i = 0; i + 2 < raw.size(); i += 3) {
-    const uint32_t v[3] = {topo.weld[raw[i]], topo.weld[raw[i + 1]], topo.weld[raw[i + 2]]};
-    const double area = 0.5 * glm::length(glm::cross(pts[v[1]] - pts[v[0]], pts[v[2]] - pts[v[0]]));
-    if (v[0] == v[1] || v[1] == v[2] || v[0] == v[2] || !(area > 1e-12 * size * size)) {
-      ++degenerate;
-      continue;
-    }
-    for (int k = 0; k < 3; ++k) {
-      mass[v[k]] += area / 3.0;
-      const uint32_t a = v[(k + 1) % 3], b = v[(k + 2) % 3];
-      const glm::vec3 e1 = pts[a] - pts[v[k]], e2 = pts[b] - pts[v[k]];
-      const double s = glm::length(glm::cross(e1, e2));
-      const double w = 0.5 * std::clamp(s > 0 ? glm::dot(e1, e2) / s : 0.0, -1e3, 1e3);
-      lt.emplace_back(a, b, -w);
-      lt.emplace_back(b, a, -w);
-      lt.emplace_back(a, a, w);
-      lt.emplace_back(b, b, w);
-    }
-  }
-  if (degenerate) r.notes.push_back(std::to_string(degenerate) + " degenerate triangles left out of the energy");
-  SpMat L(n, n);
-  L.setFromTriplets(lt.begin(), lt.end());
+  const CotangentLaplacian lap = cotangentLaplacian(pts, surface.triangles);
+  const SpMat& L = lap.L;
+  const Eigen::VectorXd& mass = lap.mass;
   double meanMass = 0;
-  for (double m : mass) meanMass += m;
+  for (int p = 0; p < n; ++p) meanMass += mass[p];  // in point order, not Eigen's vectorised (reordered) sum
   meanMass = std::max(meanMass / n, 1e-30);
   Eigen::VectorXd invMass(n);
   for (int p = 0; p < n; ++p) invMass[p] = 1.0 / std::max(mass[p], 1e-6 * meanMass);
@@ -111,31 +86,16 @@ BbwResult bbwWeights(const Primitive& prim, const std::vector<Bone>& bones, int 
     if (!any && handleOf[nearest] < 0) handleOf[nearest] = static_cast<int>(b);
   }
   // Islands without any handle cannot be solved: their points take the nearest bone, reported.
-  std::vector<int> island(n, -1);
+  const Components islands = connectedComponents(topo.neighbours);
+  r.islands = islands.count();
   std::vector<char> fallback(n, 0);
-  for (int p = 0; p < n; ++p) {
-    if (island[p] >= 0) continue;
-    const int id = static_cast<int>(r.islands++);
-    std::vector<uint32_t> stack{static_cast<uint32_t>(p)}, members;
-    island[p] = id;
-    bool handled = false;
-    while (!stack.empty()) {
-      const uint32_t q = stack.back();
-      stack.pop_back();
-      members.push_back(q);
-      handled = handled || handleOf[q] >= 0;
-      for (uint32_t m : topo.neighbours[q])
-        if (island[m] < 0) {
-          island[m] = id;
-          stack.push_back(m);
-        }
-    }
-    if (!handled) {
-      ++r.fallbackIslands;
-      for (uint32_t q : members) fallback[q] = 1;
-      r.notes.push_back("island " + std::to_string(id) + " (" + std::to_string(members.size()) +
-                        " points) has no bone handle: weighted by the nearest bone instead");
-    }
+  for (size_t id = 0; id < islands.count(); ++id) {
+    const auto& members = islands.members[id];
+    if (std::any_of(members.begin(), members.end(), [&](uint32_t q) { return handleOf[q] >= 0; })) continue;
+    ++r.fallbackIslands;
+    for (uint32_t q : members) fallback[q] = 1;
+    r.notes.push_back("island " + std::to_string(id) + " (" + std::to_string(members.size()) +
+                      " points) has no bone handle: weighted by the nearest bone instead");
   }
 
   std::vector<std::vector<std::pair<uint16_t, double>>> perPoint(n);

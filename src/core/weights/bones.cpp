@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "core/mesh/bounds.h"
+
 namespace skin::weights {
 
 std::vector<Bone> skinBones(const Model& model, const Skin& skin, const BoneOptions& options) {
@@ -21,12 +23,7 @@ std::vector<Bone> skinBones(const Model& model, const Skin& skin, const BoneOpti
     }
     if (parent[j] >= 0) children[parent[j]].push_back(static_cast<int>(j));
   }
-  glm::vec3 lo(1e30f), hi(-1e30f);
-  for (const auto& p : at) {
-    lo = glm::min(lo, p);
-    hi = glm::max(hi, p);
-  }
-  const float size = std::max(glm::length(hi - lo), 1e-6f);
+  const float size = std::max(boundsOf(at).diagonal(), 1e-6f);
   std::vector<Bone> bones(n);
   for (size_t j = 0; j < n; ++j) {
     Bone& b = bones[j];

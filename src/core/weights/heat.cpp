@@ -6,7 +6,10 @@
 #include <cmath>
 #include <numeric>
 
-#include "core/paint/topology.h"
+#include "core/mesh/bounds.h"
+#include "core/mesh/components.h"
+#include "core/mesh/laplacian.h"
+#include "core/mesh/surface.h"
 
 namespace skin::weights {
 namespace {
@@ -50,7 +53,7 @@ class TriangleBvh {
 
  private:
   struct Node {
-    glm::vec3 lo{1e30f}, hi{-1e30f};
+    Bounds box;
     uint32_t left = 0, first = 0, count = 0;
   };
 
@@ -65,17 +68,13 @@ class TriangleBvh {
       const Job j = jobs.back();
       jobs.pop_back();
       Node n;
-      glm::vec3 clo(1e30f), chi(-1e30f);
+      Bounds centroids;
       for (uint32_t i = j.first; i < j.first + j.count; ++i) {
         const glm::uvec3 tr = t_[order_[i]];
-        for (uint32_t v : {tr.x, tr.y, tr.z}) {
-          n.lo = glm::min(n.lo, p_[v]);
-          n.hi = glm::max(n.hi, p_[v]);
-        }
-        clo = glm::min(clo, centroid_[order_[i]]);
-        chi = glm::max(chi, centroid_[order_[i]]);
+        for (uint32_t v : {tr.x, tr.y, tr.z}) n.box.add(p_[v]);
+        centroids.add(centroid_[order_[i]]);
       }
-      const glm::vec3 ext = chi - clo;
+      const glm::vec3 ext = centroids.max - centroids.min;
       const int axis = ext.x > ext.y && ext.x > ext.z ? 0 : ext.y > ext.z ? 1 : 2;
       if (j.count <= 4 || ext[axis] <= 0.0f) {
         n.first = j.first;
@@ -98,7 +97,7 @@ class TriangleBvh {
   static bool boxHit(const Node& n, const glm::vec3& o, const glm::vec3& inv) {
     float t0 = 0.0f, t1 = 1.0f;
     for (int a = 0; a < 3; ++a) {
-      float lo = (n.lo[a] - o[a]) * inv[a], hi = (n.hi[a] - o[a]) * inv[a];
+      float lo = (n.box.min[a] - o[a]) * inv[a], hi = (n.box.max[a] - o[a]) * inv[a];
       if (lo > hi) std::swap(lo, hi);
       t0 = std::max(t0, lo);
       t1 = std::min(t1, hi);
@@ -143,29 +142,13 @@ HeatResult heatWeights(const Primitive& prim, const std::vector<Bone>& bones, in
   auto report = [&](float share) { return !progress || progress(share); };
 
   // The welded surface.
-  glm::vec3 lo(1e30f), hi(-1e30f);
-  for (const auto& p : prim.positions) {
-    lo = glm::min(lo, p);
-    hi = glm::max(hi, p);
-  }
-  const float size = std::max(glm::length(hi - lo), 1e-9f);
-  const paint::Topology topo = paint::buildTopology(prim, size * 1e-6f);
+  const WeldedSurface surface = weldSurface(prim);
+  const Topology& topo = surface.topology;
+  const std::vector<glm::vec3>& pts = surface.points;
+  const std::vector<glm::uvec3>& tris = surface.triangles;
+  const float size = surface.size;
   const size_t n = topo.points();
-  std::vector<glm::vec3> pts(n);
-  for (size_t p = 0; p < n; ++p) pts[p] = prim.positions[topo.members[p][0]];
-  std::vector<glm::uvec3> tris;
-  size_t degenerate = 0;
-  const auto raw = prim.triangles();
-  for (size_t i = 0; i + 2 < raw.size(); i += 3) {
-    const glm::uvec3 t(topo.weld[raw[i]], topo.weld[raw[i + 1]], topo.weld[raw[i + 2]]);
-    const float area = 0.5f * glm::length(glm::cross(pts[t.y] - pts[t.x], pts[t.z] - pts[t.x]));
-    if (t.x == t.y || t.y == t.z || t.x == t.z || !(area > 1e-12f * size * size)) {
-      ++degenerate;
-      continue;
-    }
-    tris.push_back(t);
-  }
-  if (degenerate) r.notes.push_back(std::to_string(degenerate) + " degenerate triangles left out of the solve");
+  if (surface.degenerate) r.notes.push_back(std::to_string(surface.degenerate) + " degenerate triangles left out of the solve");
 
   // Each point's nearest visible bone (the bones in order of distance, a few tried).
   const TriangleBvh bvh(pts, tris);
@@ -193,56 +176,27 @@ HeatResult heatWeights(const Primitive& prim, const std::vector<Bone>& bones, in
   }
 
   // Islands: where no point sees a bone, the nearest bone stands in (and the notes say so).
-  std::vector<int> islandOf(n, -1);
-  for (size_t p = 0; p < n; ++p) {
-    if (islandOf[p] >= 0) continue;
-    const int id = static_cast<int>(r.islands++);
-    std::vector<uint32_t> stack{static_cast<uint32_t>(p)}, members;
-    islandOf[p] = id;
-    bool anySeen = false;
-    while (!stack.empty()) {
-      const uint32_t q = stack.back();
-      stack.pop_back();
-      members.push_back(q);
-      anySeen = anySeen || seen[q] >= 0;
-      for (uint32_t m : topo.neighbours[q])
-        if (islandOf[m] < 0) {
-          islandOf[m] = id;
-          stack.push_back(m);
-        }
+  const Components islands = connectedComponents(topo.neighbours);
+  r.islands = islands.count();
+  for (size_t id = 0; id < islands.count(); ++id) {
+    const auto& members = islands.members[id];
+    if (std::any_of(members.begin(), members.end(), [&](uint32_t q) { return seen[q] >= 0; })) continue;
+    ++r.fallbackIslands;
+    for (uint32_t q : members) {
+      seen[q] = nearest[q];
+      seenDistance[q] = distanceToBone(bones[nearest[q]], pts[q]);
     }
-    if (!anySeen) {
-      ++r.fallbackIslands;
-      for (uint32_t q : members) {
-        seen[q] = nearest[q];
-        seenDistance[q] = distanceToBone(bones[nearest[q]], pts[q]);
-      }
-      r.notes.push_back("island " + std::to_string(id) + " (" + std::to_string(members.size()) +
-                        " points) sees no bone: weighted by the nearest bone instead");
-    }
+    r.notes.push_back("island " + std::to_string(id) + " (" + std::to_string(members.size()) +
+                      " points) sees no bone: weighted by the nearest bone instead");
   }
 
   // (L + M H) w_i = M H p_i, L the cotangent Laplacian, M the barycentric areas.
+  const CotangentLaplacian lap = cotangentLaplacian(pts, tris);
+  std::vector<double> mass(lap.mass.data(), lap.mass.data() + n);
   std::vector<Eigen::Triplet<double>> entries;
-  std::vector<double> mass(n, 0.0);
-  entries.reserve(tris.size() * 12 + n);
-  for (const auto& t : tris) {
-    const uint32_t v[3] = {t.x, t.y, t.z};
-    const double area = 0.5 * glm::length(glm::cross(pts[t.y] - pts[t.x], pts[t.z] - pts[t.x]));
-    for (int k = 0; k < 3; ++k) {
-      mass[v[k]] += area / 3.0;
-      const uint32_t i = v[(k + 1) % 3], j = v[(k + 2) % 3];
-      const glm::vec3 a = pts[i] - pts[v[k]], b = pts[j] - pts[v[k]];
-      const double s = glm::length(glm::cross(a, b));
-      double cot = s > 0 ? glm::dot(a, b) / s : 0.0;
-      cot = std::clamp(cot, -1e3, 1e3);  // sliver triangles must not dominate
-      const double w = 0.5 * cot;
-      entries.emplace_back(i, j, -w);
-      entries.emplace_back(j, i, -w);
-      entries.emplace_back(i, i, w);
-      entries.emplace_back(j, j, w);
-    }
-  }
+  entries.reserve(static_cast<size_t>(lap.L.nonZeros()) + n);
+  for (Eigen::Index k = 0; k < lap.L.outerSize(); ++k)
+    for (Eigen::SparseMatrix<double>::InnerIterator it(lap.L, k); it; ++it) entries.emplace_back(it.row(), it.col(), it.value());
   const double minMass = 1e-12 * static_cast<double>(size) * size;
   for (size_t p = 0; p < n; ++p) {
     const double d = std::max<double>(seenDistance[p], 1e-4 * size);

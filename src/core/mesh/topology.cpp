@@ -1,10 +1,13 @@
-#include "core/paint/topology.h"
+#include "core/mesh/topology.h"
 
 #include <algorithm>
 #include <cmath>
 #include <unordered_map>
 
-namespace skin::paint {
+#include "core/mesh/bounds.h"
+#include "core/mesh/components.h"
+
+namespace skin {
 namespace {
 
 struct CellHash {
@@ -24,12 +27,7 @@ Topology buildTopology(const Primitive& prim, float tolerance) {
   // own or a neighbouring cell.
   // Cells at least a millionth of the extent, so coordinates divided by them stay far inside int
   // range (a larger cell only means more candidates per cell; the test is the exact distance).
-  glm::vec3 lo(1e30f), hi(-1e30f);
-  for (const auto& p : prim.positions) {
-    lo = glm::min(lo, p);
-    hi = glm::max(hi, p);
-  }
-  const float extent = prim.positions.empty() ? 1.0f : glm::length(hi - lo);
+  const float extent = boundsOf(prim.positions).diagonal();
   const float cell = std::max({tolerance, extent * 1e-6f, 1e-12f});
   std::unordered_map<glm::ivec3, std::vector<uint32_t>, CellHash> grid;
   grid.reserve(n);
@@ -77,24 +75,16 @@ Topology buildTopology(const Primitive& prim, float tolerance) {
   return t;
 }
 
-std::vector<uint32_t> island(const Topology& t, uint32_t seed) {
-  std::vector<uint32_t> out;
-  if (seed >= t.points()) return out;
-  std::vector<char> seen(t.points(), 0);
-  std::vector<uint32_t> stack{seed};
-  seen[seed] = 1;
-  while (!stack.empty()) {
-    const uint32_t p = stack.back();
-    stack.pop_back();
-    out.push_back(p);
-    for (uint32_t q : t.neighbours[p])
-      if (!seen[q]) {
-        seen[q] = 1;
-        stack.push_back(q);
-      }
-  }
-  std::sort(out.begin(), out.end());
-  return out;
+float weldTolerance(float size) { return std::max(size * 1e-6f, 1e-9f); }
+
+Topology weldTopology(const Primitive& prim) {
+  return buildTopology(prim, weldTolerance(boundsOf(prim.positions).diagonal()));
 }
 
-}  // namespace skin::paint
+std::vector<uint32_t> island(const Topology& t, uint32_t seed) {
+  if (seed >= t.points()) return {};
+  Components c = connectedComponents(t.neighbours);
+  return std::move(c.members[c.of[seed]]);
+}
+
+}  // namespace skin
