@@ -40,6 +40,11 @@ size_t Primitive::triangleCount() const {
   }
 }
 
+int skinSlotOf(const Skin& skin, int node) {
+  const auto it = std::find(skin.joints.begin(), skin.joints.end(), node);
+  return it == skin.joints.end() ? -1 : static_cast<int>(it - skin.joints.begin());
+}
+
 std::vector<int> Model::sceneNodes() const {
   std::vector<int> out;
   if (defaultScene < 0 || defaultScene >= static_cast<int>(scenes.size())) return out;

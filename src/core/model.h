@@ -70,6 +70,10 @@ struct Skin {
   int root = 0;                             // index into joints of the root (rig/pose.h findRootJoint)
 };
 
+// The slot of `node` in `skin` (its index into skin.joints, what vertices' joint indices name),
+// or -1 when the skin does not use the node.
+int skinSlotOf(const Skin& skin, int node);
+
 enum class AnimPath { Translation, Rotation, Scale, Weights };
 enum class Interpolation { Step, Linear, CubicSpline };
 

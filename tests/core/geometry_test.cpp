@@ -1,6 +1,6 @@
-// The geometry every tool shares: bounds of a point set, welding seams, leaving degenerate
-// triangles out, connected components, the cotangent Laplacian and its mass matrix (checked
-// against hand-computed entries).
+// The geometry every tool shares: bounds of a point set, a node's slot in a skin, welding seams,
+// leaving degenerate triangles out, connected components, the cotangent Laplacian and its mass
+// matrix (checked against hand-computed entries).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -29,6 +29,16 @@ TEST(Weld, ToleranceIsAMillionthOfTheSizeAndNeverBelow1e9) {
   EXPECT_FLOAT_EQ(weldTolerance(175.0f), 175e-6f);
   EXPECT_FLOAT_EQ(weldTolerance(1e-5f), 1e-9f);
   EXPECT_FLOAT_EQ(weldTolerance(0.0f), 1e-9f);
+}
+
+TEST(Skin, SlotOfANode) {
+  Skin s;
+  s.joints = {7, 3, 12};
+  EXPECT_EQ(skinSlotOf(s, 7), 0);
+  EXPECT_EQ(skinSlotOf(s, 12), 2);
+  EXPECT_EQ(skinSlotOf(s, 4), -1);
+  EXPECT_EQ(skinSlotOf(s, -1), -1);
+  EXPECT_EQ(skinSlotOf(Skin{}, 0), -1);
 }
 
 // A unit quad of two triangles whose shared edge is split by a seam: the copies sit `offset`

@@ -14,13 +14,8 @@ std::vector<Bone> skinBones(const Model& model, const Skin& skin, const BoneOpti
   std::vector<int> parent(n, -1);
   std::vector<std::vector<int>> children(n);
   for (size_t j = 0; j < n; ++j) {
-    for (int p = model.nodes[skin.joints[j]].parent; p >= 0; p = model.nodes[p].parent) {
-      auto it = std::find(skin.joints.begin(), skin.joints.end(), p);
-      if (it != skin.joints.end()) {
-        parent[j] = static_cast<int>(it - skin.joints.begin());
-        break;
-      }
-    }
+    for (int p = model.nodes[skin.joints[j]].parent; p >= 0 && parent[j] < 0; p = model.nodes[p].parent)
+      parent[j] = skinSlotOf(skin, p);
     if (parent[j] >= 0) children[parent[j]].push_back(static_cast<int>(j));
   }
   const float size = std::max(boundsOf(at).diagonal(), 1e-6f);
