@@ -217,14 +217,7 @@ std::vector<weights::Bone> PaintSession::bones(const ViewerState& s) const {
 
 std::vector<weights::Envelope> PaintSession::envelopes(const ViewerState& s, const std::vector<weights::Bone>& bones) {
   if (defaultsFor_ != s.modelVersion || defaultEnvelopes_.size() != bones.size()) {
-    std::vector<glm::vec3> all;
-    const int skin = activeSkin(s);
-    for (const auto& d : s.draws)
-      if (d.skin == skin) {
-        const auto& p = s.doc.model.meshes[s.doc.model.nodes[d.node].mesh].primitives[d.primitive].positions;
-        all.insert(all.end(), p.begin(), p.end());
-      }
-    defaultEnvelopes_ = weights::defaultEnvelopes(bones, all);
+    defaultEnvelopes_ = weights::skinDefaultEnvelopes(s.doc.model, activeSkin(s), bones);
     defaultsFor_ = s.modelVersion;
   }
   std::vector<weights::Envelope> out = defaultEnvelopes_;

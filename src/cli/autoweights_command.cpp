@@ -4,7 +4,6 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
-#include <set>
 
 #include "cli/args.h"
 #include "cli/commands.h"
@@ -62,17 +61,18 @@ int runAutoweights(int argc, char** argv) {
     return std::cerr << "error: " << in << ": the model has " << model->skins.size() << " skins, no skin " << skinIndex << "\n", 1;
   const Skin& skin = model->skins[skinIndex];
   const auto bones = weights::skinBones(*model, skin);
-  std::set<std::pair<int, int>> primitives;
-  for (const auto& d : skinnedDraws(*model))
-    if (d.skin == skinIndex) primitives.insert({model->nodes[d.node].mesh, d.primitive});
+  const auto primitives = skinnedPrimitives(*model, skinIndex);
   if (primitives.empty()) return std::cerr << "error: " << in << ": skin " << skinIndex << " deforms no primitive\n", 1;
+  // One set of default radii for the whole skin, as the viewer has.
+  const auto envelopes = method == "envelope" ? weights::skinDefaultEnvelopes(*model, skinIndex, bones)
+                                              : std::vector<weights::Envelope>{};
   size_t done = 0, vertices = 0;
   for (const auto& [m, p] : primitives) {
     Primitive& prim = model->meshes[m].primitives[p];
     weights::WeightResult result;
     const std::string where = "meshes[" + std::to_string(m) + "].primitives[" + std::to_string(p) + "]";
     if (method == "envelope") {
-      result = weights::envelopeWeights(bones, weights::defaultEnvelopes(bones, prim.positions), prim.positions, k);
+      result = weights::envelopeWeights(bones, envelopes, prim.positions, k);
     } else {
       auto progress = [&](float share) {
         std::fprintf(stderr, "\r%s: %s %3.0f%% (primitive %zu of %zu)", method.c_str(), where.c_str(), 100.0f * share,

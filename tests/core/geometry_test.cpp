@@ -1,6 +1,6 @@
 // The geometry every tool shares: bounds of a point set, a node's slot in a skin, welding seams,
 // leaving degenerate triangles out, connected components, the cotangent Laplacian and its mass
-// matrix (checked against hand-computed entries).
+// matrix (checked against hand-computed entries), and the one default for envelopes.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -9,6 +9,9 @@
 #include "core/mesh/components.h"
 #include "core/mesh/laplacian.h"
 #include "core/mesh/surface.h"
+#include "core/rig/generate.h"
+#include "core/skinning/skin_model.h"
+#include "core/weights/envelope.h"
 
 namespace skin {
 namespace {
@@ -158,6 +161,33 @@ TEST(Laplacian, FlatGridIsTheFivePointStencilAndExactOnLinearFunctions) {
   const Eigen::VectorXd lf = c.L * f;
   for (int y = 1; y + 1 < k; ++y)
     for (int x = 1; x + 1 < k; ++x) EXPECT_NEAR(lf[y * k + x], 0.0, 1e-9);
+}
+
+TEST(Envelopes, OneDefaultPerSkinFromEveryPrimitiveOnce) {
+  Model m = makeCandyWrapperRig();
+  // A second primitive far from the bones, and a second node drawing the same mesh.
+  Primitive far = m.meshes[0].primitives[0];
+  for (auto& q : far.positions) q += glm::vec3(0, 3, 0);
+  m.meshes[0].primitives.push_back(far);
+  Node again = m.nodes[2];
+  m.nodes.push_back(again);
+  m.scenes[0].roots.push_back(static_cast<int>(m.nodes.size()) - 1);
+  ASSERT_EQ(skinnedDraws(m).size(), 4u);
+  EXPECT_EQ(skinnedPrimitives(m, 0), (std::vector<std::pair<int, int>>{{0, 0}, {0, 1}}));
+  EXPECT_TRUE(skinnedPrimitives(m, 1).empty());
+
+  const auto bones = weights::skinBones(m, m.skins[0]);
+  std::vector<glm::vec3> all = m.meshes[0].primitives[0].positions;
+  all.insert(all.end(), far.positions.begin(), far.positions.end());
+  const auto expected = weights::defaultEnvelopes(bones, all);
+  const auto got = weights::skinDefaultEnvelopes(m, 0, bones);
+  ASSERT_EQ(got.size(), bones.size());
+  for (size_t b = 0; b < bones.size(); ++b) {
+    EXPECT_EQ(got[b].inner, expected[b].inner);
+    EXPECT_EQ(got[b].outer, expected[b].outer);
+  }
+  // Not what either primitive alone would give: every part of the skin shares one set of radii.
+  EXPECT_GT(got[0].inner, weights::defaultEnvelopes(bones, m.meshes[0].primitives[0].positions)[0].inner);
 }
 
 }  // namespace

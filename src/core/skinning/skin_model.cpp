@@ -42,6 +42,15 @@ std::vector<SkinnedDraw> skinnedDraws(const Model& model) {
   return draws;
 }
 
+std::vector<std::pair<int, int>> skinnedPrimitives(const Model& model, int skin) {
+  std::vector<std::pair<int, int>> out;
+  for (const auto& d : skinnedDraws(model))
+    if (d.skin == skin) out.emplace_back(model.nodes[d.node].mesh, d.primitive);
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
 std::vector<DeformedPrimitive> deformDraws(const Model& model, const std::vector<SkinnedDraw>& draws, const Pose& pose,
                                            const DeformOptions& opt) {
   const std::vector<glm::mat4> world = worldTransforms(model, pose);

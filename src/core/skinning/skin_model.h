@@ -1,6 +1,7 @@
 #pragma once
 // Skinning a whole model: every skinned (node, primitive) of the default scene, posed, in
 // world space. This is what `skinlab bake` writes and what the GPU path must reproduce.
+#include <utility>
 #include <vector>
 
 #include "core/model.h"
@@ -24,6 +25,10 @@ struct SkinnedDraw {
 
 // Skinned draws of the default scene, ascending by node then primitive (the OBJ contract's order).
 std::vector<SkinnedDraw> skinnedDraws(const Model& model);
+
+// The (mesh, primitive) pairs skin `skin` deforms in the default scene, each once however many
+// nodes draw it, ascending: what computing weights for a skin visits.
+std::vector<std::pair<int, int>> skinnedPrimitives(const Model& model, int skin);
 
 struct DeformedPrimitive {
   std::vector<glm::vec3> positions;

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "core/skinning/skin_model.h"
+
 namespace skin::weights {
 
 void keepLargest(paint::Influences& list, int k) {
@@ -32,6 +34,15 @@ std::vector<Envelope> defaultEnvelopes(const std::vector<Bone>& bones, const std
   }
   inner = std::max(inner, 1e-6f);
   return std::vector<Envelope>(bones.size(), Envelope{inner, 2.5f * inner});
+}
+
+std::vector<Envelope> skinDefaultEnvelopes(const Model& model, int skin, const std::vector<Bone>& bones) {
+  std::vector<glm::vec3> all;
+  for (const auto& [mesh, primitive] : skinnedPrimitives(model, skin)) {
+    const auto& p = model.meshes[mesh].primitives[primitive].positions;
+    all.insert(all.end(), p.begin(), p.end());
+  }
+  return defaultEnvelopes(bones, all);
 }
 
 WeightResult envelopeWeights(const std::vector<Bone>& bones, const std::vector<Envelope>& env,

@@ -17,6 +17,11 @@ struct Envelope {
 // outer = 2.5 x inner (every bone the same; the viewer lets the user change each).
 std::vector<Envelope> defaultEnvelopes(const std::vector<Bone>& bones, const std::vector<glm::vec3>& positions);
 
+// The defaults for a skin: from the bind-space positions of every primitive it deforms (each
+// once), so that one character's parts share one set of radii and the command line and the
+// viewer compute the same weights.
+std::vector<Envelope> skinDefaultEnvelopes(const Model& model, int skin, const std::vector<Bone>& bones);
+
 struct WeightResult {
   std::vector<paint::Influences> weights;  // per vertex, largest first, summing to 1
   size_t fallbackVertices = 0;             // took the nearest bone (nothing else reached them)
