@@ -27,6 +27,7 @@ add_library(skin_app STATIC
   settings.cpp
   file_listing.cpp
   view_options.cpp
+  draw_settings.cpp
   actions.cpp
   queries.cpp
   viewer_state.cpp
@@ -35,6 +36,7 @@ add_library(skin_app STATIC
   autoweights_job.cpp
   viewport_input.cpp
   panels/layout.cpp
+  panels/recovery_popup.cpp
   panels/menu_bar.cpp
   panels/joint_tree.cpp
   panels/inspector.cpp

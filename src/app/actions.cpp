@@ -55,10 +55,9 @@ Status methodArgument(const std::string& a, const std::string& what, Method& out
 Status skinSlot(const ActionContext& c, const std::string& joint, uint16_t& slot) {
   const int node = findNode(c.s, joint), skin = activeSkin(c.s);
   if (node < 0 || skin < 0) return Error{"no joint '" + joint + "'"};
-  const auto& joints = c.s.doc.model.skins[skin].joints;
-  auto it = std::find(joints.begin(), joints.end(), node);
-  if (it == joints.end()) return Error{"'" + joint + "' is not a joint of the skin"};
-  slot = static_cast<uint16_t>(it - joints.begin());
+  const int j = skinSlotOf(c.s.doc.model.skins[skin], node);
+  if (j < 0) return Error{"'" + joint + "' is not a joint of the skin"};
+  slot = static_cast<uint16_t>(j);
   return Ok{};
 }
 

@@ -5,6 +5,8 @@
 
 #include "app/joint_drag.h"
 #include "app/viewer_state.h"
+#include "core/mesh/bounds.h"
+#include "core/mesh/topology.h"
 #include "core/weights/bones.h"
 
 namespace skin::app {
@@ -39,15 +41,8 @@ void PaintSession::refresh(const ViewerState& s) {
 const paint::Topology& PaintSession::topology(const Model& model, int mesh, int primitive) {
   auto it = topology_.find({mesh, primitive});
   if (it == topology_.end()) {
-    // Seams weld within a millionth of the primitive's size.
-    const Primitive& p = model.meshes[mesh].primitives[primitive];
-    glm::vec3 lo(1e30f), hi(-1e30f);
-    for (const auto& v : p.positions) {
-      lo = glm::min(lo, v);
-      hi = glm::max(hi, v);
-    }
-    const float size = p.positions.empty() ? 1.0f : glm::length(hi - lo);
-    it = topology_.emplace(Key{mesh, primitive}, paint::buildTopology(p, std::max(size * 1e-6f, 1e-9f))).first;
+    // Seams weld within a millionth of the primitive's size (the tolerance every tool shares).
+    it = topology_.emplace(Key{mesh, primitive}, weldTopology(model.meshes[mesh].primitives[primitive])).first;
   }
   return it->second;
 }
@@ -74,23 +69,31 @@ void PaintSession::syncMirrorAxis(ViewerState& s) {
   axisSet_ = s.paint.mirrorAxis = paint::detectMirrorAxis(s.doc.model, skin);
 }
 
+const paint::JointMirroring& PaintSession::jointMirror(const Model& model, int skin, int axis) const {
+  // Pairing joints looks at every joint pair: once per skin and axis, not per dab or frame,
+  // while the joints keep their names (the pairing reads them).
+  std::vector<std::string> names;
+  for (int j : model.skins[skin].joints) names.push_back(model.nodes[j].name);
+  auto it = jointMirror_.find({skin, axis});
+  if (it == jointMirror_.end() || it->second.first != names)
+    it = jointMirror_.insert_or_assign(Key{skin, axis}, std::pair{names, paint::mirrorJoints(model, model.skins[skin], axis)}).first;
+  return it->second.second;
+}
+
 std::string PaintSession::mirrorDescription(const ViewerState& s, paint::JointMirror* mirror) const {
   const int skin = activeSkin(s);
   if (skin < 0 || s.selected < 0) return "";
   const Skin& sk = s.doc.model.skins[skin];
-  const auto it = std::find(sk.joints.begin(), sk.joints.end(), s.selected);
-  if (it == sk.joints.end()) return "";
-  const auto m = paint::mirrorJoints(s.doc.model, sk, s.paint.mirrorAxis);
-  const int j = static_cast<int>(it - sk.joints.begin());
+  const int j = skinSlotOf(sk, s.selected);
+  if (j < 0) return "";
+  const auto& m = jointMirror(s.doc.model, skin, s.paint.mirrorAxis);
   if (mirror) *mirror = m.joints[j];
   return paint::describeMirror(s.doc.model, sk, m, j);
 }
 
 int PaintSession::jointSlot(const ViewerState& s, size_t draw) {
   if (s.selected < 0 || draw >= s.draws.size()) return -1;
-  const auto& joints = s.doc.model.skins[s.draws[draw].skin].joints;
-  auto it = std::find(joints.begin(), joints.end(), s.selected);
-  return it == joints.end() ? -1 : static_cast<int>(it - joints.begin());
+  return skinSlotOf(s.doc.model.skins[s.draws[draw].skin], s.selected);
 }
 
 RayHit PaintSession::pick(const ViewerState& s, const render::Camera& camera, glm::vec2 size, glm::vec2 cursor) {
@@ -169,18 +172,13 @@ size_t PaintSession::dab(ViewerState& s, const RayHit& hit, float radius, const 
     auto changes = paint::applyBrush(prim, topo, fp, s.paint.brush, static_cast<uint16_t>(slot), s.paint.rules);
     paint::applyChanges(prim, changes);
     // A sided joint without a partner is never written onto the other side: mirroring skips it.
-    const int partner =
-        s.paint.mirror ? paint::mirrorJoints(s.doc.model, s.doc.model.skins[s.draws[d].skin], s.paint.mirrorAxis).joints[slot].partner : -1;
+    const int partner = s.paint.mirror ? jointMirror(s.doc.model, s.draws[d].skin, s.paint.mirrorAxis).joints[slot].partner : -1;
     if (partner >= 0) {
       // The same dab on the other side, for the mirrored joint (a centre joint: itself), at the mirrored points.
       const uint16_t other = static_cast<uint16_t>(partner);
-      glm::vec3 lo(1e30f), hi(-1e30f);  // tolerance from the primitive's own (mesh-space) size
-      for (const auto& q : prim.positions) {
-        lo = glm::min(lo, q);
-        hi = glm::max(hi, q);
-      }
+      // Tolerance from the primitive's own (mesh-space) size.
       const auto& mirror = mirrorOf(s.doc.model, key.first, key.second, s.paint.mirrorAxis,
-                                    std::max(1e-3f * glm::length(hi - lo), 1e-9f));
+                                    std::max(1e-3f * boundsOf(prim.positions).diagonal(), 1e-9f));
       paint::Footprint mfp;
       for (size_t i = 0; i < fp.points.size(); ++i) {
         const uint32_t m = mirror[fp.points[i]];
@@ -259,10 +257,9 @@ void PaintSession::startAutoWeights(ViewerState& s) {
   jobSkin_ = skin;
   jobSelectedOnly_ = s.paint.autoSelectedOnly && s.selected >= 0;
   if (jobSelectedOnly_) {
-    const auto& joints = s.doc.model.skins[skin].joints;
-    auto it = std::find(joints.begin(), joints.end(), s.selected);
-    if (it == joints.end()) jobSelectedOnly_ = false;
-    else jobJoint_ = static_cast<uint16_t>(it - joints.begin());
+    const int slot = skinSlotOf(s.doc.model.skins[skin], s.selected);
+    if (slot < 0) jobSelectedOnly_ = false;
+    else jobJoint_ = static_cast<uint16_t>(slot);
   }
   autoNotes_.clear();
   const auto b = bones(s);

@@ -117,6 +117,9 @@ class PaintSession {
   std::map<std::pair<int, int>, paint::Topology> topology_;
   std::map<std::pair<int, int>, std::vector<uint32_t>> mirror_;
   int mirrorAxis_ = -1;
+  const paint::JointMirroring& jointMirror(const Model& model, int skin, int axis) const;
+  // (skin, axis) -> the joint names it was made for, and the pairing.
+  mutable std::map<std::pair<int, int>, std::pair<std::vector<std::string>, paint::JointMirroring>> jointMirror_;
   int axisSkin_ = -1, axisSet_ = -1;  // the skin the axis was detected for, and the axis set
   bool axisChosen_ = false;           // the user changed the axis for this model
   bool stroking_ = false;

@@ -140,12 +140,11 @@ std::vector<Query> makeQueries() {
          if (colon == std::string::npos || c.s.draws.empty()) return "none";
          const int node = findNode(c.s, a.substr(0, colon));
          const auto& d = c.s.draws[0];
-         const auto& joints = c.s.doc.model.skins[d.skin].joints;
-         auto it = std::find(joints.begin(), joints.end(), node);
+         const int slot = skinSlotOf(c.s.doc.model.skins[d.skin], node);
          const Primitive& prim = c.s.doc.model.meshes[c.s.doc.model.nodes[d.node].mesh].primitives[d.primitive];
          const size_t v = std::strtoul(a.c_str() + colon + 1, nullptr, 10);
-         if (it == joints.end() || v >= prim.vertexCount()) return "none";
-         return fixed(paint::weightOf(paint::read(prim, v), static_cast<uint16_t>(it - joints.begin())), 3);
+         if (slot < 0 || v >= prim.vertexCount()) return "none";
+         return fixed(paint::weightOf(paint::read(prim, v), static_cast<uint16_t>(slot)), 3);
        }},
       {"weights_modified", "weight edits are unsaved", [](C& c, A) { return yesNo(c.s.weightsModified); }},
       {"weights_at_mark", "every weight equals the marked one",

@@ -21,6 +21,7 @@
 
 #include "app/actions.h"
 #include "app/autosave.h"
+#include "app/draw_settings.h"
 #include "app/key_codes.h"
 #include "app/panels/panels.h"
 #include "app/script_runner.h"
@@ -28,6 +29,7 @@
 #include "render/context/context.h"
 #include "render/gl/gl.h"
 #include "render/gpu_model.h"
+#include "render/readback.h"
 #include "render/renderer.h"
 
 namespace skin::app {
@@ -116,7 +118,6 @@ class Viewer final : public ViewerHost {
   std::vector<Recovery> recoveries_;  // autosaved weights from an earlier run
   double lastAutosave_ = 0;
   void autosaveIfDue(bool now);
-  void recoveryPopup();
   ScriptMarks marks_;  // what `command mark` and `mark-weights` remembered
   int letterAt_[512] = {};  // the letter a physical key gives in the user's layout (0: itself)  // a script that lets the devices through (tests driving X with xdotool)
   std::vector<double> frameTimes_;
@@ -419,7 +420,7 @@ void Viewer::frame(float dt) {
   }
   s_.painter->poll(s_);  // automatic weights that finished on their thread
   autosaveIfDue(false);
-  recoveryPopup();
+  ui::recoveryPopup(s_, ui_, recoveries_, [&](const std::string& copy) { open(copy); });
   // Painted vertices go to the GPU: only the ranges that changed.
   for (const WeightTouch& t : s_.doc.touched)
     gpu_->updateInfluences(s_.doc.model, s_.draws, t.mesh, t.primitive, t.first, t.last);
@@ -450,26 +451,7 @@ void Viewer::renderViewports(const std::vector<ui::ViewportRect>& viewports) {
   int fbW = 0, fbH = 0;
   glfwGetFramebufferSize(window_, &fbW, &fbH);
   for (const auto& v : viewports) {
-    render::DrawSettings d;
-    d.method = v.method;
-    d.weightView = s_.paintMode && s_.paint.showWeights && s_.selected >= 0 && !s_.view.difference;
-    d.weightNode = s_.selected;
-    d.skeleton = s_.view.skeleton;
-    d.selectedNode = s_.selected;
-    d.exposure = s_.view.exposure;
-    d.tonemap = s_.view.tonemap;
-    d.white = s_.view.white;
-    d.difference = s_.view.differencePair;
-    d.samples = s_.view.antialias ? 4 : 1;
-    d.overlayScale = ui_.uiScale * sx;
-    d.differenceView = s_.view.difference && !s_.draws.empty();
-    d.differenceScale = differenceScale(s_);
-    d.grid = s_.view.grid;
-    d.gridHeight = s_.restBounds.empty() ? 0.0f : s_.restBounds.min.y;
-    d.gridCenter = s_.restBounds.empty() ? glm::vec3(0.0f) : s_.restBounds.center();
-    // Lines every power of ten that gives about 10-100 of them across the model.
-    d.gridSpacing = std::pow(10.0f, std::floor(std::log10(std::max(s_.modelSize, 1e-6f) / 10.0f)));
-    d.gridLines = std::clamp(static_cast<int>(std::ceil(s_.modelSize / d.gridSpacing)), 10, 60);
+    const render::DrawSettings d = drawSettingsFor(s_, v, ui_.uiScale * sx);
     const int x = static_cast<int>(std::lround(v.pos.x * sx));
     const int w = static_cast<int>(std::lround(v.size.x * sx)), h = static_cast<int>(std::lround(v.size.y * sy));
     const int y = fbH - static_cast<int>(std::lround(v.pos.y * sy)) - h;
@@ -493,66 +475,20 @@ void Viewer::autosaveIfDue(bool now) {
   else s_.autosaveNote = "autosaved";
 }
 
-void Viewer::recoveryPopup() {
-  const bool anyOpen = ImGui::IsPopupOpen(nullptr, ImGuiPopupFlags_AnyPopupId | ImGuiPopupFlags_AnyPopupLevel);
-  if (ui_.offerRecovery && !anyOpen && s_.error.empty()) {
-    ImGui::OpenPopup("Recover unsaved weights?");
-    ui_.offerRecovery = false;
-  }
-  if (!ImGui::BeginPopupModal("Recover unsaved weights?", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
-  ui_.prompt = "recover";
-  ImGui::Text("An earlier session left weight edits that were never saved:");
-  for (size_t i = 0; i < recoveries_.size(); ++i) {
-    const Recovery& r = recoveries_[i];
-    ImGui::PushID(static_cast<int>(i));
-    ImGui::BulletText("%s (autosaved %s)", r.source.empty() ? "the built-in rig" : r.source.c_str(), r.saved.c_str());
-    if (ImGui::Button("Open it")) {
-      // The copy opens as the document; Save As puts it where it belongs.
-      open(r.copy);
-      s_.info = "Recovered weights: use File > Save As to keep them";
-      ImGui::CloseCurrentPopup();
-    }
-    rememberWidget(ui_, "recover-open");
-    ImGui::SameLine();
-    if (ImGui::Button("Delete it")) {
-      removeRecovery(r);
-      recoveries_.erase(recoveries_.begin() + static_cast<long>(i));
-      if (recoveries_.empty()) ImGui::CloseCurrentPopup();
-    }
-    rememberWidget(ui_, "recover-delete");
-    ImGui::PopID();
-  }
-  if (ImGui::Button("Later")) ImGui::CloseCurrentPopup();
-  ImGui::EndPopup();
-}
-
 Status Viewer::screenshot(const std::string& path, bool viewportOnly) {
   int w = 0, h = 0;
   glfwGetFramebufferSize(window_, &w, &h);
-  render::RgbaImage im(w, h);
-  glReadBuffer(GL_BACK);
-  glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, im.pixels.data());
-  std::vector<uint8_t> row(size_t(w) * 4);
-  for (int y = 0; y < h / 2; ++y) {
-    std::memcpy(row.data(), &im.pixels[size_t(y) * w * 4], row.size());
-    std::memcpy(&im.pixels[size_t(y) * w * 4], &im.pixels[size_t(h - 1 - y) * w * 4], row.size());
-    std::memcpy(&im.pixels[size_t(h - 1 - y) * w * 4], row.data(), row.size());
-  }
-  for (size_t i = 3; i < im.pixels.size(); i += 4) im.pixels[i] = 255;
+  render::RgbaImage im = render::readBackBuffer(w, h);
   if (viewportOnly && !viewports_.empty()) {
+    // The viewports' area alone, in framebuffer pixels.
     const float sx = ImGui::GetIO().DisplayFramebufferScale.x, sy = ImGui::GetIO().DisplayFramebufferScale.y;
     glm::vec2 lo = viewports_[0].pos, hi = viewports_[0].pos + viewports_[0].size;
     for (const auto& v : viewports_) {
       lo = glm::min(lo, v.pos);
       hi = glm::max(hi, v.pos + v.size);
     }
-    const int x0 = std::clamp(static_cast<int>(lo.x * sx), 0, w), y0 = std::clamp(static_cast<int>(lo.y * sy), 0, h);
-    const int x1 = std::clamp(static_cast<int>(hi.x * sx), x0, w), y1 = std::clamp(static_cast<int>(hi.y * sy), y0, h);
-    render::RgbaImage crop(x1 - x0, y1 - y0);
-    for (int y = y0; y < y1; ++y)
-      std::memcpy(&crop.pixels[size_t(y - y0) * crop.width * 4], &im.pixels[(size_t(y) * w + x0) * 4], size_t(crop.width) * 4);
-    im = std::move(crop);
+    im = render::crop(im, static_cast<int>(lo.x * sx), static_cast<int>(lo.y * sy), static_cast<int>(hi.x * sx),
+                      static_cast<int>(hi.y * sy));
   }
   std::error_code ec;
   if (auto parent = std::filesystem::path(path).parent_path(); !parent.empty())

@@ -71,6 +71,7 @@ void adoptModel(ViewerState& s, LoadedModel loaded, const std::string& path) {
   s.paint.rules.locked.clear();
   s.paint.envelopes.clear();
   s.paint.childChoice.clear();
+  s.painter->syncMirrorAxis(s);  // the mirror axis from this model's bind pose
   s.weightsModified = false;
   s.poseEditsUnsaved = false;
   s.autosaveNote.clear();
@@ -225,8 +226,7 @@ int findNode(const ViewerState& s, const std::string& name) {
 int activeSkin(const ViewerState& s) {
   const auto& skins = s.doc.model.skins;
   for (size_t k = 0; k < skins.size() && s.selected >= 0; ++k)
-    if (std::find(skins[k].joints.begin(), skins[k].joints.end(), s.selected) != skins[k].joints.end())
-      return static_cast<int>(k);
+    if (skinSlotOf(skins[k], s.selected) >= 0) return static_cast<int>(k);
   return skins.empty() ? -1 : 0;
 }
 

@@ -3,6 +3,7 @@
 #include <cstdlib>
 #include <iostream>
 
+#include "app/actions.h"
 #include "app/viewer.h"
 #include "cli/args.h"
 #include "cli/commands.h"
@@ -18,9 +19,26 @@ static const char* kViewHelp =
     "  --ui-scale S           UI scale, 1 to 4 (default: the monitor's content scale)\n"
     "  --report-frame-times   print frame-time figures at exit\n";
 
+namespace {
+// The script commands and states, from the viewer's action and query tables.
+void printScriptReference() {
+  std::cout << "\nScript commands (`command NAME ARG`; the same actions the menus and shortcuts call):\n";
+  for (const auto& a : app::actions()) {
+    const std::string head = a.name + (a.argument.empty() ? "" : " " + a.argument);
+    std::printf("  %-38s %s\n", head.c_str(), a.help.c_str());
+  }
+  std::cout << "\nStates for `expect NAME VALUE` and `waitfor NAME VALUE FRAMES`:\n";
+  for (const auto& q : app::queries()) std::printf("  %-24s %s\n", q.name.c_str(), q.help.c_str());
+}
+}  // namespace
+
 int runView(int argc, char** argv, int first) {
   for (int i = first; i < argc; ++i)
-    if (std::string(argv[i]) == "--help" || std::string(argv[i]) == "-h") return std::cout << kViewHelp, 0;
+    if (std::string(argv[i]) == "--help" || std::string(argv[i]) == "-h") {
+      std::cout << kViewHelp;
+      printScriptReference();
+      return 0;
+    }
   std::string error;
   auto args = parseArgs(argc, argv, first,
                         {{"--script", true, "FILE"}, {"--size", true, "WxH"}, {"--ui-scale", true, "S"},

@@ -35,6 +35,7 @@ add_library(skin_render STATIC
   capture.cpp
   camera.cpp
   image.cpp
+  readback.cpp
   renderer.cpp
 )
 target_link_libraries(skin_render PUBLIC skin_core skin_glad PRIVATE PkgConfig::OSMESA PkgConfig::EGL PkgConfig::STB glfw)

@@ -25,6 +25,29 @@ void RgbaImage::set(int x, int y, glm::u8vec4 c) {
   std::memcpy(&pixels[(size_t(y) * width + x) * 4], &c, 4);
 }
 
+void flipRows(RgbaImage& im) {
+  std::vector<uint8_t> row(size_t(im.width) * 4);
+  for (int y = 0; y < im.height / 2; ++y) {
+    uint8_t* a = &im.pixels[size_t(y) * im.width * 4];
+    uint8_t* b = &im.pixels[size_t(im.height - 1 - y) * im.width * 4];
+    std::memcpy(row.data(), a, row.size());
+    std::memcpy(a, b, row.size());
+    std::memcpy(b, row.data(), row.size());
+  }
+}
+
+RgbaImage crop(const RgbaImage& im, int x0, int y0, int x1, int y1) {
+  x0 = std::clamp(x0, 0, im.width);
+  y0 = std::clamp(y0, 0, im.height);
+  x1 = std::clamp(x1, x0, im.width);
+  y1 = std::clamp(y1, y0, im.height);
+  RgbaImage out(x1 - x0, y1 - y0);
+  for (int y = y0; y < y1; ++y)
+    std::memcpy(&out.pixels[size_t(y - y0) * out.width * 4], &im.pixels[(size_t(y) * im.width + x0) * 4],
+                size_t(out.width) * 4);
+  return out;
+}
+
 RgbaImage besideEachOther(const std::vector<RgbaImage>& panels) {
   int w = 0, h = panels.empty() ? 0 : panels[0].height;
   for (const auto& p : panels) w += p.width;

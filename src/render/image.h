@@ -20,6 +20,11 @@ struct RgbaImage {
   void set(int x, int y, glm::u8vec4 c);
 };
 
+// Turns the rows upside down (GL reads bottom to top).
+void flipRows(RgbaImage& image);
+// The rectangle [x0, x1) x [y0, y1), clipped to the image.
+RgbaImage crop(const RgbaImage& image, int x0, int y0, int x1, int y1);
+
 // Panels left to right (same height).
 RgbaImage besideEachOther(const std::vector<RgbaImage>& panels);
 // Tiles in rows of `columns`, all the size of the first.

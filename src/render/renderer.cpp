@@ -105,9 +105,9 @@ void Renderer::drawRect(const Model& model, GpuModel& gpu, const Pose& pose, con
     // Skins number their joints themselves; find the chosen node's slot in this draw's skin.
     int slot = -1;
     if (s.weightView && skinned) {
-      const auto& joints = model.skins[d.skin].joints;
-      auto it = std::find(joints.begin(), joints.end(), s.weightNode);
-      slot = it == joints.end() ? static_cast<int>(joints.size()) + 1 : static_cast<int>(it - joints.begin());
+      // A node outside the skin: a slot no vertex uses (every vertex then shows weight 0).
+      slot = skinSlotOf(model.skins[d.skin], s.weightNode);
+      if (slot < 0) slot = static_cast<int>(model.skins[d.skin].joints.size()) + 1;
     }
     u.set("u_weightJoint", slot);
     const Material* mat = d.material >= 0 && d.material < static_cast<int>(model.materials.size())
@@ -229,15 +229,7 @@ Result<RgbaImage> Renderer::renderImage(const Model& model, GpuModel& gpu, const
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
   glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, im.pixels.data());
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
-  // GL's rows run bottom to top.
-  std::vector<uint8_t> row(size_t(w) * 4);
-  for (int y = 0; y < h / 2; ++y) {
-    uint8_t* a = &im.pixels[size_t(y) * w * 4];
-    uint8_t* b = &im.pixels[size_t(h - 1 - y) * w * 4];
-    std::memcpy(row.data(), a, row.size());
-    std::memcpy(a, b, row.size());
-    std::memcpy(b, row.data(), row.size());
-  }
+  flipRows(im);  // GL's rows run bottom to top
   if (std::string e = gl::errorString(); !e.empty()) return Error{"render: " + e};
   return im;
 }

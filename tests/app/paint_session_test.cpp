@@ -219,9 +219,9 @@ struct CesiumManMirror : ::testing::Test {
 };
 
 TEST_F(CesiumManMirror, TheAxisComesFromTheBindPoseUnlessTheUserChoseOne) {
-  ASSERT_EQ(s.paint.mirrorAxis, 0);
+  EXPECT_EQ(s.paint.mirrorAxis, 1);  // detected when the model opens: CesiumMan's left-right axis is y in bind space
   s.painter->syncMirrorAxis(s);
-  EXPECT_EQ(s.paint.mirrorAxis, 1);  // CesiumMan's left-right axis is y in bind space
+  EXPECT_EQ(s.paint.mirrorAxis, 1);
   s.paint.mirrorAxis = 2;
   s.painter->syncMirrorAxis(s);
   EXPECT_EQ(s.paint.mirrorAxis, 2);

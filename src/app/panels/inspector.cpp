@@ -290,8 +290,9 @@ void inspectorPanel(ViewerState& s, UiState& ui, glm::vec2 pos, glm::vec2 size) 
   if (ImGui::Begin("Inspector", nullptr, flags)) {
     // Dragging the left edge resizes it; the layout keeps its right edge on the window's.
     ui.rightWidth = ImGui::GetWindowWidth() / ui.uiScale;
-    // A fixed order of sections, each always there: what a click aims at stays where it was.
-    if (ImGui::CollapsingHeader("Drag tool", ImGuiTreeNodeFlags_DefaultOpen)) toolSection(s, ui);
+    // A fixed order of sections with rows that stay: what a click aims at stays where it was.
+    // Only switching modes changes them (in paint mode the brush has the viewport, not the tools).
+    if (!s.paintMode && ImGui::CollapsingHeader("Drag tool", ImGuiTreeNodeFlags_DefaultOpen)) toolSection(s, ui);
     if (ImGui::CollapsingHeader("Joint", ImGuiTreeNodeFlags_DefaultOpen)) jointSection(s, ui);
     if (ImGui::CollapsingHeader("Weight paint", ImGuiTreeNodeFlags_DefaultOpen)) paintSection(s, ui);
     if (ImGui::CollapsingHeader("Animation", ImGuiTreeNodeFlags_DefaultOpen)) animationSection(s, ui);

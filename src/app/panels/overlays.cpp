@@ -126,10 +126,9 @@ void viewportOverlays(ViewerState& s, const std::vector<ViewportRect>& viewports
   // Envelopes: the selected bone's inner and outer capsules, placed where its joint is posed.
   if (s.paintMode && s.paint.autoMethod == AutoMethod::Envelope && s.selected >= 0) {
     const int skin = activeSkin(s);
-    const auto& joints = skin >= 0 ? s.doc.model.skins[skin].joints : std::vector<int>{};
-    const auto it = std::find(joints.begin(), joints.end(), s.selected);
-    if (it != joints.end()) {
-      const int j = static_cast<int>(it - joints.begin());
+    const int j = skin >= 0 ? skinSlotOf(s.doc.model.skins[skin], s.selected) : -1;
+    if (j >= 0) {
+      const auto& joints = s.doc.model.skins[skin].joints;
       const auto bones = s.painter->bones(s);
       const auto env = s.painter->envelopes(s, bones);
       const auto world = worldTransforms(s.doc.model, s.doc.pose);

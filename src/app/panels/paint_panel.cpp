@@ -38,8 +38,13 @@ void paintSection(ViewerState& s, UiState& ui) {
   ImGui::RadioButton("Smooth", &mode, 3);
   p.brush.mode = static_cast<paint::BrushMode>(mode);
   ImGui::SliderFloat("Strength", &p.brush.strength, 0.0f, 1.0f, "%.2f");
-  if (p.brush.mode == paint::BrushMode::Set || p.fillTool) ImGui::SliderFloat("Weight", &p.brush.value, 0.0f, 1.0f, "%.2f");
-  if (p.brush.mode == paint::BrushMode::Smooth) ImGui::SliderInt("Iterations per dab", &p.brush.smoothIterations, 1, 20);
+  // Rows that only some brushes use stay, disabled, so choosing a brush moves nothing below.
+  ImGui::BeginDisabled(p.brush.mode != paint::BrushMode::Set && !p.fillTool);
+  ImGui::SliderFloat("Weight", &p.brush.value, 0.0f, 1.0f, "%.2f");
+  ImGui::EndDisabled();
+  ImGui::BeginDisabled(p.brush.mode != paint::BrushMode::Smooth);
+  ImGui::SliderInt("Iterations per dab", &p.brush.smoothIterations, 1, 20);
+  ImGui::EndDisabled();
   const char* falloffs[] = {"Smooth", "Linear", "Constant"};
   int f = static_cast<int>(p.brush.falloff);
   if (ImGui::Combo("Falloff", &f, falloffs, 3)) p.brush.falloff = static_cast<paint::Falloff>(f);
@@ -58,17 +63,18 @@ void paintSection(ViewerState& s, UiState& ui) {
   ImGui::SetNextItemWidth(60 * (ImGui::GetFontSize() / 13.0f));
   if (ImGui::Combo("Max influences", &maxInfluences, limits, 2)) p.rules.maxInfluences = maxInfluences == 0 ? 4 : 8;
   ImGui::Checkbox("X-mirror", &p.mirror);
-  if (p.mirror) {
-    ImGui::SameLine();
-    const char* axes[] = {"x", "y", "z"};
-    ImGui::SetNextItemWidth(50 * (ImGui::GetFontSize() / 13.0f));
-    ImGui::Combo("axis", &p.mirrorAxis, axes, 3);
-    paint::JointMirror m;
-    if (const std::string line = s.painter->mirrorDescription(s, &m); !line.empty()) {
-      if (m.kind == paint::JointMirror::Kind::Unpaired) ImGui::TextColored(ImVec4(1, 0.75f, 0.4f, 1), "%s", line.c_str());
-      else ImGui::TextDisabled("%s", line.c_str());
-    }
-  }
+  ImGui::SameLine();
+  ImGui::BeginDisabled(!p.mirror);
+  const char* axes[] = {"x", "y", "z"};
+  ImGui::SetNextItemWidth(50 * (ImGui::GetFontSize() / 13.0f));
+  ImGui::Combo("axis", &p.mirrorAxis, axes, 3);
+  ImGui::EndDisabled();
+  // The partner line is always there (blank without a selected joint): rows below stay put.
+  paint::JointMirror m;
+  const std::string line = s.painter->mirrorDescription(s, &m);
+  if (line.empty()) ImGui::TextDisabled(" ");
+  else if (p.mirror && m.kind == paint::JointMirror::Kind::Unpaired) ImGui::TextColored(ImVec4(1, 0.75f, 0.4f, 1), "%s", line.c_str());
+  else ImGui::TextDisabled("%s", line.c_str());
   if (skin >= 0 && ImGui::TreeNode("locks", "Locked joints (%zu)", p.rules.locked.size())) {
     const auto& joints = s.doc.model.skins[skin].joints;
     for (size_t j = 0; j < joints.size(); ++j) {
@@ -117,18 +123,22 @@ void paintSection(ViewerState& s, UiState& ui) {
     ImGui::SameLine();
     if (ImGui::Button("Compute weights")) s.painter->startAutoWeights(s);
     rememberWidget(ui, "compute");
+  }
+  {
+    // The options stay while a job runs (disabled), so starting one moves nothing.
+    ImGui::BeginDisabled(s.painter->job() != nullptr);
     ImGui::Checkbox("Only the selected joint", &p.autoSelectedOnly);
     ImGui::SetNextItemWidth(100 * (ImGui::GetFontSize() / 13.0f));
     ImGui::DragFloat("Leaf bone length", &p.leafLength, s.modelSize * 0.002f, 0.0f, s.modelSize, p.leafLength > 0 ? "%.3f" : "auto");
     // The selected joint's bone: where it points (several children) and its envelope.
     const int skin = activeSkin(s);
-    const auto& joints = skin >= 0 ? s.doc.model.skins[skin].joints : std::vector<int>{};
-    const auto it = std::find(joints.begin(), joints.end(), s.selected);
-    if (it != joints.end()) {
-      const int j = static_cast<int>(it - joints.begin());
+    const int j = skin >= 0 ? skinSlotOf(s.doc.model.skins[skin], s.selected) : -1;
+    if (j >= 0) {
+      const Skin& sk = s.doc.model.skins[skin];
+      const auto& joints = sk.joints;
       std::vector<int> kids;
       for (int c : s.doc.model.nodes[s.selected].children)
-        if (auto k = std::find(joints.begin(), joints.end(), c); k != joints.end()) kids.push_back(static_cast<int>(k - joints.begin()));
+        if (const int k = skinSlotOf(sk, c); k >= 0) kids.push_back(k);
       if (kids.size() > 1) {
         const auto choice = p.childChoice.find(j);
         const std::string current = choice == p.childChoice.end() ? "centroid of the children" : nodeName(s.doc.model, joints[choice->second]);
@@ -157,16 +167,9 @@ void paintSection(ViewerState& s, UiState& ui) {
         }
       }
     }
+    ImGui::EndDisabled();
   }
   for (const auto& note : s.painter->autoNotes()) ImGui::TextWrapped("%s", note.c_str());
-  ImGui::Separator();
-  if (s.hover.hit) {
-    const VertexProbe probe = s.painter->probe(s, s.hover);
-    ImGui::Text("Vertex %u (mesh %d, primitive %d)", probe.vertex, probe.mesh, probe.primitive);
-    for (const auto& [name, w] : probe.influences) ImGui::Text("  %-24s %.4f", name.c_str(), w);
-  } else {
-    ImGui::TextDisabled("Point at the mesh to see a vertex's influences.");
-  }
   ImGui::Separator();
   if (ImGui::Button("Save (Ctrl+S)")) s.saveRequested = true;
   ImGui::SameLine();
@@ -174,6 +177,15 @@ void paintSection(ViewerState& s, UiState& ui) {
   if (s.weightsModified) {
     ImGui::SameLine();
     ImGui::TextColored(ImVec4(1, 0.8f, 0.4f, 1), "unsaved weight edits");
+  }
+  ImGui::Separator();
+  // Last: its length follows the vertex under the pointer.
+  if (s.hover.hit) {
+    const VertexProbe probe = s.painter->probe(s, s.hover);
+    ImGui::Text("Vertex %u (mesh %d, primitive %d)", probe.vertex, probe.mesh, probe.primitive);
+    for (const auto& [name, w] : probe.influences) ImGui::Text("  %-24s %.4f", name.c_str(), w);
+  } else {
+    ImGui::TextDisabled("Point at the mesh to see a vertex's influences.");
   }
 }
 

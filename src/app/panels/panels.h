@@ -1,11 +1,13 @@
 #pragma once
 // The viewer's ImGui panels. Each draws from and acts on ViewerState through its actions; none
 // touches GL, so all of them run on ImGui's null backend in the tests.
+#include <functional>
 #include <string>
 #include <vector>
 
 #include <glm/glm.hpp>
 
+#include "app/autosave.h"
 #include "app/ui_state.h"
 #include "app/viewer_state.h"
 
@@ -39,6 +41,9 @@ void statusBar(ViewerState& s, glm::vec2 pos, glm::vec2 size);
 void fileBrowser(ViewerState& s, UiState& ui);
 void messagePopups(ViewerState& s, UiState& ui);
 void viewportOverlays(ViewerState& s, const std::vector<ViewportRect>& viewports);
+// Autosaved weights from an earlier run: `open` opens a copy as the document.
+void recoveryPopup(ViewerState& s, UiState& ui, std::vector<Recovery>& recoveries,
+                   const std::function<void(const std::string&)>& open);
 
 // Opens the file browser for a purpose (File menu, Ctrl+O).
 void openBrowser(UiState& ui, BrowseFor purpose, const std::string& startFolder);

@@ -1,0 +1,32 @@
+#include "app/draw_settings.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace skin::app {
+
+render::DrawSettings drawSettingsFor(const ViewerState& s, const ui::ViewportRect& v, float overlayScale) {
+  render::DrawSettings d;
+  d.method = v.method;
+  d.weightView = s.paintMode && s.paint.showWeights && s.selected >= 0 && !s.view.difference;
+  d.weightNode = s.selected;
+  d.skeleton = s.view.skeleton;
+  d.selectedNode = s.selected;
+  d.exposure = s.view.exposure;
+  d.tonemap = s.view.tonemap;
+  d.white = s.view.white;
+  d.difference = s.view.differencePair;
+  d.samples = s.view.antialias ? 4 : 1;
+  d.overlayScale = overlayScale;
+  d.differenceView = s.view.difference && !s.draws.empty();
+  d.differenceScale = differenceScale(s);
+  d.grid = s.view.grid;
+  d.gridHeight = s.restBounds.empty() ? 0.0f : s.restBounds.min.y;
+  d.gridCenter = s.restBounds.empty() ? glm::vec3(0.0f) : s.restBounds.center();
+  // Lines every power of ten that gives about 10-100 of them across the model.
+  d.gridSpacing = std::pow(10.0f, std::floor(std::log10(std::max(s.modelSize, 1e-6f) / 10.0f)));
+  d.gridLines = std::clamp(static_cast<int>(std::ceil(s.modelSize / d.gridSpacing)), 10, 60);
+  return d;
+}
+
+}  // namespace skin::app
