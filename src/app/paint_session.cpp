@@ -18,13 +18,10 @@ Key keyOf(const Model& m, const SkinnedDraw& d) { return {m.nodes[d.node].mesh, 
 
 }  // namespace
 
-void PaintSession::clearCaches() {
-  *this = PaintSession();
-}
-
 void PaintSession::refresh(const ViewerState& s) {
   const Method method = s.view.methods[0];  // the brush works on the surface the first viewport shows
-  if (posedVersion_ == s.poseVersion && posedWeights_ == s.weightVersion && posedMethod_ == method &&
+  if (posedSeen_ != 0 && !s.doc.changes.since(Change::Pose, posedSeen_) &&
+      !s.doc.changes.since(Change::Weights, posedSeen_) && posedMethod_ == method &&
       posed_.size() == s.draws.size())
     return;
   posed_ = deformDraws(s.doc.model, s.draws, s.doc.pose, {method, Kernel::Fast, 0});
@@ -33,8 +30,7 @@ void PaintSession::refresh(const ViewerState& s) {
     for (const auto& d : s.draws)
       triangles_.push_back(s.doc.model.meshes[s.doc.model.nodes[d.node].mesh].primitives[d.primitive].triangles());
   }
-  posedVersion_ = s.poseVersion;
-  posedWeights_ = s.weightVersion;
+  posedSeen_ = s.doc.changes.latest();
   posedMethod_ = method;
 }
 
@@ -237,9 +233,9 @@ std::vector<weights::Bone> PaintSession::bones(const ViewerState& s) const {
 }
 
 std::vector<weights::Envelope> PaintSession::envelopes(const ViewerState& s, const std::vector<weights::Bone>& bones) {
-  if (defaultsFor_ != s.modelVersion || defaultEnvelopes_.size() != bones.size()) {
+  if (defaultsFor_ == 0 || s.doc.changes.since(Change::Model, defaultsFor_) || defaultEnvelopes_.size() != bones.size()) {
     defaultEnvelopes_ = weights::skinDefaultEnvelopes(s.doc.model, activeSkin(s), bones);
-    defaultsFor_ = s.modelVersion;
+    defaultsFor_ = s.doc.changes.latest();
   }
   std::vector<weights::Envelope> out = defaultEnvelopes_;
   for (const auto& [joint, e] : s.paint.envelopes)

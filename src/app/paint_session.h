@@ -55,8 +55,7 @@ class PaintSession {
  public:
   // The posed surface for the current pose and weights (cheap when nothing changed).
   void refresh(const ViewerState& s);
-  void invalidate() { posedVersion_ = 0; }
-  void clearCaches();  // a new model
+  void invalidate() { posedSeen_ = 0; }
 
   // The surface under `cursor` (viewport pixels) of a viewport of `size` pixels.
   RayHit pick(const ViewerState& s, const render::Camera& camera, glm::vec2 size, glm::vec2 cursor);
@@ -110,7 +109,7 @@ class PaintSession {
   const std::vector<uint32_t>& mirrorOf(const Model& model, int mesh, int primitive, int axis, float tolerance);
   void record(ViewerState& s, const std::string& label, std::map<std::pair<int, int>, std::vector<paint::VertexChange>> parts);
 
-  size_t posedVersion_ = 0, posedWeights_ = 0;
+  uint64_t posedSeen_ = 0;  // the document's change serial the posed surface was made at
   std::optional<Method> posedMethod_;
   std::vector<DeformedPrimitive> posed_;
   std::vector<std::vector<uint32_t>> triangles_;  // per draw
@@ -133,7 +132,7 @@ class PaintSession {
   bool jobSelectedOnly_ = false;
   std::vector<std::string> autoNotes_;
   std::vector<weights::Envelope> defaultEnvelopes_;
-  size_t defaultsFor_ = 0;  // modelVersion they were computed for
+  uint64_t defaultsFor_ = 0;  // the change serial they were computed at (a new model: again)
 };
 
 }  // namespace skin::app

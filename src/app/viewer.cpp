@@ -105,7 +105,7 @@ class Viewer final : public ViewerHost {
   GLFWwindow* window_ = nullptr;
   std::unique_ptr<render::Renderer> renderer_;
   std::unique_ptr<render::GpuModel> gpu_;
-  size_t gpuPoseVersion_ = 0;
+  uint64_t gpuSeen_ = 0;  // the document's change serial the GPU model was updated at
   std::unique_ptr<ScriptRunner> script_;
   std::vector<ui::ViewportRect> viewports_;
   std::string settingsPath_, iniPath_;
@@ -146,7 +146,7 @@ bool Viewer::open(const std::string& path) {
   const std::string adopted = path == ":candy_wrapper" ? "" : path;
   adoptModel(s_, std::move(loaded), adopted);
   ui_.jointFilter[0] = 0;  // the search belonged to the previous model's names
-  gpuPoseVersion_ = 0;
+  gpuSeen_ = 0;
   framedOnce_ = false;
   if (!adopted.empty()) {
     std::error_code ec;
@@ -425,9 +425,13 @@ void Viewer::frame(float dt) {
   for (const WeightTouch& t : s_.doc.touched)
     gpu_->updateInfluences(s_.doc.model, s_.draws, t.mesh, t.primitive, t.first, t.last);
   s_.doc.touched.clear();
-  if (gpuPoseVersion_ != s_.poseVersion) {
+  // The GPU mirrors the document: joint data when the pose or the weights changed, the touched
+  // weight ranges above, the methods' per-vertex data when the weights changed.
+  if (s_.doc.changes.since(Change::Weights, gpuSeen_)) gpu_->invalidateMethodData(s_.doc.model);
+  gpu_->prepareMethods(s_.doc.model, measuredMethods(s_.view));
+  if (s_.doc.changes.anySince(gpuSeen_)) {
     gpu_->update(s_.doc.model, s_.doc.pose, measuredMethods(s_.view));
-    gpuPoseVersion_ = s_.poseVersion;
+    gpuSeen_ = s_.doc.changes.latest();
   }
   if (s_.comparisonWanted || s_.view.difference) refreshComparison(s_);
 

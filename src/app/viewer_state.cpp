@@ -33,9 +33,10 @@ LoadedModel builtInCandyWrapper() {
 }
 
 void adoptModel(ViewerState& s, LoadedModel loaded, const std::string& path) {
+  ModelState& m = s;
+  m = ModelState{};
   s.doc.model = std::move(loaded.model);
   s.doc.pose = restPose(s.doc.model);
-  s.history = History();
   s.path = path;
   s.displayName = loaded.displayName;
   s.loadWarnings = std::move(loaded.warnings);
@@ -46,49 +47,27 @@ void adoptModel(ViewerState& s, LoadedModel loaded, const std::string& path) {
   s.posable = posableNodes(s.doc.model);
   s.restBounds = posedBounds(s.doc.model, s.doc.pose, Method::Lbs);
   s.modelSize = std::max(s.restBounds.diagonal(), 1e-6f);
-  s.vertexCount = 0;
   for (int n : s.doc.model.sceneNodes())
     if (int mesh = s.doc.model.nodes[n].mesh; mesh >= 0)
       for (const auto& p : s.doc.model.meshes[mesh].primitives) s.vertexCount += p.positions.size();
-  s.selected = -1;
-  s.gesture = Gesture{};
-  s.panelGesture = false;
-  s.recorded = Animation{};
   s.recorded.name = "Recorded keys";
-  s.animation = -1;
-  s.player = AnimationPlayer{};
-  s.sampledTime = -1e30f;
-  s.editedSinceSample = false;
   // A file with animations opens on its first one, paused at the start, as the sample viewer does.
   if (!s.doc.model.animations.empty()) setAnimation(s, 0);
   s.view.differenceScale = 0.01f * s.modelSize;
   s.comparer = std::make_shared<const MethodComparer>(s.doc.model, s.draws);
-  s.methodData.invalidate();
-  s.painter->clearCaches();
-  s.hover = RayHit{};  // of the previous model
-  s.hoverVersion = 0;
   // Locks, envelopes and bone choices are by joint index: they belonged to the previous model.
   s.paint.rules.locked.clear();
   s.paint.envelopes.clear();
   s.paint.childChoice.clear();
   s.painter->syncMirrorAxis(s);  // the mirror axis from this model's bind pose
-  s.weightsModified = false;
-  s.poseEditsUnsaved = false;
-  s.autosaveNote.clear();
-  s.doc.touched.clear();
-  s.comparison = MethodComparison{};
-  s.comparisonVersion = 0;
-  ++s.modelVersion;
-  poseChanged(s);
 }
 
-void poseChanged(ViewerState& s) { ++s.poseVersion; }
+void poseChanged(ViewerState& s) { s.doc.changes.mark(Change::Pose); }
 
 void weightsChanged(ViewerState& s) {
   // Vertices that gained weights no longer follow the root (and the reverse): resolve again.
   s.draws = skinnedDraws(s.doc.model);
-  ++s.weightVersion;
-  ++s.poseVersion;  // the deformation changed: the comparison and the GPU follow
+  s.doc.changes.mark(Change::Weights);
   s.comparer.reset();
   s.methodData.invalidate();
 }
@@ -314,13 +293,13 @@ Status loadPoseFile(ViewerState& s, const std::string& path) {
 void refreshComparison(ViewerState& s) {
   // Mid-stroke the figures wait for the stroke to end (the rest volume depends on the weights).
   ComparisonRequest request{measuredMethods(s.view), s.view.differencePair};
-  if ((s.comparisonVersion == s.poseVersion && s.comparison.methods == request.methods &&
-       s.comparedPair == request.difference) ||
-      s.painter->stroking())
-    return;
+  const bool current = s.comparisonSeen != 0 && !s.doc.changes.since(Change::Pose, s.comparisonSeen) &&
+                       !s.doc.changes.since(Change::Weights, s.comparisonSeen) &&
+                       s.comparison.methods == request.methods && s.comparedPair == request.difference;
+  if (current || s.painter->stroking()) return;
   if (!s.comparer) s.comparer = std::make_shared<const MethodComparer>(s.doc.model, s.draws);
   s.comparison = s.comparer->compare(s.doc.model, s.draws, s.doc.pose, request, &s.methodData);
-  s.comparisonVersion = s.poseVersion;
+  s.comparisonSeen = s.doc.changes.latest();
   s.comparedPair = request.difference;
 }
 

@@ -54,24 +54,23 @@ struct Gesture {
   bool moved = false;
 };
 
-struct ViewerState {
+// Everything that belongs to the open model. Opening a model makes a fresh one (adoptModel), so
+// nothing of the previous model can leak into the next; what outlives models (the view, the
+// tools, the settings) is in ViewerState itself.
+struct ModelState {
   Document doc;
   History history;
   std::string path;         // the file, or "" for the built-in rig
   std::string displayName;  // title bar and status bar
   Warnings loadWarnings;
-  size_t modelVersion = 0;  // bumps when a model is adopted: the GL side re-uploads
   std::vector<SkinnedDraw> draws;
-  std::vector<int> joints;  // nodes used as joints by any skin, ascending
+  std::vector<int> joints;    // nodes used as joints by any skin, ascending
   std::vector<char> posable;  // per node: its transform moves something drawn (posableNodes)
   Bounds restBounds;
   float modelSize = 1.0f;
   size_t vertexCount = 0;
 
   int selected = -1;  // node
-  DragTool tool = DragTool::Rotate;
-  RotateMode rotateMode = RotateMode::View;  // X/Y/Z held during a drag override it
-  int ikChain = 2;
   Gesture gesture;
   Pose gestureStart;  // pose before a panel widget's drag, for its single undo step
   bool panelGesture = false;
@@ -85,22 +84,39 @@ struct ViewerState {
   bool scrubbing = false;      // the timeline is held: playback waits
   bool editedSinceSample = false;  // a pose edit since then, which a time change would replace
 
-  ViewOptions view;
-  OrbitController camera;
-
-  // The pose changes: GL joint data and the comparison follow this counter.
-  size_t poseVersion = 1;
-  std::shared_ptr<const MethodComparer> comparer;  // per model
+  // The comparison follows the document's changes (doc.changes) and the methods asked for.
+  std::shared_ptr<const MethodComparer> comparer;
   MethodComparison comparison;
-  size_t comparisonVersion = 0;
+  uint64_t comparisonSeen = 0;  // doc.changes.latest() when it was measured
   std::pair<Method, Method> comparedPair{Method::Lbs, Method::Dqs};
   MethodDataCache methodData;  // the methods' precomputations for this model and its weights
+
+  // Weight painting on this model.
+  std::shared_ptr<PaintSession> painter = std::make_shared<PaintSession>();
+  bool weightsModified = false;   // weight edits since the model was opened or saved
+  bool poseEditsUnsaved = false;  // pose edits since the last Save Pose
+  std::string autosaveNote;       // the last autosave's outcome, beside the message
+  RayHit hover;                   // the surface under the pointer (paint mode)
+  int hoverViewport = -1;
+  glm::vec2 hoverAt{-1.0f};
+  glm::vec3 hoverEye{0.0f};
+  uint64_t hoverSeen = 0;         // doc.changes.latest() when it was picked
+  float hoverRadius = 0;          // the brush radius there, model units
+  glm::vec2 lastDab{-1e9f};
+};
+
+struct ViewerState : ModelState {
+  DragTool tool = DragTool::Rotate;
+  RotateMode rotateMode = RotateMode::View;  // X/Y/Z held during a drag override it
+  int ikChain = 2;
+
+  ViewOptions view;
+  OrbitController camera;
   bool comparisonWanted = true;  // panels or the difference view show it
 
   // Messages for the user: the last error stays until dismissed; info fades in the status bar.
   std::string error;
   std::string info;
-  std::string autosaveNote;  // the last autosave's outcome, beside the message
   float frameMs = 0;
 
   // Requests the GL side carries out at the start of the next frame.
@@ -114,24 +130,14 @@ struct ViewerState {
 
   Settings settings;
 
-  // Weight painting.
+  // Weight painting: the mode and the brush (locks, envelopes and bone choices are by joint
+  // index, so adoptModel clears them with the model).
   bool paintMode = false;
   PaintSettings paint;
-  std::shared_ptr<PaintSession> painter = std::make_shared<PaintSession>();
-  size_t weightVersion = 1;       // bumps with every weight change (live dabs, undo, operations)
-  bool weightsModified = false;   // weight edits since the model was opened or saved
-  bool poseEditsUnsaved = false;  // pose edits since the last Save Pose
-  RayHit hover;                   // the surface under the pointer (paint mode)
-  int hoverViewport = -1;
-  glm::vec2 hoverAt{-1.0f};
-  glm::vec3 hoverEye{0.0f};
-  size_t hoverVersion = 0;
-  float hoverRadius = 0;          // the brush radius there, model units
-  glm::vec2 lastDab{-1e9f};
 };
 
-// Weights changed (a dab, an operation, undo): skinned draws, the comparison and the posed
-// surface follow.
+// Weights changed (a dab, an operation, undo): skinned draws and the methods' precomputations
+// follow; the mirrors see it in doc.changes.
 void weightsChanged(ViewerState& s);
 // Edits that quitting or opening another model would lose (asked about first).
 bool unsavedEdits(const ViewerState& s);
@@ -139,7 +145,8 @@ bool unsavedEdits(const ViewerState& s);
 // which then becomes the document's file). The built-in rig has no file: Save As only.
 Status saveModel(ViewerState& s, const std::string& path);
 
-// Adopting a model: new document and history, selection cleared, camera framed by the caller.
+// Adopting a model: a fresh ModelState (document, history, selection, animation, caches), the
+// camera framed by the caller.
 void adoptModel(ViewerState& s, LoadedModel loaded, const std::string& path);
 
 // Pose edits, each one undo step (labels are what Edit > Undo shows).

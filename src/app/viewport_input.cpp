@@ -96,13 +96,13 @@ void frameView(ViewerState& s, float aspect, bool wholeModel) {
 
 void updateHover(ViewerState& s, const ui::ViewportRect& v, int viewport, glm::vec2 cursor) {
   // Picking again only when the pointer, the view, the pose or the weights moved.
-  const size_t version = s.poseVersion * 1000003u + s.weightVersion;
+  const bool changed = s.doc.changes.since(Change::Pose, s.hoverSeen) || s.doc.changes.since(Change::Weights, s.hoverSeen);
   const render::Camera& cam = s.camera.camera();
   const glm::vec3 eye = cam.eye();
-  if (cursor == s.hoverAt && viewport == s.hoverViewport && version == s.hoverVersion && eye == s.hoverEye) return;
+  if (cursor == s.hoverAt && viewport == s.hoverViewport && !changed && eye == s.hoverEye) return;
   s.hoverAt = cursor;
   s.hoverViewport = viewport;
-  s.hoverVersion = version;
+  s.hoverSeen = s.doc.changes.latest();
   s.hoverEye = eye;
   s.hover = s.painter->pick(s, cam, v.size, cursor - v.pos);
   s.hoverRadius = s.hover.hit ? s.painter->radiusAt(s, cam, v.size, s.hover) : 0.0f;

@@ -40,9 +40,10 @@ TEST(ViewerState, EditsUndoAndRedoOneStepEach) {
   app::select(s, tip);
   Trs t = s.doc.pose.local[tip];
   t.rotation = turn(90);
-  const size_t v0 = s.poseVersion;
+  const uint64_t v0 = s.doc.changes.latest();
   app::setJointTrs(s, tip, t, "Rotate Tip");
-  EXPECT_GT(s.poseVersion, v0);
+  EXPECT_TRUE(s.doc.changes.since(Change::Pose, v0));
+  EXPECT_FALSE(s.doc.changes.since(Change::Weights, v0));
   EXPECT_TRUE(app::poseModified(s));
   EXPECT_EQ(s.history.undoLabel(), "Rotate Tip");
   ASSERT_TRUE(app::undo(s));

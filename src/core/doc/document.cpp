@@ -1,9 +1,27 @@
 #include "core/doc/document.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cstdint>
 
 namespace skin {
+
+namespace {
+uint64_t nextSerial() {
+  static std::atomic<uint64_t> serial{0};
+  return ++serial;
+}
+}  // namespace
+
+ChangeLog::ChangeLog() {
+  latest_ = nextSerial();
+  last_.fill(latest_);
+}
+
+void ChangeLog::mark(Change kind) {
+  latest_ = nextSerial();
+  last_[static_cast<size_t>(kind)] = latest_;
+}
 
 PoseEdit::PoseEdit(std::string label, std::vector<int> nodes, std::vector<Trs> before, std::vector<Trs> after)
     : label_(std::move(label)), nodes_(std::move(nodes)), before_(std::move(before)), after_(std::move(after)) {}
@@ -23,10 +41,12 @@ std::unique_ptr<PoseEdit> PoseEdit::between(std::string label, const Pose& curre
 
 void PoseEdit::redo(Document& doc) const {
   for (size_t i = 0; i < nodes_.size(); ++i) doc.pose.local[nodes_[i]] = after_[i];
+  doc.changes.mark(Change::Pose);
 }
 
 void PoseEdit::undo(Document& doc) const {
   for (size_t i = 0; i < nodes_.size(); ++i) doc.pose.local[nodes_[i]] = before_[i];
+  doc.changes.mark(Change::Pose);
 }
 
 WeightEdit::WeightEdit(std::string label, std::vector<Part> parts) : label_(std::move(label)), parts_(std::move(parts)) {}
@@ -58,6 +78,7 @@ void touch(Document& doc, int mesh, int primitive, const std::vector<paint::Vert
   }
   t.layoutChanged = doc.model.meshes[mesh].primitives[primitive].influences != slotsBefore;
   doc.touched.push_back(t);
+  doc.changes.mark(Change::Weights);
 }
 
 void History::record(std::unique_ptr<Edit> edit) {

@@ -20,10 +20,34 @@ struct WeightTouch {
   bool layoutChanged = false;    // the primitive's slot count grew: upload it whole
 };
 
+// What changed in a document, for the mirrors that follow it (the GPU model, the comparison,
+// the posed surface the brush works on; after polyscope's managed buffers): each kind of change
+// has the serial of its latest occurrence, and a mirror keeps the serial it last synced at and
+// asks what changed since. Serials come from one process-wide counter, so a mirror that saw one
+// document sees a new document as changed in every way.
+enum class Change : uint8_t { Model, Pose, Weights };
+constexpr size_t kChangeKinds = 3;
+
+class ChangeLog {
+ public:
+  ChangeLog();  // a new document: every kind has just changed
+  void mark(Change kind);
+  uint64_t latest() const { return latest_; }
+  // Whether `kind` changed after a mirror synced at `seen` (a serial from latest()).
+  bool since(Change kind, uint64_t seen) const { return last_[static_cast<size_t>(kind)] > seen; }
+  // Whether any kind changed after `seen`.
+  bool anySince(uint64_t seen) const { return latest_ > seen; }
+
+ private:
+  std::array<uint64_t, kChangeKinds> last_{};
+  uint64_t latest_ = 0;
+};
+
 struct Document {
   Model model;
   Pose pose;
   std::vector<WeightTouch> touched;  // drained by whoever mirrors the weights (the GPU model)
+  ChangeLog changes;                 // edits mark what they change
 };
 
 // What an edit changes: the mirrors of the document (the GPU, the comparison, the unsaved
