@@ -254,3 +254,95 @@ TEST(ViewerState, LoadingABadFileIsAnErrorNamingIt) {
 
 }  // namespace
 }  // namespace skin
+
+namespace skin {
+namespace {
+
+TEST(ViewerState, OnlyNodesThatMoveSomethingDrawnArePosable) {
+  app::ViewerState s = candy();
+  const int tip = app::findNode(s, "Tip"), base = app::findNode(s, "Base");
+  int meshNode = -1;
+  for (size_t n = 0; n < s.doc.model.nodes.size(); ++n)
+    if (s.doc.model.nodes[n].mesh >= 0) meshNode = static_cast<int>(n);
+  ASSERT_GE(meshNode, 0);
+  ASSERT_GE(s.doc.model.nodes[meshNode].skin, 0);  // the skinned cylinder's own node
+  EXPECT_TRUE(app::isPosable(s, tip));
+  EXPECT_TRUE(app::isPosable(s, base));
+  // glTF ignores a skinned mesh node's transform: rotating it would change nothing on screen,
+  // so it is shown and not edited (no undo step, no pose change).
+  EXPECT_FALSE(app::isPosable(s, meshNode));
+  app::select(s, meshNode);
+  Trs t = s.doc.pose.local[meshNode];
+  t.rotation = turn(45);
+  app::setJointTrs(s, meshNode, t, "Rotate mesh node");
+  app::resetJoint(s);
+  EXPECT_FALSE(s.history.canUndo());
+  EXPECT_FALSE(app::poseModified(s));
+}
+
+TEST(ViewerState, RigidMeshNodesAndTheirParentsStayPosable) {
+  // RobotExpressive hangs rigid body parts under joints; a rigid mesh's node moves it.
+  auto loaded = app::loadModelFile(std::string(SKINLAB_SHARED_DIR) + "/assets/RobotExpressive/RobotExpressive.glb");
+  ASSERT_TRUE(loaded) << loaded.error().message;
+  app::ViewerState s;
+  app::adoptModel(s, std::move(*loaded), "robot");
+  size_t rigid = 0;
+  for (size_t n = 0; n < s.doc.model.nodes.size(); ++n) {
+    const Node& node = s.doc.model.nodes[n];
+    if (node.mesh < 0 || node.skin >= 0) continue;
+    ++rigid;
+    for (int p = static_cast<int>(n); p >= 0; p = s.doc.model.nodes[p].parent) EXPECT_TRUE(app::isPosable(s, p));
+  }
+  EXPECT_GT(rigid, 0u);
+}
+
+TEST(ViewerState, UnsavedFlagsFollowUndoBackToTheSavedState) {
+  app::ViewerState s = candy();
+  const int tip = app::findNode(s, "Tip");
+  Trs t = s.doc.pose.local[tip];
+  t.rotation = turn(30);
+  app::setJointTrs(s, tip, t, "Rotate Tip");
+  EXPECT_TRUE(s.poseEditsUnsaved);
+  ASSERT_TRUE(app::undo(s));
+  EXPECT_FALSE(s.poseEditsUnsaved);  // back where it was opened: nothing to save
+  ASSERT_TRUE(app::redo(s));
+  EXPECT_TRUE(s.poseEditsUnsaved);
+  // A weight edit on top: undoing it leaves the pose edit unsaved and the weights clean.
+  app::select(s, tip);
+  ASSERT_GT(s.painter->floodFill(s, nullptr, 1.0f), 0u);
+  EXPECT_TRUE(s.weightsModified);
+  ASSERT_TRUE(app::undo(s));
+  EXPECT_FALSE(s.weightsModified);
+  EXPECT_TRUE(s.poseEditsUnsaved);
+  EXPECT_TRUE(app::unsavedEdits(s));
+  ASSERT_TRUE(app::undo(s));
+  EXPECT_FALSE(app::unsavedEdits(s));
+}
+
+TEST(ViewerState, OpeningAModelStartsFromNothingOfThePreviousOne) {
+  app::ViewerState s = candy();
+  const int tip = app::findNode(s, "Tip");
+  app::select(s, tip);
+  s.paint.rules.locked.insert(1);
+  s.paint.envelopes[1] = {0.1f, 0.2f};
+  Trs t = s.doc.pose.local[tip];
+  t.rotation = turn(30);
+  app::setJointTrs(s, tip, t, "Rotate Tip");
+  s.view.viewportCount = 4;  // the view outlives models
+  const uint64_t seen = s.doc.changes.latest();
+  app::adoptModel(s, app::builtInCandyWrapper(), "");
+  EXPECT_EQ(s.selected, -1);
+  EXPECT_FALSE(s.history.canUndo());
+  EXPECT_FALSE(app::unsavedEdits(s));
+  EXPECT_TRUE(s.paint.rules.locked.empty());
+  EXPECT_TRUE(s.paint.envelopes.empty());
+  EXPECT_FALSE(app::poseModified(s));
+  EXPECT_EQ(s.view.viewportCount, 4);
+  // Every mirror of the old document sees the new one as changed in every way.
+  EXPECT_TRUE(s.doc.changes.since(Change::Model, seen));
+  EXPECT_TRUE(s.doc.changes.since(Change::Pose, seen));
+  EXPECT_TRUE(s.doc.changes.since(Change::Weights, seen));
+}
+
+}  // namespace
+}  // namespace skin
