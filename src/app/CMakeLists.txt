@@ -29,6 +29,7 @@ add_library(skin_app STATIC
   view_options.cpp
   draw_settings.cpp
   actions.cpp
+  keymap.cpp
   queries.cpp
   viewer_state.cpp
   paint_session.cpp

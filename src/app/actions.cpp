@@ -186,6 +186,11 @@ std::vector<Action> makeActions() {
          setTime(c.s, f);
          return Ok{};
        }},
+      {"toggle-play", "", "play or pause the clip", false,
+       [](C& c, A) -> Status {
+         if (currentAnimation(c.s)) c.s.player.toggle();
+         return Ok{};
+       }},
       {"play", "", "play the clip", false,
        [](C& c, A) -> Status {
          c.s.player.play();
@@ -275,6 +280,11 @@ std::vector<Action> makeActions() {
          else c.s.saveAsPath = a;  // as the Save As dialog does (it has asked about replacing)
          return Ok{};
        }},
+      {"quit", "", "quit (asks about unsaved edits first)", false,
+       [](C& c, A) -> Status {
+         c.s.quitRequested = true;
+         return Ok{};
+       }},
       {"close-window", "", "close the window as a user would (asks about unsaved edits)", false,
        [](C& c, A) -> Status {
          if (Status st = needsHost(c, "close-window"); !st) return st;
@@ -307,8 +317,8 @@ std::vector<Action> makeActions() {
       {"print-joint", "JOINT", "print where a joint is on screen (window pixels)", false,
        [](C& c, A a) -> Status {
          const int node = findNode(c.s, a);
-         if (node < 0 || c.viewports.empty()) return Error{"no joint '" + a + "' on screen"};
-         auto p = jointWindowPixel(c.s, c.viewports[0], node);
+         if (node < 0 || c.ui.viewports.empty()) return Error{"no joint '" + a + "' on screen"};
+         auto p = jointWindowPixel(c.s, c.ui.viewports[0], node);
          if (!p) return Error{"joint '" + a + "' is behind the camera"};
          std::printf("joint %s at %d %d\n", a.c_str(), static_cast<int>(std::lround(p->x)),
                      static_cast<int>(std::lround(p->y)));
@@ -318,22 +328,28 @@ std::vector<Action> makeActions() {
       // Script marks.
       {"mark", "", "remember the pose (pose_at_mark compares with it)", false,
        [](C& c, A) -> Status {
-         c.marks.pose = c.s.doc.pose;
+         c.ui.marks.pose = c.s.doc.pose;
          return Ok{};
        }},
       {"mark-weights", "", "remember every weight (weights_at_mark compares with them)", false,
        [](C& c, A) -> Status {
-         c.marks.weights.clear();
+         c.ui.marks.weights.clear();
          for (const auto& m : c.s.doc.model.meshes)
            for (const auto& p : m.primitives) {
              std::vector<paint::Influences> rows;
              for (size_t v = 0; v < p.vertexCount(); ++v) rows.push_back(paint::read(p, v));
-             c.marks.weights.push_back(std::move(rows));
+             c.ui.marks.weights.push_back(std::move(rows));
            }
          return Ok{};
        }},
       // Weight painting.
-      {"paint", "[on|off]", "weight paint mode", false, [](C& c, A a) { return toggle(c.s.paintMode, a); }},
+      {"paint", "[on|off]", "weight paint mode", false,
+       [](C& c, A a) -> Status {
+         const bool was = c.s.paintMode;
+         c.s.paintMode = parseOnOff(a, c.s.paintMode);
+         if (was && !c.s.paintMode) c.s.painter->endStroke(c.s);
+         return Ok{};
+       }},
       {"brush", "add|subtract|set|smooth", "the brush", false,
        [](C& c, A a) {
          return choose<paint::BrushMode>({{"add", paint::BrushMode::Add},

@@ -29,17 +29,9 @@ class ViewerHost {
   virtual std::string windowSize() const = 0;  // "WxH"
 };
 
-// What scripts mark to compare against later (`command mark`, `command mark-weights`).
-struct ScriptMarks {
-  Pose pose;
-  std::vector<std::vector<paint::Influences>> weights;  // per mesh primitive, per vertex
-};
-
 struct ActionContext {
   ViewerState& s;
-  UiState& ui;
-  ScriptMarks& marks;
-  const std::vector<ui::ViewportRect>& viewports;
+  UiState& ui;  // the panels' state, the viewports as laid out, what scripts marked
   ViewerHost* host = nullptr;
 };
 

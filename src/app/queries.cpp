@@ -46,7 +46,7 @@ WeightChanges weightChanges(ActionContext& c) {
   for (size_t m = 0; m < s.doc.model.meshes.size(); ++m)
     for (size_t p = 0; p < s.doc.model.meshes[m].primitives.size(); ++p, ++i) {
       const Primitive& prim = s.doc.model.meshes[m].primitives[p];
-      if (i >= c.marks.weights.size() || c.marks.weights[i].size() != prim.vertexCount()) {
+      if (i >= c.ui.marks.weights.size() || c.ui.marks.weights[i].size() != prim.vertexCount()) {
         w.marked = false;
         return w;
       }
@@ -56,7 +56,7 @@ WeightChanges weightChanges(ActionContext& c) {
           posed = &s.painter->posed()[d].positions;
       for (size_t v = 0; v < prim.vertexCount(); ++v) {
         const auto now = paint::read(prim, v);
-        const auto& then = c.marks.weights[i][v];
+        const auto& then = c.ui.marks.weights[i][v];
         bool same = now.size() == then.size();
         for (size_t k = 0; same && k < now.size(); ++k)
           same = now[k].joint == then[k].joint && std::abs(now[k].weight - then[k].weight) <= 1e-6f;
@@ -77,7 +77,7 @@ std::vector<Query> makeQueries() {
       {"selected", "the selected node's name, or none",
        [](C& c, A) { return c.s.selected < 0 ? std::string("none") : nodeName(c.s.doc.model, c.s.selected); }},
       {"pose_at_mark", "the pose equals the one `command mark` remembered",
-       [](C& c, A) { return yesNo(samePose(c.marks.pose, c.s.doc.pose, c.s.modelSize)); }},
+       [](C& c, A) { return yesNo(samePose(c.ui.marks.pose, c.s.doc.pose, c.s.modelSize)); }},
       {"pose_modified", "the pose differs from rest", [](C& c, A) { return yesNo(poseModified(c.s)); }},
       {"undo", "steps that can be undone", [](C& c, A) { return std::to_string(c.s.history.undoCount()); }},
       {"redo", "steps that can be redone", [](C& c, A) { return std::to_string(c.s.history.redoCount()); }},
@@ -97,9 +97,9 @@ std::vector<Query> makeQueries() {
        [](C& c, A) { return fixed(c.s.camera.camera().distance, 4); }},
       {"in_view", "every viewport shows the whole posed model (its bounding box projects inside)",
        [](C& c, A) {
-         if (c.viewports.empty()) return std::string("false");
+         if (c.ui.viewports.empty()) return std::string("false");
          const Bounds b = posedBounds(c.s.doc.model, c.s.doc.pose, c.s.view.methods[0]);
-         for (const auto& v : c.viewports) {
+         for (const auto& v : c.ui.viewports) {
            const glm::mat4 vp = c.s.camera.camera().projection(v.size.x / std::max(v.size.y, 1.0f)) * c.s.camera.camera().view();
            for (int k = 0; k < 8; ++k) {
              const glm::vec4 p = vp * glm::vec4((k & 1) ? b.max.x : b.min.x, (k & 2) ? b.max.y : b.min.y,

@@ -9,6 +9,9 @@
 #include <glm/gtc/quaternion.hpp>
 
 #include "app/file_listing.h"
+#include "app/viewport_rect.h"
+#include "core/paint/influences.h"
+#include "core/rig/pose.h"
 
 namespace skin::app {
 
@@ -28,7 +31,15 @@ struct FileBrowserState {
   bool stale = true;             // re-list the folder
 };
 
+// What scripts mark to compare against later (`command mark`, `command mark-weights`).
+struct ScriptMarks {
+  Pose pose;
+  std::vector<std::vector<paint::Influences>> weights;  // per mesh primitive, per vertex
+};
+
 struct UiState {
+  std::vector<ui::ViewportRect> viewports;  // as laid out this frame
+  ScriptMarks marks;
   char jointFilter[128] = {};
   FileBrowserState browser;
   // The Euler angles shown stay as typed while the rotation is the one they produced, so

@@ -94,7 +94,7 @@ class Viewer final : public ViewerHost {
   // The window's pixels, or only the viewports' area (what the 3D views show, without the
   // panels whose text changes every frame, such as the frame time).
   Status screenshot(const std::string& path, bool viewportOnly);
-  ActionContext actionContext() { return {s_, ui_, marks_, viewports_, this}; }
+  ActionContext actionContext() { return {s_, ui_, this}; }
   void applyScriptInput();
   void updateTitle();
 
@@ -118,7 +118,6 @@ class Viewer final : public ViewerHost {
   std::vector<Recovery> recoveries_;  // autosaved weights from an earlier run
   double lastAutosave_ = 0;
   void autosaveIfDue(bool now);
-  ScriptMarks marks_;  // what `command mark` and `mark-weights` remembered
   int letterAt_[512] = {};  // the letter a physical key gives in the user's layout (0: itself)  // a script that lets the devices through (tests driving X with xdotool)
   std::vector<double> frameTimes_;
 };

@@ -5,7 +5,9 @@
 #include <algorithm>
 
 #include "app/joint_picking.h"
+#include "app/actions.h"
 #include "app/key_codes.h"
+#include "app/keymap.h"
 
 namespace skin::app {
 namespace {
@@ -233,37 +235,13 @@ void handleShortcuts(ViewerState& s, UiState& ui) {
   const ImGuiIO& io = ImGui::GetIO();
   if (io.WantCaptureKeyboard || io.WantTextInput) return;
   if (gestureActive(s)) return;  // mid-drag, keys change nothing (X/Y/Z pick the rotate axis)
-  const bool ctrl = io.KeyCtrl, shift = io.KeyShift;
-  if (ctrl && keyPressed(keys::letter('z'))) {
-    if (shift) redo(s);
-    else undo(s);
-    return;
-  }
-  if (ctrl && keyPressed(keys::letter('y'))) {
-    redo(s);
-    return;
-  }
-  if (ctrl && keyPressed(keys::letter('o'))) {
-    ui::openBrowser(ui, BrowseFor::OpenModel, ".");
-    return;
-  }
-  if (ctrl && keyPressed(keys::letter('s'))) {
-    s.saveRequested = true;
-    return;
-  }
-  if (ctrl && keyPressed(keys::letter('q'))) {
-    s.quitRequested = true;
-    return;
-  }
-  if (ctrl) return;
-  if (keyPressed(keys::letter('f'))) s.frameRequested = true;
-  if (keyPressed(keys::letter('r'))) s.tool = DragTool::Rotate;
-  if (keyPressed(keys::letter('i'))) s.tool = DragTool::Ik;
-  if (keyPressed(keys::letter('s'))) s.view.viewportCount = s.view.split() ? 1 : 2;
-  if (keyPressed(keys::letter('d'))) s.view.difference = !s.view.difference;
-  if (keyPressed(keys::letter('k'))) setKeyNow(s);
-  if (keyPressed(keys::letter('w'))) s.paintMode = !s.paintMode;
-  if (keyPressed(keys::kSpace) && currentAnimation(s)) s.player.toggle();
+  ActionContext c{s, ui, nullptr};
+  for (const KeyBinding& k : keyBindings())
+    // With Ctrl the Shift state tells bindings apart (Ctrl+Z, Ctrl+Shift+Z); letters alone ignore it.
+    if (k.ctrl == io.KeyCtrl && (!k.ctrl || k.shift == io.KeyShift) && keyPressed(k.key)) {
+      if (Status st = runAction(c, k.action, k.argument); !st) s.info = st.error().message;
+      return;
+    }
 }
 
 }  // namespace skin::app

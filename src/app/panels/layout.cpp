@@ -30,6 +30,7 @@ std::vector<ViewportRect> drawPanels(ViewerState& s, UiState& ui) {
   right = std::clamp(ui.rightWidth * ui.uiScale, 160.0f, maxSide);
   const glm::vec2 area(std::max(display.x - left - right, 1.0f), bodyH);
   const std::vector<ViewportRect> v = viewportGrid({left, menuH}, area, shownMethods(s.view));
+  ui.viewports = v;
   viewportOverlays(s, v);
   return v;
 }

@@ -4,6 +4,8 @@
 
 #include <filesystem>
 
+#include "app/actions.h"
+#include "app/keymap.h"
 #include "app/panels/panels.h"
 
 namespace skin::app::ui {
@@ -21,34 +23,27 @@ void helpWindow(UiState& ui) {
   if (!ui.showHelp) return;
   ImGui::SetNextWindowSize(ImVec2(460 * ui.uiScale, 0), ImGuiCond_FirstUseEver);
   if (ImGui::Begin("Controls", &ui.showHelp)) {
-    const char* rows[][2] = {
+    // The mouse here; the keys from the shortcut table, so the two never disagree.
+    std::vector<std::pair<std::string, std::string>> rows = {
         {"Left drag (empty space)", "orbit"},
         {"Middle drag, Shift+left drag", "pan"},
         {"Wheel", "zoom"},
-        {"F", "frame the selected joint, or the model"},
         {"Click a joint", "select it"},
         {"Left drag a joint (Rotate tool)", "rotate about the view axis"},
         {"  ... holding X, Y or Z", "about the joint's own axis"},
         {"  ... holding Alt, or mode Trackball", "trackball"},
         {"Left drag a joint (IK tool)", "drag it; its parents follow"},
-        {"R / I", "Rotate tool / IK tool"},
         {"Escape during a drag", "cancel it"},
-        {"Ctrl+Z, Ctrl+Shift+Z (Ctrl+Y)", "undo, redo"},
-        {"Space", "play / pause"},
-        {"K", "set a key at the current time"},
-        {"S / D", "split view / difference view"},
-        {"Ctrl+O", "open a model (or drop a file on the window)"},
-        {"W", "weight paint mode: left drag paints, right drag orbits"},
         {"Ctrl+click (paint mode)", "select the joint under the cursor"},
-        {"Ctrl+S", "save the model with its weights"},
     };
+    for (const auto& k : keyBindings()) rows.emplace_back(k.keys, k.help);
     if (ImGui::BeginTable("keys", 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV)) {
       for (auto& r : rows) {
         ImGui::TableNextRow();
         ImGui::TableSetColumnIndex(0);
-        ImGui::TextUnformatted(r[0]);
+        ImGui::TextUnformatted(r.first.c_str());
         ImGui::TableSetColumnIndex(1);
-        ImGui::TextUnformatted(r[1]);
+        ImGui::TextUnformatted(r.second.c_str());
       }
       ImGui::EndTable();
     }
@@ -59,6 +54,11 @@ void helpWindow(UiState& ui) {
 }  // namespace
 
 void menuBar(ViewerState& s, UiState& ui) {
+  // Menu items run the same named actions as the shortcuts and scripts.
+  ActionContext c{s, ui, nullptr};
+  auto run = [&](const char* action, const std::string& argument = "") {
+    if (Status st = runAction(c, action, argument); !st) s.info = st.error().message;
+  };
   if (ImGui::BeginMainMenuBar()) {
     if (ImGui::BeginMenu("File")) {
       if (ImGui::MenuItem("Open...", "Ctrl+O")) openBrowser(ui, BrowseFor::OpenModel, startFolder(s));
@@ -69,7 +69,7 @@ void menuBar(ViewerState& s, UiState& ui) {
       }
       if (ImGui::MenuItem("Open the candy-wrapper rig")) s.pendingOpen = ":candy_wrapper";
       ImGui::Separator();
-      if (ImGui::MenuItem("Save", "Ctrl+S")) s.saveRequested = true;
+      if (ImGui::MenuItem("Save", "Ctrl+S")) run("save");
       if (ImGui::MenuItem("Save As...")) openBrowser(ui, BrowseFor::SaveModel, startFolder(s));
       ImGui::Separator();
       if (ImGui::MenuItem("Load Pose...")) openBrowser(ui, BrowseFor::LoadPose, ".");
@@ -77,27 +77,27 @@ void menuBar(ViewerState& s, UiState& ui) {
       if (ImGui::MenuItem("Export Keys...", nullptr, false, !s.recorded.channels.empty()))
         openBrowser(ui, BrowseFor::ExportKeys, ".");
       ImGui::Separator();
-      if (ImGui::MenuItem("Quit", "Ctrl+Q")) s.quitRequested = true;
+      if (ImGui::MenuItem("Quit", "Ctrl+Q")) run("quit");
       ImGui::EndMenu();
     }
     if (ImGui::BeginMenu("Edit")) {
       std::string u = "Undo " + s.history.undoLabel(), r = "Redo " + s.history.redoLabel();
-      if (ImGui::MenuItem(u.c_str(), "Ctrl+Z", false, s.history.canUndo())) undo(s);
-      if (ImGui::MenuItem(r.c_str(), "Ctrl+Shift+Z", false, s.history.canRedo())) redo(s);
+      if (ImGui::MenuItem(u.c_str(), "Ctrl+Z", false, s.history.canUndo())) run("undo");
+      if (ImGui::MenuItem(r.c_str(), "Ctrl+Shift+Z", false, s.history.canRedo())) run("redo");
       ImGui::Separator();
-      if (ImGui::MenuItem("Reset Joint", nullptr, false, s.selected >= 0)) resetJoint(s);
-      if (ImGui::MenuItem("Reset Pose to Rest")) resetToRest(s);
-      if (ImGui::MenuItem("Reset to Bind Pose", nullptr, false, !s.doc.model.skins.empty())) resetToBind(s);
+      if (ImGui::MenuItem("Reset Joint", nullptr, false, isPosable(s, s.selected))) run("reset", "joint");
+      if (ImGui::MenuItem("Reset Pose to Rest")) run("reset", "rest");
+      if (ImGui::MenuItem("Reset to Bind Pose", nullptr, false, !s.doc.model.skins.empty())) run("reset", "bind");
       ImGui::EndMenu();
     }
     if (ImGui::BeginMenu("View")) {
-      if (ImGui::MenuItem("Single View", nullptr, s.view.viewportCount == 1)) s.view.viewportCount = 1;
-      if (ImGui::MenuItem("Split View (two methods)", "S", s.view.viewportCount == 2)) s.view.viewportCount = 2;
-      if (ImGui::MenuItem("Four Views (2x2)", nullptr, s.view.viewportCount == 4)) s.view.viewportCount = 4;
-      ImGui::MenuItem("Difference View", "D", &s.view.difference);
-      ImGui::MenuItem("Skeleton", nullptr, &s.view.skeleton);
-      ImGui::MenuItem("Grid", nullptr, &s.view.grid);
-      if (ImGui::MenuItem("Frame", "F")) s.frameRequested = true;
+      if (ImGui::MenuItem("Single View", nullptr, s.view.viewportCount == 1)) run("viewports", "1");
+      if (ImGui::MenuItem("Split View (two methods)", "S", s.view.viewportCount == 2)) run("viewports", "2");
+      if (ImGui::MenuItem("Four Views (2x2)", nullptr, s.view.viewportCount == 4)) run("viewports", "4");
+      if (ImGui::MenuItem("Difference View", "D", s.view.difference)) run("difference");
+      if (ImGui::MenuItem("Skeleton", nullptr, s.view.skeleton)) run("skeleton");
+      if (ImGui::MenuItem("Grid", nullptr, s.view.grid)) run("grid");
+      if (ImGui::MenuItem("Frame", "F")) run("frame");
       ImGui::EndMenu();
     }
     if (ImGui::BeginMenu("Help")) {

@@ -9,18 +9,10 @@
 
 #include "app/autosave.h"
 #include "app/ui_state.h"
+#include "app/viewport_rect.h"
 #include "app/viewer_state.h"
 
 namespace skin::app::ui {
-
-// One 3D viewport in window coordinates (pixels from the top left, ImGui's).
-struct ViewportRect {
-  glm::vec2 pos{0.0f}, size{0.0f};
-  Method method = Method::Lbs;
-  bool contains(glm::vec2 p) const {
-    return p.x >= pos.x && p.y >= pos.y && p.x < pos.x + size.x && p.y < pos.y + size.y;
-  }
-};
 
 // The viewports of `methods` in `area`: one, two side by side, or a 2x2 grid.
 std::vector<ViewportRect> viewportGrid(glm::vec2 origin, glm::vec2 area, const std::vector<Method>& methods);

@@ -1,0 +1,28 @@
+#include "app/keymap.h"
+
+#include "app/key_codes.h"
+
+namespace skin::app {
+
+const std::vector<KeyBinding>& keyBindings() {
+  using keys::letter;
+  static const std::vector<KeyBinding> table = {
+      {letter('z'), true, false, "undo", "", "Ctrl+Z", "undo"},
+      {letter('z'), true, true, "redo", "", "Ctrl+Shift+Z", "redo"},
+      {letter('y'), true, false, "redo", "", "Ctrl+Y", "redo"},
+      {letter('o'), true, false, "browse", "open", "Ctrl+O", "open a model (or drop a file on the window)"},
+      {letter('s'), true, false, "save", "", "Ctrl+S", "save the model with its weights"},
+      {letter('q'), true, false, "quit", "", "Ctrl+Q", "quit (asks about unsaved edits)"},
+      {letter('f'), false, false, "frame", "", "F", "frame the selected joint, or the model"},
+      {letter('r'), false, false, "tool", "rotate", "R", "the Rotate tool"},
+      {letter('i'), false, false, "tool", "ik", "I", "the IK tool"},
+      {letter('s'), false, false, "split", "", "S", "split view (two methods side by side)"},
+      {letter('d'), false, false, "difference", "", "D", "difference view between two methods"},
+      {letter('k'), false, false, "key", "", "K", "set a key at the current time"},
+      {letter('w'), false, false, "paint", "", "W", "weight paint mode: left drag paints, right drag orbits"},
+      {keys::kSpace, false, false, "toggle-play", "", "Space", "play / pause"},
+  };
+  return table;
+}
+
+}  // namespace skin::app
