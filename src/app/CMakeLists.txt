@@ -30,6 +30,7 @@ add_library(skin_app STATIC
   draw_settings.cpp
   actions.cpp
   keymap.cpp
+  file_requests.cpp
   queries.cpp
   viewer_state.cpp
   paint_session.cpp

@@ -22,6 +22,7 @@
 #include "app/actions.h"
 #include "app/autosave.h"
 #include "app/draw_settings.h"
+#include "app/file_requests.h"
 #include "app/key_codes.h"
 #include "app/panels/panels.h"
 #include "app/script_runner.h"
@@ -384,38 +385,9 @@ void Viewer::frame(float dt) {
   }
   framedViewports_ = viewports_.size();
   framedAspect_ = aspect;
-  if (!s_.pendingOpen.empty()) {
-    const std::string path = s_.pendingOpen;
-    s_.pendingOpen.clear();
-    // Unsaved pose edits: ask first (scripts meet the same question; `command open` skips it).
-    if (unsavedEdits(s_) && !s_.discardConfirmed) {
-      s_.openAfterConfirm = path;
-      ui_.confirmQuit = true;
-    } else {
-      if (s_.discardConfirmed) removeAutosaveOf(s_.path);
-      s_.discardConfirmed = false;
-      open(path);
-    }
-  }
-  // Saving: Ctrl+S over the model's own file (Save As for the built-in rig), or the dialog's choice.
-  if (s_.saveRequested) {
-    s_.saveRequested = false;
-    if (s_.path.empty()) ui::openBrowser(ui_, BrowseFor::SaveModel, ".");
-    else if (Status st = saveModel(s_, s_.path); !st) s_.error = st.error().message;
-    else removeAutosaveOf(s_.path);
-  }
-  if (!s_.saveAsPath.empty()) {
-    const std::string path = s_.saveAsPath;
-    s_.saveAsPath.clear();
-    const std::string before = s_.path;
-    if (Status st = saveModel(s_, path); !st) s_.error = st.error().message;
-    else {
-      removeAutosaveOf(before);
-      // A recovered copy, now saved where it belongs, is not offered again.
-      if (before.rfind(autosaveFolder(), 0) == 0) removeRecovery({before, "", ""});
-      s_.settings.addRecent(std::filesystem::absolute(path).lexically_normal().string());
-      updateTitle();
-    }
+  {
+    ActionContext c = actionContext();
+    if (carryOutFileRequests(c)) updateTitle();
   }
   s_.painter->poll(s_);  // automatic weights that finished on their thread
   autosaveIfDue(false);
