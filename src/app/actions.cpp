@@ -412,13 +412,11 @@ std::vector<Action> makeActions() {
          c.s.painter->floodFill(c.s, nullptr, c.s.paint.brush.value);
          return Ok{};
        }},
-      {"autoweights", "envelope|heat|bbw", "compute weights from the skeleton (a worker thread)", true,
+      {"autoweights", weights::autoWeightsMethodIds(), "compute weights from the skeleton (a worker thread)", true,
        [](C& c, A a) -> Status {
-         if (Status st = choose<AutoMethod>(
-                 {{"envelope", AutoMethod::Envelope}, {"heat", AutoMethod::Heat}, {"bbw", AutoMethod::Bbw}}, a,
-                 "autoweights", c.s.paint.autoMethod);
-             !st)
-           return st;
+         const weights::AutoWeightsMethod* m = weights::findAutoWeightsMethod(a);
+         if (!m) return Error{"autoweights needs " + weights::autoWeightsMethodIds(", ")};
+         c.s.paint.autoMethod = AutoMethod(*m);
          c.s.painter->startAutoWeights(c.s);
          return Ok{};
        }},

@@ -4,14 +4,11 @@
 
 namespace skin::app {
 
-const char* autoMethodName(AutoMethod m) {
-  switch (m) {
-    case AutoMethod::Envelope: return "Envelope";
-    case AutoMethod::Heat: return "Bone heat";
-    case AutoMethod::Bbw: return "Bounded biharmonic";
-  }
-  return "";
-}
+const AutoMethod AutoMethod::Envelope{*weights::findAutoWeightsMethod("envelope")};
+const AutoMethod AutoMethod::Heat{*weights::findAutoWeightsMethod("heat")};
+const AutoMethod AutoMethod::Bbw{*weights::findAutoWeightsMethod("bbw")};
+
+const char* autoMethodName(AutoMethod m) { return m->label.c_str(); }
 
 AutoWeightsJob::AutoWeightsJob(AutoMethod method, std::vector<weights::Bone> bones, std::map<Key, Primitive> primitives,
                                int maxInfluences, std::vector<weights::Envelope> envelopes)
@@ -33,16 +30,8 @@ void AutoWeightsJob::run() {
       progress_.store((static_cast<float>(index) + share) / static_cast<float>(count));
       return !cancel_.load();
     };
-    weights::WeightResult r;
-    switch (method_) {
-      case AutoMethod::Envelope:
-        r = weights::envelopeWeights(bones_, envelopes_.size() == bones_.size() ? envelopes_
-                                                                                : weights::defaultEnvelopes(bones_, prim.positions),
-                                     prim.positions, maxInfluences_);
-        break;
-      case AutoMethod::Heat: r = weights::heatWeights(prim, bones_, maxInfluences_, progress); break;
-      case AutoMethod::Bbw: r = weights::bbwWeights(prim, bones_, maxInfluences_, progress); break;
-    }
+    // Envelopes: the given ones, or (none given) each primitive's defaults.
+    weights::WeightResult r = method_->compute(prim, bones_, envelopes_, maxInfluences_, progress);
     for (const auto& note : r.notes)
       notes_.push_back("meshes[" + std::to_string(key.first) + "].primitives[" + std::to_string(key.second) + "]: " + note);
     if (cancel_.load()) break;

@@ -14,10 +14,23 @@
 #include "core/model.h"
 #include "core/paint/influences.h"
 #include "core/weights/envelope.h"
+#include "core/weights/methods.h"
 
 namespace skin::app {
 
-enum class AutoMethod { Envelope, Heat, Bbw };
+// An entry of the automatic-weight table (core/weights/methods.h), cheap to copy and compare.
+class AutoMethod {
+ public:
+  explicit AutoMethod(const weights::AutoWeightsMethod& m) : m_(&m) {}
+  const weights::AutoWeightsMethod* operator->() const { return m_; }
+  bool operator==(const AutoMethod& o) const { return m_ == o.m_; }
+  bool operator!=(const AutoMethod& o) const { return m_ != o.m_; }
+  // The table's entries by id, for the code and tests that mean exactly them.
+  static const AutoMethod Envelope, Heat, Bbw;
+
+ private:
+  const weights::AutoWeightsMethod* m_;
+};
 const char* autoMethodName(AutoMethod m);
 
 class AutoWeightsJob {

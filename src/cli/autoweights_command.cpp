@@ -1,4 +1,4 @@
-// `skinlab autoweights MODEL --method envelope|heat [--skin N] [--max-influences K] -o OUT`:
+// `skinlab autoweights MODEL --method envelope|heat|bbw [--skin N] [--max-influences K] -o OUT`:
 // initial skinning weights computed from the skeleton and the mesh, saved with everything else
 // the file holds.
 #include <cstdio>
@@ -11,27 +11,41 @@
 #include "core/gltf/save_edited.h"
 #include "core/skinning/skin_model.h"
 #include "core/util/text.h"
-#include "core/weights/bbw.h"
+#include "core/weights/methods.h"
 
 namespace skin::cli {
 namespace {
 
-const char* kAutoweightsHelp =
-    "usage: skinlab autoweights MODEL --method envelope|heat|bbw [--skin N] [--max-influences K]\n"
-    "                           [--force] -o OUT.glb|OUT.gltf\n"
-    "  Computes skinning weights for every primitive skin N (default 0) deforms, from its bones\n"
-    "  (joint to child; see the README): envelope (capsules with default radii from the mesh) or\n"
-    "  heat (bone heat, Baran and Popovic 2007) or bbw (bounded biharmonic weights on the surface,\n"
-    "  Jacobson et al. 2011). Keeps the K largest influences (default 4).\n"
-    "  Progress goes to stderr; OUT is replaced only with --force, MODEL never.\n";
+std::string autoweightsHelp() {
+  std::string methods;
+  for (const auto& m : weights::autoWeightsMethods()) methods += "    " + m.id + ": " + m.description + "\n";
+  return "usage: skinlab autoweights MODEL --method " + weights::autoWeightsMethodIds() +
+         " [--skin N] [--max-influences K]\n"
+         "                           [--force] -o OUT.glb|OUT.gltf\n"
+         "  Computes skinning weights for every primitive skin N (default 0) deforms, from its bones\n"
+         "  (joint to child; see the README), with one of:\n" +
+         methods +
+         "  Keeps the K largest influences (default 4).\n"
+         "  Progress goes to stderr; OUT is replaced only with --force, MODEL never.\n";
+}
+
+// "envelope, heat or bbw"
+std::string methodChoices() {
+  const auto& t = weights::autoWeightsMethods();
+  std::string s;
+  for (size_t i = 0; i < t.size(); ++i) s += (i == 0 ? "" : i + 1 == t.size() ? " or " : ", ") + t[i].id;
+  return s;
+}
 
 }  // namespace
 
 int runAutoweights(int argc, char** argv) {
+  const std::string help = autoweightsHelp();
+  const char* kAutoweightsHelp = help.c_str();
   if (wantsHelp(argc, argv)) return std::cout << kAutoweightsHelp, 0;
   std::string error;
   auto args = parseArgs(argc, argv, 2,
-                        {{"--method", true, "envelope|heat|bbw"},
+                        {{"--method", true, weights::autoWeightsMethodIds()},
                          {"--skin", true, "N"},
                          {"--max-influences", true, "K"},
                          {"--force", false, ""},
@@ -41,8 +55,8 @@ int runAutoweights(int argc, char** argv) {
   if (args->positional.size() != 1) return usageError("autoweights", "expected one MODEL (.gltf or .glb)", kAutoweightsHelp);
   if (!args->has("--output")) return usageError("autoweights", "missing -o OUT.glb", kAutoweightsHelp);
   const std::string method = args->get("--method").value_or("");
-  if (method != "envelope" && method != "heat" && method != "bbw")
-    return usageError("autoweights", "--method '" + method + "': expected envelope, heat or bbw", kAutoweightsHelp);
+  const weights::AutoWeightsMethod* chosen = weights::findAutoWeightsMethod(method);
+  if (!chosen) return usageError("autoweights", "--method '" + method + "': expected " + methodChoices(), kAutoweightsHelp);
   int skinIndex = 0, k = 4;
   if (auto v = args->get("--skin"); v && !parseIndex(*v, skinIndex))
     return usageError("autoweights", "--skin '" + *v + "': expected a skin index", kAutoweightsHelp);
@@ -64,25 +78,21 @@ int runAutoweights(int argc, char** argv) {
   const auto primitives = skinnedPrimitives(*model, skinIndex);
   if (primitives.empty()) return std::cerr << "error: " << in << ": skin " << skinIndex << " deforms no primitive\n", 1;
   // One set of default radii for the whole skin, as the viewer has.
-  const auto envelopes = method == "envelope" ? weights::skinDefaultEnvelopes(*model, skinIndex, bones)
-                                              : std::vector<weights::Envelope>{};
+  const auto envelopes = chosen->usesEnvelopes ? weights::skinDefaultEnvelopes(*model, skinIndex, bones)
+                                               : std::vector<weights::Envelope>{};
   size_t done = 0, vertices = 0;
   for (const auto& [m, p] : primitives) {
     Primitive& prim = model->meshes[m].primitives[p];
-    weights::WeightResult result;
     const std::string where = "meshes[" + std::to_string(m) + "].primitives[" + std::to_string(p) + "]";
-    if (method == "envelope") {
-      result = weights::envelopeWeights(bones, envelopes, prim.positions, k);
-    } else {
-      auto progress = [&](float share) {
-        std::fprintf(stderr, "\r%s: %s %3.0f%% (primitive %zu of %zu)", method.c_str(), where.c_str(), 100.0f * share,
-                     done + 1, primitives.size());
-        return true;
-      };
-      if (method == "heat") result = weights::heatWeights(prim, bones, k, progress);
-      else result = weights::bbwWeights(prim, bones, k, progress);
-      std::fprintf(stderr, "\n");
-    }
+    bool reported = false;
+    auto progress = [&](float share) {
+      std::fprintf(stderr, "\r%s: %s %3.0f%% (primitive %zu of %zu)", method.c_str(), where.c_str(), 100.0f * share,
+                   done + 1, primitives.size());
+      reported = true;
+      return true;
+    };
+    const weights::WeightResult result = chosen->compute(prim, bones, envelopes, k, progress);
+    if (reported) std::fprintf(stderr, "\n");
     for (const auto& note : result.notes) std::cerr << "note: " << where << ": " << note << "\n";
     for (size_t v = 0; v < prim.vertexCount(); ++v) paint::write(prim, v, result.weights[v]);
     vertices += prim.vertexCount();

@@ -13,6 +13,7 @@
 #include "core/model_info.h"
 #include "core/rig/generate.h"
 #include "core/skinning/skin_model.h"
+#include "core/weights/methods.h"
 #include "core/util/text.h"
 
 namespace skin::cli {
@@ -81,7 +82,8 @@ void printUsage() {
                "  render MODEL -o OUT.png    a GPU-skinned picture, headless (see render --help)\n"
                "                             --method one of those, or several: " << methodIds(",") << "\n"
                "  weights MODEL -o OUT.glb   smooth, normalize, prune, limit weights (see weights --help)\n"
-               "  autoweights MODEL --method envelope|heat -o OUT.glb   weights from the skeleton\n"
+               "  autoweights MODEL -o OUT.glb  weights from the skeleton (see autoweights --help)\n"
+               "                             --method " << weights::autoWeightsMethodIds() << "\n"
                "  make-rigs [--output-dir D] write the project's own test rigs\n";
 }
 

@@ -124,7 +124,7 @@ void viewportOverlays(ViewerState& s, const std::vector<ViewportRect>& viewports
     }
   }
   // Envelopes: the selected bone's inner and outer capsules, placed where its joint is posed.
-  if (s.paintMode && s.paint.autoMethod == AutoMethod::Envelope && s.selected >= 0) {
+  if (s.paintMode && s.paint.autoMethod->usesEnvelopes && s.selected >= 0) {
     const int skin = activeSkin(s);
     const int j = skin >= 0 ? skinSlotOf(s.doc.model.skins[skin], s.selected) : -1;
     if (j >= 0) {

@@ -110,8 +110,6 @@ void paintSection(ViewerState& s, UiState& ui) {
   ImGui::SliderInt("##limit", &p.limitTo, 1, 8);
   ImGui::Separator();
   // Automatic weights, computed off the UI thread; one undo step when they land.
-  const char* methods[] = {"Envelope", "Bone heat", "Bounded biharmonic"};
-  int method = static_cast<int>(p.autoMethod);
   if (const AutoWeightsJob* job = s.painter->job()) {
     ImGui::ProgressBar(job->progress(), ImVec2(-80 * (ImGui::GetFontSize() / 13.0f), 0),
                        (std::string(autoMethodName(job->method())) + "...").c_str());
@@ -119,7 +117,11 @@ void paintSection(ViewerState& s, UiState& ui) {
     if (ImGui::Button("Cancel")) s.painter->cancelAutoWeights();
   } else {
     ImGui::SetNextItemWidth(150 * (ImGui::GetFontSize() / 13.0f));
-    if (ImGui::Combo("##automethod", &method, methods, 3)) p.autoMethod = static_cast<AutoMethod>(method);
+    if (ImGui::BeginCombo("##automethod", p.autoMethod->label.c_str())) {
+      for (const auto& m : weights::autoWeightsMethods())
+        if (ImGui::Selectable(m.label.c_str(), AutoMethod(m) == p.autoMethod)) p.autoMethod = AutoMethod(m);
+      ImGui::EndCombo();
+    }
     ImGui::SameLine();
     if (ImGui::Button("Compute weights")) s.painter->startAutoWeights(s);
     rememberWidget(ui, "compute");
@@ -150,7 +152,7 @@ void paintSection(ViewerState& s, UiState& ui) {
           ImGui::EndCombo();
         }
       }
-      if (p.autoMethod == AutoMethod::Envelope) {
+      if (p.autoMethod->usesEnvelopes) {
         const auto b = s.painter->bones(s);
         auto env = s.painter->envelopes(s, b);
         if (j < static_cast<int>(env.size())) {
