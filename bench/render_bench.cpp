@@ -4,6 +4,7 @@
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
+#include <optional>
 
 #include "core/gltf/import.h"
 #include "core/mesh/bounds.h"
@@ -31,7 +32,8 @@ render::Context& context() {
   return *c;
 }
 
-void renderFrames(benchmark::State& state, const std::string& path, int mode) {
+// `method` null: unskinned (meshes stay in bind space), the baseline.
+void renderFrames(benchmark::State& state, const std::string& path, std::optional<Method> method) {
   context();
   Warnings w;
   auto model = importGltf(path, w);
@@ -39,13 +41,13 @@ void renderFrames(benchmark::State& state, const std::string& path, int mode) {
   auto gpu = render::GpuModel::upload(*model, w);
   auto renderer = render::Renderer::create();
   if (!gpu || !renderer) return state.SkipWithError("GPU upload or shaders failed");
-  // At the bind pose all three modes draw the same picture (for a single-skin model), so the
+  // At the bind pose every mode draws the same picture (for a single-skin model), so the
   // rows differ by the vertex work of skinning and not by how many pixels the pose covers,
   // which dominates on a software rasterizer.
   Pose pose = model->skins.empty() ? restPose(*model) : bindPose(*model, 0);
   render::DrawSettings s;
-  s.skinning = mode != 0;
-  s.method = mode == 2 ? Method::Dqs : Method::Lbs;
+  s.skinning = method.has_value();
+  if (method) s.method = *method;
   render::Camera cam = render::frame(posedBounds(*model, pose, Method::Lbs), 30, 15, float(kWidth) / kHeight);
   for (auto _ : state) {
     // The joint upload is part of every frame's cost, as when animating.
@@ -66,8 +68,11 @@ void registerAll() {
   std::sort(files.begin(), files.end());
   for (const auto& f : files) {
     const std::string name = fs::path(f).stem().string();
-    for (int mode : {0, 1, 2}) {
-      const char* m = mode == 0 ? "unskinned" : mode == 1 ? "lbs" : "dqs";
+    // No skinning, then every registered method.
+    std::vector<std::optional<Method>> modes{std::nullopt};
+    for (Method m : skinningMethods()) modes.emplace_back(m);
+    for (const auto& mode : modes) {
+      const std::string m = mode ? mode->id() : "unskinned";
       benchmark::RegisterBenchmark(("BM_Render/" + name + "/" + m).c_str(),
                                    [f, mode](benchmark::State& st) { renderFrames(st, f, mode); })
           ->Unit(benchmark::kMillisecond)
