@@ -4,6 +4,7 @@
 
 #include <random>
 
+#include "common/compare.h"
 #include "core/paint/brush.h"
 #include "core/paint/mesh_ops.h"
 #include "core/paint/mirror.h"
@@ -199,12 +200,12 @@ TEST(Brush, SmoothingConvergesTowardItsNeighbours) {
   for (size_t v = 0; v < p.vertexCount(); ++v)
     paint::write(p, v, p.positions[v].x > 1.0f ? Influences{{1, 1.0f}} : Influences{{0, 1.0f}});
   auto jump = [&] {  // the largest weight difference across an edge
-    float worst = 0;
+    test::Worst worst;
     for (uint32_t a = 0; a < t.points(); ++a)
       for (uint32_t b : t.neighbours[a])
-        worst = std::max(worst, std::abs(paint::weightOf(paint::read(p, t.members[a][0]), 1) -
-                                         paint::weightOf(paint::read(p, t.members[b][0]), 1)));
-    return worst;
+        worst.add(std::abs(paint::weightOf(paint::read(p, t.members[a][0]), 1) -
+                           paint::weightOf(paint::read(p, t.members[b][0]), 1)));
+    return static_cast<float>(worst.value());
   };
   const float before = jump();
   EXPECT_FLOAT_EQ(before, 1.0f);

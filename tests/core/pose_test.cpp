@@ -47,9 +47,9 @@ TEST(Pose, BindPosePutsJointsAtTheirInverseBindMatrices) {
   for (size_t j = 0; j < m->skins[0].joints.size(); ++j)
     EXPECT_LT(maxDiff(joints[j], glm::mat4(1.0f)), 1e-3f) << j;
   auto restJoints = jointMatrices(*m, 0, worldTransforms(*m, rest));
-  float moved = 0;
-  for (size_t j = 0; j < restJoints.size(); ++j) moved = std::max(moved, maxDiff(restJoints[j], glm::mat4(1.0f)));
-  EXPECT_GT(moved, 0.01f);
+  test::Worst moved;
+  for (size_t j = 0; j < restJoints.size(); ++j) moved.add(maxDiff(restJoints[j], glm::mat4(1.0f)));
+  EXPECT_GT(moved.value(), 0.01);
 }
 
 TEST(Pose, JointMatricesIgnoreTheMeshNode) {

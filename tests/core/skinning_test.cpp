@@ -6,6 +6,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "common/compare.h"
 #include "core/gltf/import.h"
 #include "core/rig/generate.h"
 #include "core/rig/pose.h"
@@ -117,18 +118,19 @@ TEST(Skinning, BindPoseReproducesRestPositions) {
     auto draws = skinnedDraws(model);
     ASSERT_FALSE(draws.empty()) << model.path;
     for (Method method : {Method::Lbs, Method::Dqs}) {
-      double worst = 0;
+      test::Worst worst;
       for (size_t i = 0; i < draws.size(); ++i) {
         Pose pose = bindPose(model, draws[i].skin);
         auto out = deformDraws(model, {draws[i]}, pose, {method, Kernel::Reference, 1});
         const Primitive& prim = model.meshes[model.nodes[draws[i].node].mesh].primitives[draws[i].primitive];
+        ASSERT_EQ(out.size(), 1u);
+        ASSERT_EQ(out[0].positions.size(), prim.vertexCount()) << model.path;
         for (size_t v = 0; v < prim.vertexCount(); ++v)
-          worst = std::max<double>(worst, glm::length(out[0].positions[v] - prim.positions[v]) /
-                                              std::max(1.0f, glm::length(prim.positions[v])));
+          worst.add(glm::length(out[0].positions[v] - prim.positions[v]) / std::max(1.0f, glm::length(prim.positions[v])));
       }
-      EXPECT_LT(worst, 1e-4) << model.path << " " << methodName(method);
+      EXPECT_LT(worst.value(), 1e-4) << model.path << " " << methodName(method);
       std::printf("[ bind pose ] %-24s %s: largest relative error %.2g\n", model.path.substr(model.path.rfind('/') + 1).c_str(),
-                  methodName(method), worst);
+                  methodName(method), worst.value());
     }
   }
 }

@@ -8,6 +8,7 @@
 #include <filesystem>
 
 #include "../core/test_paths.h"
+#include "common/compare.h"
 #include "core/anim/sample.h"
 #include "core/gltf/import.h"
 #include "core/mesh/bounds.h"
@@ -54,7 +55,7 @@ TEST_P(Agreement, GpuMatchesCpuReference) {
     const Animation& an = model->animations[a];
     for (float u : {0.2f, 0.55f, 0.9f}) cases.push_back({a, an.start + u * an.duration()});
   }
-  double worstPos = 0, worstAngle = 0;
+  test::Worst worstPos, worstAngle;
   std::string worstWhere;
   for (const Case& c : cases) {
     Pose pose = restPose(*model);
@@ -70,7 +71,10 @@ TEST_P(Agreement, GpuMatchesCpuReference) {
         ASSERT_NE(g, nullptr);
         DeformedPrimitive out;
         ASSERT_TRUE(capture->capture(**gpu, *g, method, out).ok());
+        // Every vertex the CPU skinned comes back from the GPU, and nothing else.
+        ASSERT_EQ(out.positions.size(), cpu[i].positions.size()) << "node " << draws[i].node;
         const bool normals = !cpu[i].normals.empty();
+        if (normals) ASSERT_EQ(out.normals.size(), cpu[i].normals.size()) << "node " << draws[i].node;
         for (size_t v = 0; v < out.positions.size(); ++v) {
           double d = glm::length(glm::dvec3(out.positions[v]) - glm::dvec3(cpu[i].positions[v])) / diag;
           double angle = 0;
@@ -79,21 +83,20 @@ TEST_P(Agreement, GpuMatchesCpuReference) {
             glm::dvec3 a(out.normals[v]), b(cpu[i].normals[v]);
             angle = glm::degrees(std::atan2(glm::length(glm::cross(a, b)), glm::dot(a, b)));
           }
-          if (d > worstPos) {
+          if (worstPos.add(d)) {
             worstWhere = std::string(methodName(method)) + (c.animation < 0 ? " rest" : " animation " + std::to_string(c.animation) +
                                                                                    " t=" + std::to_string(c.time)) +
                          " node " + std::to_string(draws[i].node) + " vertex " + std::to_string(v);
           }
-          worstPos = std::max(worstPos, d);
-          worstAngle = std::max(worstAngle, angle);
+          worstAngle.add(angle);
         }
       }
     }
   }
   std::printf("[ gpu vs cpu ] %-24s worst position %.2e of the size, worst normal %.4f deg (%s)\n",
-              fs::path(GetParam()).filename().c_str(), worstPos, worstAngle, worstWhere.c_str());
-  EXPECT_LE(worstPos, 1e-5) << worstWhere;
-  EXPECT_LE(worstAngle, 0.1) << worstWhere;
+              fs::path(GetParam()).filename().c_str(), worstPos.value(), worstAngle.value(), worstWhere.c_str());
+  EXPECT_LE(worstPos.value(), 1e-5) << worstWhere;
+  EXPECT_LE(worstAngle.value(), 0.1) << worstWhere;
 }
 
 INSTANTIATE_TEST_SUITE_P(Models, Agreement, ::testing::ValuesIn(models()),
