@@ -25,6 +25,8 @@ endfunction()
 skinlab_add_tests(core skin_core 120)
 skinlab_add_tests(render skin_render 300)
 skinlab_add_tests(app skin_app 120)
+# Measurements over every shared model, built optimized and unsanitized (tests/measure).
+add_subdirectory(measure)
 
 # The command line as a user runs it.
 add_test(NAME cli_bake_every_shared_model

@@ -7,30 +7,20 @@
 #include <filesystem>
 #include <set>
 
+#include "common/compare.h"
 #include "core/gltf/import.h"
 #include "core/paint/topology.h"
 #include "core/rig/generate.h"
 #include "core/skinning/skin_model.h"
 #include "core/weights/bbw.h"
+#include "weights_agreement.h"
 
 namespace skin {
 namespace {
 
 namespace fs = std::filesystem;
 
-void expectValid(const weights::WeightResult& r, size_t vertices, int k) {
-  ASSERT_EQ(r.weights.size(), vertices);
-  for (size_t v = 0; v < vertices; ++v) {
-    ASSERT_FALSE(r.weights[v].empty()) << v;
-    EXPECT_LE(static_cast<int>(r.weights[v].size()), k);
-    float sum = 0;
-    for (const auto& i : r.weights[v]) {
-      EXPECT_GE(i.weight, 0.0f);
-      sum += i.weight;
-    }
-    EXPECT_NEAR(sum, 1.0f, 1e-5f) << v;
-  }
-}
+using test::expectValid;
 
 float weightAt(const weights::WeightResult& r, size_t v, uint16_t joint) { return paint::weightOf(r.weights[v], joint); }
 
@@ -76,12 +66,11 @@ TEST_P(OnTheCandyWrapper, WeightsAreValidOwnBoneOneAndSmooth) {
   }
   // Smooth across the joint: neighbours never differ by much.
   const auto t = paint::buildTopology(p);
-  float worst = 0;
+  test::Worst worst;
   for (uint32_t a = 0; a < t.points(); ++a)
-    for (uint32_t b : t.neighbours[a])
-      worst = std::max(worst, std::abs(weightAt(r, t.members[a][0], 1) - weightAt(r, t.members[b][0], 1)));
-  EXPECT_LT(worst, 0.2f);
-  std::printf("[ %s ] candy wrapper: largest Tip-weight step across an edge %.3f\n", GetParam(), worst);
+    for (uint32_t b : t.neighbours[a]) worst.add(std::abs(weightAt(r, t.members[a][0], 1) - weightAt(r, t.members[b][0], 1)));
+  EXPECT_LT(worst.value(), 0.2);
+  std::printf("[ %s ] candy wrapper: largest Tip-weight step across an edge %.3f\n", GetParam(), worst.value());
 }
 
 INSTANTIATE_TEST_SUITE_P(Methods, OnTheCandyWrapper, ::testing::Values("envelope", "heat", "bbw"));
@@ -147,47 +136,12 @@ TEST(Heat, CanBeCancelled) {
 
 // Strip the authored weights, compute new ones, compare: the share of vertices whose dominant
 // joint agrees and the mean L1 distance between the weight vectors. Printed for the record;
-// the bar is only that every vertex of every model gets valid weights.
-TEST(Agreement, WithTheAuthoredWeightsOfEverySharedModel) {
-  std::vector<std::string> models;
-  std::error_code ec;
-  for (const auto& e : fs::recursive_directory_iterator(fs::path(SKINLAB_SHARED_DIR) / "assets", ec))
-    if (e.path().extension() == ".glb" || e.path().extension() == ".gltf") models.push_back(e.path().string());
-  std::sort(models.begin(), models.end());
-  ASSERT_GE(models.size(), 8u);
-  for (const auto& path : models) {
-    Warnings w;
-    auto m = importGltf(path, w);
-    ASSERT_TRUE(m) << path;
-    for (const char* method : {"envelope", "heat", "bbw"}) {
-      size_t vertices = 0, agree = 0;
-      double l1 = 0;
-      std::set<std::pair<int, int>> done;
-      for (const auto& d : skinnedDraws(*m)) {
-        const int mesh = m->nodes[d.node].mesh;
-        if (d.skin != 0 || !done.insert({mesh, d.primitive}).second) continue;
-        const Primitive& p = m->meshes[mesh].primitives[d.primitive];
-        const auto bones = weights::skinBones(*m, m->skins[0]);
-        weights::WeightResult r;
-        if (std::string(method) == "heat") r = weights::heatWeights(p, bones, 4);
-        else if (std::string(method) == "bbw") r = weights::bbwWeights(p, bones, 4);
-        else r = weights::envelopeWeights(bones, weights::defaultEnvelopes(bones, p.positions), p.positions, 4);
-        expectValid(r, p.vertexCount(), 4);
-        for (size_t v = 0; v < p.vertexCount(); ++v) {
-          const auto authored = paint::read(p, v);
-          if (authored.empty()) continue;
-          ++vertices;
-          agree += authored[0].joint == r.weights[v][0].joint;
-          std::set<uint16_t> joints;
-          for (const auto& i : authored) joints.insert(i.joint);
-          for (const auto& i : r.weights[v]) joints.insert(i.joint);
-          for (uint16_t j : joints) l1 += std::abs(paint::weightOf(authored, j) - paint::weightOf(r.weights[v], j));
-        }
-      }
-      if (vertices)
-        std::printf("[ %-8s ] %-24s %6zu vertices: dominant joint agrees %5.1f%%, mean L1 %.3f\n", method,
-                    fs::path(path).filename().c_str(), vertices, 100.0 * agree / vertices, l1 / vertices);
-    }
+// the bar is only that every vertex gets valid weights. Here on the small shared models; the
+// whole table (BrainStem's 34k vertices included) is tests/measure, built optimized.
+TEST(Agreement, WithTheAuthoredWeightsOfTheSmallSharedModels) {
+  for (const char* f : {"SimpleSkin/SimpleSkin.gltf", "RiggedSimple/RiggedSimple.glb", "RiggedFigure/RiggedFigure.glb"}) {
+    test::compareWithAuthoredWeights((fs::path(SKINLAB_SHARED_DIR) / "assets" / f).string());
+    if (HasFatalFailure()) return;
   }
 }
 
