@@ -192,7 +192,11 @@ Result<double> differingPixelShare(const std::string& a, const std::string& b, i
   if (!ia) return ia.error();
   auto ib = render::readPng(b);
   if (!ib) return ib.error();
-  if (ia->width != ib->width || ia->height != ib->height) return 1.0;
+  // Pictures of different sizes cannot be compared pixel for pixel: an error, so that neither
+  // `differ` nor `same` can pass on them.
+  if (ia->width != ib->width || ia->height != ib->height)
+    return Error{a + " is " + std::to_string(ia->width) + "x" + std::to_string(ia->height) + " but " + b + " is " +
+                 std::to_string(ib->width) + "x" + std::to_string(ib->height) + ": screenshots of different sizes"};
   size_t differing = 0;
   const size_t n = static_cast<size_t>(ia->width) * ia->height;
   for (size_t i = 0; i < n; ++i)

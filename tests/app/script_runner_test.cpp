@@ -168,5 +168,29 @@ TEST(ScriptRunner, ScreenshotComparisons) {
   fs::remove_all(dir);
 }
 
+// Screenshots of different sizes cannot be compared: an error, for `differ` as for `same`
+// (a resized window must not pass as "the picture changed").
+TEST(ScriptRunner, ScreenshotsOfDifferentSizesAreAnError) {
+  const fs::path dir = fs::temp_directory_path() / ("skinlab-cmp-size-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const std::string A = (dir / "a.png").string(), C = (dir / "c.png").string();
+  ASSERT_TRUE(render::writePng(render::RgbaImage(100, 100, {50, 60, 70, 255}), A));
+  ASSERT_TRUE(render::writePng(render::RgbaImage(100, 80, {250, 60, 70, 255}), C));
+  auto share = app::differingPixelShare(A, C);
+  ASSERT_FALSE(share);
+  EXPECT_NE(share.error().message.find("100x100"), std::string::npos) << share.error().message;
+  EXPECT_NE(share.error().message.find("100x80"), std::string::npos) << share.error().message;
+  Recorder rec;
+  const auto hooks = rec.hooks();
+  for (const char* verdict : {"differ", "same"}) {
+    app::ScriptRunner r(parse("compare " + A + " " + C + " " + verdict + "\n"), "t.txt");
+    while (!r.finished()) r.beginFrame(hooks);
+    EXPECT_TRUE(r.failed()) << verdict;
+    EXPECT_EQ(r.failure().rfind("t.txt:1: ", 0), 0u) << r.failure();
+    EXPECT_NE(r.failure().find("different sizes"), std::string::npos) << r.failure();
+  }
+  fs::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace skin
