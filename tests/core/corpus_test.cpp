@@ -1,7 +1,7 @@
 // The glTF validator's own test files (../shared/corpus): nothing crashes or hangs (this runs
 // under ASan and UBSan in scripts/test); every file the validator calls invalid is rejected, or
-// loads with a warning, and the message names the object the validator points at; valid files
-// load. Where skinlab is deliberately more lenient or stricter than the validator, the tables
+// loads with a warning; a refusal's error names one of the objects the validator blames (the
+// import stops at its first error), a load with warnings names every one; valid files load. Where skinlab is deliberately more lenient or stricter than the validator, the tables
 // below say so and why.
 #include <gtest/gtest.h>
 
@@ -23,10 +23,33 @@ struct CorpusFile {
   std::string codes;     // the validator's error codes
 };
 
-// Invalid per the validator, but skinlab loads them without a word, on purpose.
-const std::map<std::string, std::string> kLenient = {
+// Invalid per the validator, but skinlab loads them without a word about what the validator
+// objects to (`quiet`: no message may mention it), on purpose.
+struct Lenient {
+  std::string quiet;
+  std::string why;
+};
+const std::map<std::string, Lenient> kLenient = {
     {"test/ext/KHR_mesh_quantization/data/primitive/unexpected_extension.gltf",
-     "a KHR_mesh_quantization object on an accessor, where the extension defines none: harmless, ignored"},
+     {"KHR_mesh_quantization",
+      "a KHR_mesh_quantization object on an accessor, where the extension defines none: harmless, ignored"}},
+};
+
+// Invalid per the validator and loaded with warnings, but some objects the validator blames
+// get no word: these, and why.
+struct PartlyNamed {
+  std::set<std::string> unnamed;
+  std::string why;
+};
+const std::map<std::string, PartlyNamed> kPartlyNamed = {
+    {"test/base/data/image/invalid_data_uri_mime_type.gltf",
+     {{"images[1]"},
+      "a PNG declared as image/jpeg: the core keeps images encoded and the renderer decodes by content, so the "
+      "declared mimeType is never compared with the bytes"}},
+    {"test/base/data/mesh/invalid_indexed_attribute.gltf",
+     {{"meshes[1]"},
+      "bad attribute names inside morph targets: only POSITION, NORMAL and TANGENT targets are read, others are "
+      "skipped unread"}},
 };
 
 // Invalid per the validator and reported, but the message cannot name the object.
@@ -114,15 +137,43 @@ TEST_P(Corpus, BehavesAsTheValidatorSays) {
     EXPECT_TRUE(model.ok()) << model.error().message;
     return;
   }
-  if (kLenient.count(f.path)) return;
+  if (auto lenient = kLenient.find(f.path); lenient != kLenient.end()) {
+    EXPECT_TRUE(model.ok()) << "listed as loaded on purpose, but refused now: update kLenient: " << model.error().message;
+    for (const auto& m : messages)
+      EXPECT_EQ(m.find(lenient->second.quiet), std::string::npos) << "listed as lenient, but says so now: update kLenient: " << m;
+    return;
+  }
   ASSERT_FALSE(messages.empty()) << "invalid per the validator (" << f.codes << ") but no error or warning";
-  // Every object the validator blames should appear in some message (errors stop at the first).
-  std::set<std::string> blamed = offendingObjects(f.path);
-  bool named = blamed.empty() || kUnnamed.count(f.path);
+  const std::set<std::string> blamed = offendingObjects(f.path);
   std::string all;
   for (const auto& m : messages) all += m + "\n";
-  for (const auto& o : blamed) named |= all.find(o) != std::string::npos;
-  EXPECT_TRUE(named) << "the validator blames " << *blamed.begin() << " (" << f.codes << "); skinlab said:\n" << all;
+  if (kUnnamed.count(f.path)) {
+    for (const auto& o : blamed) EXPECT_EQ(all.find(o), std::string::npos) << o << " is named now: update kUnnamed";
+    return;
+  }
+  if (blamed.empty()) return;
+  if (!model.ok()) {
+    // The import stops at its first error: that error must name one of the objects the
+    // validator blames (and it can name only one).
+    const std::string& error = model.error().message;
+    bool named = false;
+    for (const auto& o : blamed) named = named || error.find(o) != std::string::npos;
+    std::string list;
+    for (const auto& o : blamed) list += " " + o;
+    EXPECT_TRUE(named) << "the validator blames" << list << " (" << f.codes << "); skinlab's error names none: " << error;
+    return;
+  }
+  // Loaded with warnings: nothing stopped the checks, so every blamed object gets a word (but
+  // those kPartlyNamed lists, which must still be unnamed).
+  const auto partly = kPartlyNamed.find(f.path);
+  for (const auto& o : blamed) {
+    const bool named = all.find(o) != std::string::npos;
+    if (partly != kPartlyNamed.end() && partly->second.unnamed.count(o)) {
+      EXPECT_FALSE(named) << o << " is named now: update kPartlyNamed";
+      continue;
+    }
+    EXPECT_TRUE(named) << "the validator blames " << o << " (" << f.codes << "); skinlab said:\n" << all;
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Validator, Corpus, ::testing::ValuesIn(readIndex()),
