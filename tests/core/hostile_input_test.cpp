@@ -3,6 +3,7 @@
 // load, never crash (ASan/UBSan watch in scripts/test) or hang (ctest's timeout watches).
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -45,14 +46,33 @@ TEST_F(Hostile, DeepJsonNestingIsRefused) {
   EXPECT_NE(m.error().message.find("levels deep"), std::string::npos) << m.error().message;
 }
 
-TEST_F(Hostile, DeepNodeChainLoadsInLinearTime) {
-  // 20000 nodes, each the child of the one before: quadratic walks would take minutes.
+// A file of n nodes, each the child of the one before.
+std::string nodeChain(int n) {
   std::string nodes;
-  const int n = 20000;
   for (int i = 0; i < n; ++i) nodes += (i ? "," : "") + (i + 1 < n ? R"({"children":[)" + std::to_string(i + 1) + "]}" : "{}");
-  auto m = load(write("chain.gltf", R"({"asset":{"version":"2.0"},"scenes":[{"nodes":[0]}],"nodes":[)" + nodes + "]}"));
-  ASSERT_TRUE(m.ok()) << m.error().message;
-  EXPECT_EQ(m->nodeOrder.size(), static_cast<size_t>(n));
+  return R"({"asset":{"version":"2.0"},"scenes":[{"nodes":[0]}],"nodes":[)" + nodes + "]}";
+}
+
+TEST_F(Hostile, DeepNodeChainLoadsInLinearTime) {
+  // Chains of 2000 and 20000 nodes: ten times the nodes may take about ten times as long, a
+  // quadratic walk would take a hundred. Each size's best of three runs, so that load on the
+  // machine (which only slows runs down) does not decide; the bar of 40 sits between the two.
+  auto seconds = [&](int n) {
+    const std::string path = write("chain" + std::to_string(n) + ".gltf", nodeChain(n));
+    double best = 1e9;
+    for (int run = 0; run < 3; ++run) {
+      const auto t0 = std::chrono::steady_clock::now();
+      auto m = load(path);
+      const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      EXPECT_TRUE(m.ok()) << m.error().message;
+      if (m.ok()) EXPECT_EQ(m->nodeOrder.size(), static_cast<size_t>(n));
+      best = std::min(best, s);
+    }
+    return best;
+  };
+  const double small = seconds(2000), large = seconds(20000);
+  std::printf("[ node chain ] 2000 nodes %.4f s, 20000 nodes %.4f s: %.1f times as long\n", small, large, large / small);
+  EXPECT_LT(large, 40 * small);
 }
 
 TEST_F(Hostile, HugeCountWithoutBufferViewIsRefused) {

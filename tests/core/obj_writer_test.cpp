@@ -1,9 +1,13 @@
 // The OBJ contract of `skinlab bake`, and atomic writes that never leave half a file.
 #include <gtest/gtest.h>
 
+#include <sys/resource.h>
+
+#include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <unistd.h>
 
 #include "core/mesh/obj_writer.h"
 #include "core/util/text.h"
@@ -60,22 +64,64 @@ TEST(Obj, FormatG9) {
   EXPECT_EQ(formatG9(1e-12), "1e-12");
 }
 
+std::string readAll(const fs::path& f) {
+  std::ifstream in(f, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), {});
+}
+
+size_t regularFiles(const fs::path& dir) {
+  size_t files = 0;
+  for (auto& e : fs::directory_iterator(dir)) files += e.is_regular_file();
+  return files;
+}
+
 TEST(AtomicWrite, ReplacesWholeOrNotAtAll) {
   fs::path dir = fs::temp_directory_path() / ("skinlab-atomic-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
   fs::create_directories(dir);
   fs::path f = dir / "out.obj";
   ASSERT_TRUE(writeFileAtomic(f.string(), "first\n").ok());
   ASSERT_TRUE(writeFileAtomic(f.string(), "second\n").ok());
-  std::ifstream in(f);
-  std::string s((std::istreambuf_iterator<char>(in)), {});
-  EXPECT_EQ(s, "second\n");
-  // A write that cannot happen leaves no temporary file and no partial target.
+  EXPECT_EQ(readAll(f), "second\n");
+
+  // A write that fails halfway (the file-size limit stops it after 64 KiB of 1 MiB): the target
+  // keeps its old contents whole and the partial temporary file is gone.
+  {
+    struct rlimit old {};
+    ASSERT_EQ(::getrlimit(RLIMIT_FSIZE, &old), 0);
+    struct rlimit small = old;
+    small.rlim_cur = 64 << 10;
+    auto oldHandler = std::signal(SIGXFSZ, SIG_IGN);  // write() then fails with EFBIG
+    ASSERT_EQ(::setrlimit(RLIMIT_FSIZE, &small), 0);
+    Status partial = writeFileAtomic(f.string(), std::string(1 << 20, 'x'));
+    ::setrlimit(RLIMIT_FSIZE, &old);
+    std::signal(SIGXFSZ, oldHandler);
+    ASSERT_FALSE(partial.ok());
+    EXPECT_NE(partial.error().message.find("write failed"), std::string::npos) << partial.error().message;
+    EXPECT_EQ(readAll(f), "second\n");
+    EXPECT_EQ(regularFiles(dir), 1u);
+  }
+
+  // A write whose rename cannot happen (the target is a folder that holds a file): the folder and
+  // its file are untouched and the written temporary file is gone.
+  {
+    fs::create_directories(dir / "taken.obj");
+    std::ofstream(dir / "taken.obj" / "inside") << "keep\n";
+    Status renamed = writeFileAtomic((dir / "taken.obj").string(), "data");
+    ASSERT_FALSE(renamed.ok());
+    EXPECT_NE(renamed.error().message.find("rename"), std::string::npos) << renamed.error().message;
+    EXPECT_TRUE(fs::is_directory(dir / "taken.obj"));
+    EXPECT_EQ(readAll(dir / "taken.obj" / "inside"), "keep\n");
+    EXPECT_EQ(regularFiles(dir), 1u);
+    fs::remove_all(dir / "taken.obj");
+  }
+
+  // A write into a folder that does not exist fails with the file's name and leaves nothing.
   Status bad = writeFileAtomic((dir / "missing" / "x.obj").string(), "data");
   EXPECT_FALSE(bad.ok());
   EXPECT_NE(bad.error().message.find("x.obj"), std::string::npos);
-  size_t files = 0;
-  for (auto& e : fs::directory_iterator(dir)) files += e.is_regular_file();
-  EXPECT_EQ(files, 1u);
+  EXPECT_EQ(regularFiles(dir), 1u);
+  EXPECT_EQ(readAll(f), "second\n");
   fs::remove_all(dir);
 }
 
