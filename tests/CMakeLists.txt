@@ -28,10 +28,33 @@ skinlab_add_tests(app skin_app 120)
 # Measurements over every shared model, built optimized and unsanitized (tests/measure).
 add_subdirectory(measure)
 
-# The command line as a user runs it.
-add_test(NAME cli_bake_every_shared_model
-  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/bake_all.sh $<TARGET_FILE:skinlab> ${SKINLAB_SHARED}/assets)
-set_tests_properties(cli_bake_every_shared_model PROPERTIES TIMEOUT 300)
+# The command line as a user runs it: every shared model baked at rest and through each
+# animation, one test per model and method so that each stays short under the sanitizers (the
+# whole sweep took a minute). The folder must hold its 10 model files (MANIFEST.md: 8 folders,
+# CesiumMan and SimpleSkin also as separate-file glTF): a missing or emptied folder fails
+# cli_bake_shared_assets_present even though it registers no per-model test.
+set(bake_all ${CMAKE_CURRENT_SOURCE_DIR}/cli/bake_all.sh)
+add_test(NAME cli_bake_shared_assets_present
+  COMMAND ${bake_all} $<TARGET_FILE:skinlab> ${SKINLAB_SHARED}/assets --least 10 --count-only)
+file(GLOB shared_models CONFIGURE_DEPENDS RELATIVE ${SKINLAB_SHARED}/assets
+     ${SKINLAB_SHARED}/assets/*/*.glb ${SKINLAB_SHARED}/assets/*/*.gltf ${SKINLAB_SHARED}/assets/*/glTF/*.gltf)
+foreach(model ${shared_models})
+  string(MAKE_C_IDENTIFIER "${model}" id)
+  foreach(method lbs dqs)
+    add_test(NAME cli_bake_${id}_${method}
+      COMMAND ${bake_all} $<TARGET_FILE:skinlab> ${SKINLAB_SHARED}/assets --only ${model} --method ${method})
+    set_tests_properties(cli_bake_${id}_${method} PROPERTIES TIMEOUT 300)
+  endforeach()
+endforeach()
+# ...and the script itself fails where there is nothing to bake.
+file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/cli/empty-assets)
+add_test(NAME cli_bake_all_fails_on_an_empty_folder
+  COMMAND ${bake_all} $<TARGET_FILE:skinlab> ${CMAKE_CURRENT_BINARY_DIR}/cli/empty-assets)
+add_test(NAME cli_bake_all_fails_on_a_missing_folder
+  COMMAND ${bake_all} $<TARGET_FILE:skinlab> ${CMAKE_CURRENT_BINARY_DIR}/cli/no-such-folder)
+set_tests_properties(cli_bake_all_fails_on_an_empty_folder PROPERTIES
+  PASS_REGULAR_EXPRESSION "FAIL: 0 models in .*, expected at least 1")
+set_tests_properties(cli_bake_all_fails_on_a_missing_folder PROPERTIES PASS_REGULAR_EXPRESSION "FAIL: no assets folder at ")
 add_test(NAME cli_errors COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/errors.sh $<TARGET_FILE:skinlab>)
 
 # The real window under Xvfb, driven by scripts of input events (tests/ui).
