@@ -18,3 +18,21 @@ target_compile_definitions(skinlab_paint_bench PRIVATE SKINLAB_SHARED_DIR="${SKI
 
 add_executable(skinlab_autoweights_bench autoweights_bench.cpp)
 target_link_libraries(skinlab_autoweights_bench PRIVATE skin_core benchmark::benchmark)
+
+# Each benchmark runs once, briefly, as a test (scripts/test: a Debug build under the
+# sanitizers), so that none can rot: the figures come from a Release build. Filters keep the
+# heaviest rows out (the million-vertex meshes, the reference kernels at a million vertices
+# alone take 18 s under ASan; autoweights' 100k-vertex tube); a benchmark that skips with an
+# error fails. The render benchmark uses the headless OSMesa context, as the render tests do.
+if(SKINLAB_TESTS)
+  set(smoke_skinlab_bench --benchmark_filter=V:100000/)
+  set(smoke_skinlab_render_bench "")
+  set(smoke_skinlab_viewer_bench "")
+  set(smoke_skinlab_paint_bench "")
+  set(smoke_skinlab_autoweights_bench --benchmark_filter=rings:350)
+  foreach(bench skinlab_bench skinlab_render_bench skinlab_viewer_bench skinlab_paint_bench skinlab_autoweights_bench)
+    add_test(NAME bench_smoke_${bench} COMMAND $<TARGET_FILE:${bench}> --benchmark_min_time=0.01 ${smoke_${bench}})
+    set_tests_properties(bench_smoke_${bench} PROPERTIES TIMEOUT 180 FAIL_REGULAR_EXPRESSION "ERROR OCCURRED"
+                         ENVIRONMENT SKINLAB_BENCH_BACKEND=osmesa)
+  endforeach()
+endif()
