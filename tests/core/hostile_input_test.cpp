@@ -65,7 +65,9 @@ TEST_F(Hostile, DeepNodeChainLoadsInLinearTime) {
       auto m = load(path);
       const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       EXPECT_TRUE(m.ok()) << m.error().message;
-      if (m.ok()) EXPECT_EQ(m->nodeOrder.size(), static_cast<size_t>(n));
+      if (m.ok()) {
+        EXPECT_EQ(m->nodeOrder.size(), static_cast<size_t>(n));
+      }
       best = std::min(best, s);
     }
     return best;
@@ -114,8 +116,9 @@ TEST_F(Hostile, NotAFileAtAll) {
 }
 
 // Random corruption of real files: truncations, flipped bytes, overwritten lengths. Whatever
-// loads must also skin without trouble.
-void corrupt(const std::string& source, const fs::path& dir, uint32_t seed, int rounds) {
+// loads must also skin without trouble. Rounds [first, rounds) are loaded; the earlier ones are
+// only drawn, so that one sequence of corruptions can be split over several tests.
+void corrupt(const std::string& source, const fs::path& dir, uint32_t seed, int rounds, int first = 0) {
   std::ifstream in(source, std::ios::binary);
   std::vector<char> original((std::istreambuf_iterator<char>(in)), {});
   ASSERT_FALSE(original.empty()) << source;
@@ -143,6 +146,7 @@ void corrupt(const std::string& source, const fs::path& dir, uint32_t seed, int 
         }
         break;
     }
+    if (r < first) continue;
     fs::path p = dir / ("case" + ext);
     std::ofstream(p, std::ios::binary).write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
     Warnings w;
@@ -156,13 +160,18 @@ void corrupt(const std::string& source, const fs::path& dir, uint32_t seed, int 
     for (Method method : {Method::Lbs, Method::Dqs}) deformDraws(*m, draws, restPose(*m), {method, Kernel::Fast, 1});
   }
   std::printf("[ corruption ] %s: %d of %d corrupted copies still loaded\n", fs::path(source).filename().c_str(), loaded,
-              rounds);
+              rounds - first);
 }
 
 TEST_F(Hostile, CorruptedGlbNeverCrashes) { corrupt(test::assetsDir() + "/RiggedSimple/RiggedSimple.glb", dir, 1, 400); }
 TEST_F(Hostile, CorruptedGltfNeverCrashes) { corrupt(test::assetsDir() + "/SimpleSkin/SimpleSkin.gltf", dir, 2, 400); }
+// The same 120 corruptions of the morph rig in two halves (as one test, 23 s of its 120 s under
+// ASan with ctest -j2: too close to a third with another build beside it).
 TEST_F(Hostile, CorruptedMorphRigNeverCrashes) {
-  corrupt(test::assetsDir() + "/RobotExpressive/RobotExpressive.glb", dir, 3, 120);
+  corrupt(test::assetsDir() + "/RobotExpressive/RobotExpressive.glb", dir, 3, 60);
+}
+TEST_F(Hostile, CorruptedMorphRigNeverCrashesSecondHalf) {
+  corrupt(test::assetsDir() + "/RobotExpressive/RobotExpressive.glb", dir, 3, 120, 60);
 }
 
 }  // namespace

@@ -85,27 +85,37 @@ void expectSame(const Model& a, const Model& b) {
   }
 }
 
-TEST(SaveEdited, EverySharedModelRoundTripsAsGlbAndGltf) {
-  const auto models = sharedModels();
-  ASSERT_GE(models.size(), 9u);
+// Every shared model, one test each (as one test, 23 s of its 120 s under ASan with ctest -j2:
+// too close to a third with another build beside it).
+TEST(SaveEdited, EverySharedModelIsThere) { ASSERT_GE(sharedModels().size(), 9u); }
+
+class SaveEditedModel : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(SaveEditedModel, RoundTripsAsGlbAndGltf) {
+  const std::string& path = GetParam();
   const fs::path dir = scratch();
-  for (const auto& path : models) {
-    SCOPED_TRACE(path);
-    const Model original = load(path);
-    for (const char* ext : {".glb", ".gltf"}) {
-      const std::string out = (dir / (fs::path(path).stem().string() + ext)).string();
-      ASSERT_TRUE(saveEdited(path, original, out)) << out;
-      expectSame(original, load(out));
-      if (std::string(ext) == ".gltf") {
-        // Saved elsewhere, it must not lean on files beside the source.
-        std::ifstream in(out);
-        std::string text((std::istreambuf_iterator<char>(in)), {});
-        EXPECT_EQ(text.find("\"uri\": \"" + fs::path(path).stem().string()), std::string::npos);
-      }
+  const Model original = load(path);
+  for (const char* ext : {".glb", ".gltf"}) {
+    const std::string out = (dir / (fs::path(path).stem().string() + ext)).string();
+    ASSERT_TRUE(saveEdited(path, original, out)) << out;
+    expectSame(original, load(out));
+    if (std::string(ext) == ".gltf") {
+      // Saved elsewhere, it must not lean on files beside the source.
+      std::ifstream in(out);
+      std::string text((std::istreambuf_iterator<char>(in)), {});
+      EXPECT_EQ(text.find("\"uri\": \"" + fs::path(path).stem().string()), std::string::npos);
     }
   }
   fs::remove_all(dir);
 }
+
+INSTANTIATE_TEST_SUITE_P(EverySharedModel, SaveEditedModel, ::testing::ValuesIn(sharedModels()),
+                         [](const ::testing::TestParamInfo<std::string>& info) {
+                           std::string n = fs::path(info.param).filename().string() + "_" + std::to_string(info.index);
+                           for (char& ch : n)
+                             if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+                           return n;
+                         });
 
 TEST(SaveEdited, ExtrasAndUnknownExtensionsStay) {
   const fs::path dir = scratch();
