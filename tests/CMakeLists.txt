@@ -56,6 +56,7 @@ set_tests_properties(cli_bake_all_fails_on_an_empty_folder PROPERTIES
   PASS_REGULAR_EXPRESSION "FAIL: 0 models in .*, expected at least 1")
 set_tests_properties(cli_bake_all_fails_on_a_missing_folder PROPERTIES PASS_REGULAR_EXPRESSION "FAIL: no assets folder at ")
 add_test(NAME cli_errors COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/errors.sh $<TARGET_FILE:skinlab>)
+set_tests_properties(cli_errors PROPERTIES TIMEOUT 120)
 
 # The real window under Xvfb, driven by scripts of input events (tests/ui).
 foreach(ui candy_wrapper shared_model ik_and_files paint autoweights)
