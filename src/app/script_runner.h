@@ -71,8 +71,8 @@ class ScriptRunner {
   int frames_ = 0;
 };
 
-// Share of pixels whose channels differ by more than `tolerance` (0-255) between two images
-// of the same size; 1 when the sizes differ or a file cannot be read.
+// Share of pixels whose channels differ by more than `tolerance` (0-255) between two images of
+// the same size; an error (naming both sizes) when the sizes differ or a file cannot be read.
 Result<double> differingPixelShare(const std::string& a, const std::string& b, int tolerance = 8);
 
 }  // namespace skin::app

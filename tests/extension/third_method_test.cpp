@@ -16,6 +16,7 @@
 
 #include <unistd.h>
 
+#include "../common/compare.h"
 #include "../core/test_paths.h"
 #include "../render/gl_test_context.h"
 #include "app/panels/panels.h"
@@ -124,15 +125,16 @@ TEST(ThirdMethod, BakeWritesItsDeformation) {
   // Rigid pieces keep every vertex at the cylinder's radius, where LBS pinches the middle to
   // the axis: the twist is visible in the file.
   const auto lbs = deformDraws(m, draws, pose, {Method::Lbs, Kernel::Reference, 1});
-  float worst = 0, lbsNarrowest = 1e9f, rigidNarrowest = 1e9f;
+  test::Worst worst;
+  float lbsNarrowest = 1e9f, rigidNarrowest = 1e9f;
   for (size_t v = 0; v < baked.size(); ++v) {
-    worst = std::max(worst, glm::length(baked[v] - cpu[0].positions[v]));
+    worst.add(glm::length(baked[v] - cpu[0].positions[v]));
     const glm::vec3& r = m.meshes[0].primitives[0].positions[v];
     if (std::abs(glm::length(glm::vec2(r.y, r.z)) - CandyWrapperShape::kRadius) > 1e-4f) continue;  // caps
     rigidNarrowest = std::min(rigidNarrowest, glm::length(glm::vec2(baked[v].y, baked[v].z)));
     lbsNarrowest = std::min(lbsNarrowest, glm::length(glm::vec2(lbs[0].positions[v].y, lbs[0].positions[v].z)));
   }
-  EXPECT_LT(worst, 1e-6f);
+  EXPECT_LT(worst.value(), 1e-6);
   EXPECT_NEAR(rigidNarrowest, CandyWrapperShape::kRadius, 1e-3f);
   EXPECT_LT(lbsNarrowest, 0.2f * CandyWrapperShape::kRadius);
 }
@@ -153,8 +155,7 @@ TEST(ThirdMethod, GpuCaptureAgreesWithItsCpuKernel) {
     const auto draws = skinnedDraws(*model);
     const auto cpu = deformDraws(*model, draws, pose, {rigid(), Kernel::Reference, 1});
     const float size = posedBounds(*model, restPose(*model), Method::Lbs).diagonal();
-    size_t compared = 0;
-    float worst = 0;
+    test::Worst worst;
     for (size_t i = 0; i < draws.size(); ++i) {
       const render::GpuDraw* g = nullptr;
       for (const auto& d : (*gpu)->draws())
@@ -163,14 +164,10 @@ TEST(ThirdMethod, GpuCaptureAgreesWithItsCpuKernel) {
       DeformedPrimitive out;
       ASSERT_TRUE(capture->capture(**gpu, *g, rigid(), out).ok());
       ASSERT_EQ(out.positions.size(), cpu[i].positions.size());
-      for (size_t v = 0; v < out.positions.size(); ++v) {
-        const float d = glm::length(out.positions[v] - cpu[i].positions[v]);
-        worst = std::isnan(d) ? INFINITY : std::max(worst, d);
-        ++compared;
-      }
+      for (size_t v = 0; v < out.positions.size(); ++v) worst.add(glm::length(out.positions[v] - cpu[i].positions[v]));
     }
-    EXPECT_GT(compared, 0u);
-    EXPECT_LT(worst, 1e-5f * size) << path;
+    EXPECT_GT(worst.count(), 0u);
+    EXPECT_LT(worst.value(), 1e-5 * size) << path;
     // And it is not LBS: the capture differs from LBS somewhere by far more than the tolerance.
     const auto lbs = deformDraws(*model, draws, pose, {Method::Lbs, Kernel::Reference, 1});
     float apart = 0;
