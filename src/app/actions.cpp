@@ -8,6 +8,8 @@
 #include <map>
 #include <sstream>
 
+#include "app/autosave.h"
+#include "app/file_requests.h"
 #include "app/viewport_input.h"
 #include "render/tonemap.h"
 
@@ -94,7 +96,8 @@ std::vector<Action> makeActions() {
        }},
       {"frame", "", "frame the selected joint, or the model", false,
        [](C& c, A) -> Status {
-         c.s.frameRequested = true;
+         const auto& v = c.ui.viewports;
+         frameView(c.s, v.empty() ? 1.0f : v[0].size.x / std::max(v[0].size.y, 1.0f));
          return Ok{};
        }},
       // Methods and views.
@@ -249,12 +252,30 @@ std::vector<Action> makeActions() {
        [](C& c, A a) { return savePoseFile(c.s, a, false); }},
       {"loadpose", "PATH", "read a pose", true, [](C& c, A a) { return loadPoseFile(c.s, a); }},
       // Files and the window.
-      {"open", "PATH", "open a model (the error stays in the viewer)", false,
+      {"open", "PATH", "open a model now, unsaved edits or not (the error stays in the viewer)", false,
        [](C& c, A a) -> Status {
-         if (Status st = needsHost(c, "open"); !st) return st;
          c.host->openModel(a);
          return Ok{};
-       }},
+       },
+       true},
+      {"open-asking", "PATH", "open a model, asking first about unsaved edits (menus, the browser, a drop)", false,
+       [](C& c, A a) -> Status {
+         if (!unsavedEdits(c.s)) {
+           c.host->openModel(a);
+         } else {
+           c.ui.askDiscard = true;
+           c.ui.discardThenOpen = a;
+         }
+         return Ok{};
+       },
+       true},
+      {"discard-and-open", "PATH", "drop the unsaved edits (and their autosave) and open a model", false,
+       [](C& c, A a) -> Status {
+         removeAutosaveOf(c.s.path);
+         c.host->openModel(a);
+         return Ok{};
+       },
+       true},
       {"drop", "PATH", "as a file dropped on the window", false,
        [](C& c, A a) -> Status {
          if (Status st = needsHost(c, "drop"); !st) return st;
@@ -274,17 +295,31 @@ std::vector<Action> makeActions() {
          ui::openBrowser(c.ui, purpose, ".");
          return Ok{};
        }},
-      {"save", "[PATH]", "write the model (Save), or Save As PATH", false,
+      {"save", "[PATH]", "write the model (Save; Save As for the built-in rig), or Save As PATH", false,
        [](C& c, A a) -> Status {
-         if (a.empty()) c.s.saveRequested = true;
-         else c.s.saveAsPath = a;  // as the Save As dialog does (it has asked about replacing)
+         // PATH as the Save As dialog gives it: it has asked about replacing.
+         if (a.empty()) saveDocument(c.s, c.ui);
+         else saveDocumentAs(c.s, a);
          return Ok{};
        }},
       {"quit", "", "quit (asks about unsaved edits first)", false,
        [](C& c, A) -> Status {
-         c.s.quitRequested = true;
+         if (!c.host->asksBeforeQuitting() || !unsavedEdits(c.s)) {
+           c.host->quit();
+         } else {
+           c.ui.askDiscard = true;
+           c.ui.discardThenOpen.clear();
+         }
          return Ok{};
-       }},
+       },
+       true},
+      {"discard-and-quit", "", "drop the unsaved edits (and their autosave) and quit", false,
+       [](C& c, A) -> Status {
+         removeAutosaveOf(c.s.path);
+         c.host->quit();
+         return Ok{};
+       },
+       true},
       {"close-window", "", "close the window as a user would (asks about unsaved edits)", false,
        [](C& c, A) -> Status {
          if (Status st = needsHost(c, "close-window"); !st) return st;
@@ -456,7 +491,26 @@ const Action* findAction(const std::string& name) {
 Status runAction(ActionContext& c, const std::string& name, const std::string& argument) {
   const Action* a = findAction(name);
   if (!a) return Error{"unknown command '" + name + "'"};
+  if (a->needsWindow && !c.host) return Error{name + " needs the viewer's window"};
   return a->apply(c, argument);
+}
+
+Status requestAction(ActionContext& c, const std::string& name, const std::string& argument) {
+  const Action* a = findAction(name);
+  if (!a) return Error{"unknown command '" + name + "'"};
+  if (a->needsWindow && !c.host) {
+    c.s.deferred.push_back({name, argument});
+    return Ok{};
+  }
+  return a->apply(c, argument);
+}
+
+void runDeferredActions(ActionContext& c) {
+  // Taken first: an action may queue another (it then runs next frame).
+  const auto queued = std::move(c.s.deferred);
+  c.s.deferred.clear();
+  for (const auto& d : queued)
+    if (Status st = runAction(c, d.action, d.argument); !st) c.s.error = st.error().message;
 }
 
 }  // namespace skin::app

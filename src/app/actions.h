@@ -20,6 +20,8 @@ class ViewerHost {
  public:
   virtual ~ViewerHost() = default;
   virtual bool openModel(const std::string& path) = 0;  // the error stays in the state
+  virtual void quit() = 0;                               // ends the viewer after this frame
+  virtual bool asksBeforeQuitting() const = 0;           // false for a script's own quit
   virtual void dropFile(const std::string& path) = 0;   // as a file dropped on the window
   virtual void closeWindow() = 0;                       // as the window's close button
   virtual void autosaveNow() = 0;
@@ -41,12 +43,18 @@ struct Action {
   std::string help;
   bool undoable;         // records one step in the history when it changes something
   std::function<Status(ActionContext&, const std::string& argument)> apply;
+  bool needsWindow = false;  // needs the host: asked for without one, it waits for the frame loop
 };
 
 const std::vector<Action>& actions();
 const Action* findAction(const std::string& name);
 // Runs an action by name; an unknown name or a bad argument is an error naming what was expected.
 Status runAction(ActionContext& c, const std::string& name, const std::string& argument = "");
+// What panels and shortcuts call: runs the action now, or (one that needs the window, asked
+// for without it) queues it in s.deferred for the frame loop.
+Status requestAction(ActionContext& c, const std::string& name, const std::string& argument = "");
+// The frame loop: runs what was queued, in order.
+void runDeferredActions(ActionContext& c);
 
 struct Query {
   std::string name;      // "selected"; `weight:JOINT:VERTEX` is the query "weight" with "JOINT:VERTEX"

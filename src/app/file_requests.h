@@ -1,12 +1,14 @@
 #pragma once
-// Opening and saving as the panels ask for them (File menu, Ctrl+S, the dialogs, a dropped
-// file): an open with unsaved edits asks first, Save without a file is Save As, a save clears
-// the autosaved copy and a recovered copy once it is saved where it belongs.
-#include "app/actions.h"
+// Saving the document as the panels and actions ask for it: Save over the model's own file
+// (Save As for the built-in rig), Save As elsewhere; both clear the autosaved copy, and a
+// recovered copy once it is saved where it belongs.
+#include "app/ui_state.h"
+#include "app/viewer_state.h"
 
 namespace skin::app {
 
-// Carries out the open and save requests in the state; true when the document's file changed.
-bool carryOutFileRequests(ActionContext& c);
+void saveDocument(ViewerState& s, UiState& ui);
+// `path` as the Save As dialog gives it: it has asked about replacing.
+void saveDocumentAs(ViewerState& s, const std::string& path);
 
 }  // namespace skin::app

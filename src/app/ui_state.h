@@ -50,7 +50,10 @@ struct UiState {
   float leftWidth = 250, rightWidth = 330;  // panel widths (pixels, before the UI scale)
   float uiScale = 1.0f;
   bool showHelp = false;
-  bool confirmQuit = false;
+  // The question "discard unsaved edits?" open: before opening `discardThenOpen`, or quitting
+  // when it is empty.
+  bool askDiscard = false;
+  std::string discardThenOpen;
   std::string prompt = "none";  // the message popup showing: none, error, discard, recover
   bool offerRecovery = false;    // autosaved weights were found at start
   bool scrollTreeToSelection = false;

@@ -73,6 +73,9 @@ class Viewer final : public ViewerHost {
 
   // What the actions need of the window.
   bool openModel(const std::string& path) override { return open(path); }
+  void quit() override { quitNow_ = true; }
+  // A script's own quit ends the run; a window close (real, or a script's close-window) asks.
+  bool asksBeforeQuitting() const override { return !script_ || closeRequested_; }
   void dropFile(const std::string& path) override { g_dropped.push_back(path); }
   void closeWindow() override {
     closeRequested_ = true;
@@ -115,6 +118,8 @@ class Viewer final : public ViewerHost {
   float framedAspect_ = 1.0f;
   bool realInput_ = false;
   bool closeRequested_ = false;  // the script asked to close the window as a user would
+  bool quitNow_ = false;         // the quit action ran: the loop ends after this frame
+  std::string shownTitle_;
   std::string lastRenderError_;
   std::vector<Recovery> recoveries_;  // autosaved weights from an earlier run
   double lastAutosave_ = 0;
@@ -160,6 +165,7 @@ bool Viewer::open(const std::string& path) {
 }
 
 void Viewer::updateTitle() {
+  shownTitle_ = s_.displayName;
   if (window_) glfwSetWindowTitle(window_, ("skinlab - " + s_.displayName).c_str());
 }
 
@@ -264,17 +270,10 @@ int Viewer::run() {
     glfwPollEvents();
     if (glfwWindowShouldClose(window_)) {
       glfwSetWindowShouldClose(window_, GLFW_FALSE);
-      s_.quitRequested = true;
+      ActionContext c = actionContext();
+      runAction(c, "quit");  // asks first about unsaved edits
     }
-    if (s_.quitRequested) {
-      s_.quitRequested = false;
-      // A script's `quit` ends the run; a window close (real, or a script's close-window)
-      // with unsaved pose edits asks first.
-      const bool asked = script_ && !closeRequested_;
-      if (s_.discardConfirmed) removeAutosaveOf(s_.path);  // the user chose to drop the edits
-      if (asked || s_.discardConfirmed || !unsavedEdits(s_)) break;
-      ui_.confirmQuit = true;
-    }
+    if (quitNow_) break;
     const auto now = std::chrono::steady_clock::now();
     const double seconds = std::chrono::duration<double>(now - last).count();
     last = now;
@@ -346,10 +345,10 @@ void Viewer::frame(float dt) {
     };
     script_->beginFrame(hooks);
   }
-  for (auto& f : g_dropped) {
-    if (s_.pendingOpen.empty()) s_.pendingOpen = f;  // several files: the first one opens
+  if (!g_dropped.empty()) {
+    s_.deferred.push_back({"open-asking", g_dropped.front()});  // several files: the first one opens
+    g_dropped.clear();
   }
-  g_dropped.clear();
 
   ImGui_ImplOpenGL3_NewFrame();
   ImGui_ImplGlfw_NewFrame();
@@ -378,17 +377,18 @@ void Viewer::frame(float dt) {
     Bounds b = posedBounds(s_.doc.model, s_.doc.pose, s_.view.methods[0]);
     s_.camera.keepFraming(b.empty() ? s_.restBounds : b, framedAspect_, aspect);
   }
-  if (!framedOnce_ || s_.frameRequested) {
-    frameView(s_, aspect, !framedOnce_);
+  if (!framedOnce_) {
+    frameView(s_, aspect, true);  // a new model: the whole of it
     framedOnce_ = true;
-    s_.frameRequested = false;
   }
   framedViewports_ = viewports_.size();
   framedAspect_ = aspect;
   {
+    // What the panels and shortcuts asked of the window: opening, quitting.
     ActionContext c = actionContext();
-    if (carryOutFileRequests(c)) updateTitle();
+    runDeferredActions(c);
   }
+  if (shownTitle_ != s_.displayName) updateTitle();
   s_.painter->poll(s_);  // automatic weights that finished on their thread
   autosaveIfDue(false);
   ui::recoveryPopup(s_, ui_, recoveries_, [&](const std::string& copy) { open(copy); });

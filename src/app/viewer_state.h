@@ -119,14 +119,12 @@ struct ViewerState : ModelState {
   std::string info;
   float frameMs = 0;
 
-  // Requests the GL side carries out at the start of the next frame.
-  std::string pendingOpen;
-  bool frameRequested = false;  // F
-  bool quitRequested = false;
-  bool saveRequested = false;     // Ctrl+S: write the model (Save As when it has no file yet)
-  std::string saveAsPath;         // Save As chosen in the dialog
-  bool discardConfirmed = false;  // the user agreed to drop unsaved pose edits (quit, open)
-  std::string openAfterConfirm;   // a model to open once the user agrees
+  // Actions that need the window (opening a model, quitting), asked for where there is none
+  // (a panel, a shortcut): the frame loop runs them by name once the panels are drawn.
+  struct Deferred {
+    std::string action, argument;
+  };
+  std::vector<Deferred> deferred;
 
   Settings settings;
 

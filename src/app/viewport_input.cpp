@@ -239,7 +239,7 @@ void handleShortcuts(ViewerState& s, UiState& ui) {
   for (const KeyBinding& k : keyBindings())
     // With Ctrl the Shift state tells bindings apart (Ctrl+Z, Ctrl+Shift+Z); letters alone ignore it.
     if (k.ctrl == io.KeyCtrl && (!k.ctrl || k.shift == io.KeyShift) && keyPressed(k.key)) {
-      if (Status st = runAction(c, k.action, k.argument); !st) s.info = st.error().message;
+      if (Status st = requestAction(c, k.action, k.argument); !st) s.info = st.error().message;
       return;
     }
 }

@@ -148,7 +148,7 @@ void exerciseEveryPanel(app::ViewerState& s) {
   s.error = "model.glb: something went wrong";
   imgui.frame(s, ui);
   ui.showHelp = true;
-  ui.confirmQuit = true;
+  ui.askDiscard = true;
   imgui.frame(s, ui);
   imgui.frame(s, ui);
 }

@@ -6,6 +6,8 @@
 #include <cstring>
 #include <filesystem>
 
+#include "app/actions.h"
+#include "app/file_requests.h"
 #include "app/panels/panels.h"
 
 namespace skin::app::ui {
@@ -37,24 +39,26 @@ void setFolder(FileBrowserState& b, const std::string& folder) {
 }
 
 // Carries the chosen file out; returns true when the dialog may close.
-bool accept(ViewerState& s, FileBrowserState& b, const std::string& path, bool confirmed) {
+bool accept(ViewerState& s, UiState& ui, FileBrowserState& b, const std::string& path, bool confirmed) {
   switch (b.purpose) {
-    case BrowseFor::OpenModel:
-      s.pendingOpen = path;
+    case BrowseFor::OpenModel: {
+      ActionContext c{s, ui, nullptr};
+      requestAction(c, "open-asking", path);  // the window opens it after the panels are drawn
       return true;
+    }
     case BrowseFor::LoadPose:
       if (Status st = loadPoseFile(s, path); !st) s.error = st.error().message;
       return true;
     case BrowseFor::SaveModel: {
       const auto ext = std::filesystem::path(path).extension();
-      if (ext != ".glb" && ext != ".gltf") return accept(s, b, path + ".glb", confirmed);
+      if (ext != ".glb" && ext != ".gltf") return accept(s, ui, b, path + ".glb", confirmed);
       std::error_code ec;
       if (!confirmed && std::filesystem::exists(path, ec)) {
         b.confirmOverwrite = path;
         b.askReplace = true;
         return false;
       }
-      s.saveAsPath = path;  // the viewer writes it (it knows the source file)
+      saveDocumentAs(s, path);
       return true;
     }
     case BrowseFor::SavePose:
@@ -66,7 +70,7 @@ bool accept(ViewerState& s, FileBrowserState& b, const std::string& path, bool c
           s.error = path + ": poses and keys are saved as .json files";
           return true;
         }
-        return accept(s, b, withJson, confirmed);
+        return accept(s, ui, b, withJson, confirmed);
       }
       std::error_code ec;
       if (!confirmed && std::filesystem::exists(path, ec)) {
@@ -186,7 +190,7 @@ void fileBrowser(ViewerState& s, UiState& ui) {
   if (ImGui::Button("Cancel", ImVec2(90 * ui.uiScale, 0))) done = true;
   // Escape cancels, as in any dialog (unless the replace question is up: it answers that).
   if (b.confirmOverwrite.empty() && ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape), false)) done = true;
-  if (!chosen.empty()) done = accept(s, b, chosen, false);
+  if (!chosen.empty()) done = accept(s, ui, b, chosen, false);
 
   if (b.askReplace) {
     ImGui::OpenPopup("Replace file?");
@@ -196,7 +200,7 @@ void fileBrowser(ViewerState& s, UiState& ui) {
     ImGui::Text("%s already exists.", b.confirmOverwrite.c_str());
     ImGui::Text("Replace it?");
     if (ImGui::Button("Replace")) {
-      done = accept(s, b, b.confirmOverwrite, true);
+      done = accept(s, ui, b, b.confirmOverwrite, true);
       b.confirmOverwrite.clear();
       ImGui::CloseCurrentPopup();
     }

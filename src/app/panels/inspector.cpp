@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include "app/panels/panels.h"
+#include "app/viewport_input.h"
 #include "core/math/euler.h"
 #include "render/tonemap.h"
 
@@ -259,7 +260,7 @@ void compareSection(ViewerState& s, UiState& ui) {
   }
 }
 
-void viewSection(ViewerState& s) {
+void viewSection(ViewerState& s, UiState& ui) {
   ImGui::SliderFloat("Exposure", &s.view.exposure, 0.1f, 4.0f, "%.2f", ImGuiSliderFlags_Logarithmic);
   const auto& tonemaps = render::tonemapOperators();
   const int current = std::max(render::findTonemap(s.view.tonemap), 0);
@@ -278,7 +279,7 @@ void viewSection(ViewerState& s) {
   ImGui::SameLine();
   ImGui::Checkbox("Anti-aliasing", &s.view.antialias);
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("4x multisampling; off draws faster on software GL (llvmpipe)");
-  if (ImGui::Button("Frame (F)")) s.frameRequested = true;
+  if (ImGui::Button("Frame (F)")) frameView(s, ui.viewports.empty() ? 1.0f : ui.viewports[0].size.x / std::max(ui.viewports[0].size.y, 1.0f));
 }
 
 void inspectorPanel(ViewerState& s, UiState& ui, glm::vec2 pos, glm::vec2 size) {
@@ -301,7 +302,7 @@ void inspectorPanel(ViewerState& s, UiState& ui, glm::vec2 pos, glm::vec2 size) 
       s.comparisonWanted = true;
       compareSection(s, ui);
     }
-    if (ImGui::CollapsingHeader("View")) viewSection(s);
+    if (ImGui::CollapsingHeader("View")) viewSection(s, ui);
     if (ImGui::CollapsingHeader("Model")) {
       const Model& m = s.doc.model;
       ImGui::TextWrapped("%s", s.path.empty() ? s.displayName.c_str() : s.path.c_str());

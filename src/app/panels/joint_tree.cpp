@@ -7,6 +7,7 @@
 #include <cctype>
 #include <set>
 
+#include "app/actions.h"
 #include "app/panels/panels.h"
 
 namespace skin::app::ui {
@@ -46,7 +47,8 @@ void nodeRow(TreeContext& t, int node, int depth) {
     if (ImGui::MenuItem("Select")) select(t.s, node);
     if (ImGui::MenuItem("Frame", "F")) {
       select(t.s, node);
-      t.s.frameRequested = true;
+      ActionContext c{t.s, t.ui, nullptr};
+      requestAction(c, "frame");
     }
     if (ImGui::MenuItem("Reset joint")) {
       select(t.s, node);

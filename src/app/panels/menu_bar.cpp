@@ -57,17 +57,17 @@ void menuBar(ViewerState& s, UiState& ui) {
   // Menu items run the same named actions as the shortcuts and scripts.
   ActionContext c{s, ui, nullptr};
   auto run = [&](const char* action, const std::string& argument = "") {
-    if (Status st = runAction(c, action, argument); !st) s.info = st.error().message;
+    if (Status st = requestAction(c, action, argument); !st) s.info = st.error().message;
   };
   if (ImGui::BeginMainMenuBar()) {
     if (ImGui::BeginMenu("File")) {
       if (ImGui::MenuItem("Open...", "Ctrl+O")) openBrowser(ui, BrowseFor::OpenModel, startFolder(s));
       if (ImGui::BeginMenu("Open Recent", !s.settings.recentFiles.empty())) {
         for (const auto& f : s.settings.recentFiles)
-          if (ImGui::MenuItem(f.c_str())) s.pendingOpen = f;
+          if (ImGui::MenuItem(f.c_str())) run("open-asking", f);
         ImGui::EndMenu();
       }
-      if (ImGui::MenuItem("Open the candy-wrapper rig")) s.pendingOpen = ":candy_wrapper";
+      if (ImGui::MenuItem("Open the candy-wrapper rig")) run("open-asking", ":candy_wrapper");
       ImGui::Separator();
       if (ImGui::MenuItem("Save", "Ctrl+S")) run("save");
       if (ImGui::MenuItem("Save As...")) openBrowser(ui, BrowseFor::SaveModel, startFolder(s));

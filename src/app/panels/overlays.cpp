@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "app/actions.h"
 #include "app/panels/panels.h"
 #include "app/viewport_input.h"
 
@@ -210,29 +211,29 @@ void messagePopups(ViewerState& s, UiState& ui) {
     }
     ImGui::EndPopup();
   }
-  if (ui.confirmQuit && !anyOpen && s.error.empty()) {
+  if (ui.askDiscard && !anyOpen && s.error.empty()) {
     ImGui::OpenPopup("Discard unsaved edits?");
-    ui.confirmQuit = false;
+    ui.askDiscard = false;
   }
   if (ImGui::BeginPopupModal("Discard unsaved edits?", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
     // Every kind of unsaved edit, each with where it would be saved.
     if (s.weightsModified) ImGui::BulletText("The weights have edits that are not saved (File > Save).");
     if (s.poseEditsUnsaved) ImGui::BulletText("The pose has edits that are not saved (File > Save Pose).");
-    const bool opening = !s.openAfterConfirm.empty();
-    if (opening) ImGui::Text("Open %s and drop them?", s.openAfterConfirm.c_str());
+    const bool opening = !ui.discardThenOpen.empty();
+    if (opening) ImGui::Text("Open %s and drop them?", ui.discardThenOpen.c_str());
     else ImGui::Text("Quit and drop them?");
     ui.prompt = "discard";
     if (ImGui::Button(opening ? "Open" : "Quit")) {
-      s.discardConfirmed = true;
-      if (opening) s.pendingOpen = s.openAfterConfirm;
-      else s.quitRequested = true;
-      s.openAfterConfirm.clear();
+      ActionContext c{s, ui, nullptr};
+      if (opening) requestAction(c, "discard-and-open", ui.discardThenOpen);
+      else requestAction(c, "discard-and-quit");
+      ui.discardThenOpen.clear();
       ImGui::CloseCurrentPopup();
     }
     rememberWidget(ui, "discard");
     ImGui::SameLine();
     if (ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape), false)) {
-      s.openAfterConfirm.clear();
+      ui.discardThenOpen.clear();
       ImGui::CloseCurrentPopup();
     }
     rememberWidget(ui, "keep");

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 
+#include "app/file_requests.h"
 #include "app/panels/panels.h"
 
 namespace skin::app::ui {
@@ -173,7 +174,7 @@ void paintSection(ViewerState& s, UiState& ui) {
   }
   for (const auto& note : s.painter->autoNotes()) ImGui::TextWrapped("%s", note.c_str());
   ImGui::Separator();
-  if (ImGui::Button("Save (Ctrl+S)")) s.saveRequested = true;
+  if (ImGui::Button("Save (Ctrl+S)")) saveDocument(s, ui);
   ImGui::SameLine();
   if (ImGui::Button("Save As...")) openBrowser(ui, BrowseFor::SaveModel, ".");
   if (s.weightsModified) {

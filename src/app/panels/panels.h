@@ -27,7 +27,7 @@ void jointSection(ViewerState& s, UiState& ui);
 void toolSection(ViewerState& s, UiState& ui);
 void animationSection(ViewerState& s, UiState& ui);
 void compareSection(ViewerState& s, UiState& ui);
-void viewSection(ViewerState& s);
+void viewSection(ViewerState& s, UiState& ui);
 void paintSection(ViewerState& s, UiState& ui);
 void statusBar(ViewerState& s, glm::vec2 pos, glm::vec2 size);
 void fileBrowser(ViewerState& s, UiState& ui);
