@@ -29,6 +29,7 @@ add_library(skin_app STATIC
   view_options.cpp
   draw_settings.cpp
   actions.cpp
+  painting_actions.cpp
   keymap.cpp
   file_requests.cpp
   queries.cpp

@@ -8,6 +8,7 @@
 #include <map>
 #include <sstream>
 
+#include "app/action_arguments.h"
 #include "app/autosave.h"
 #include "app/file_requests.h"
 #include "app/viewport_input.h"
@@ -16,57 +17,7 @@
 namespace skin::app {
 namespace {
 
-bool parseOnOff(const std::string& a, bool current) {
-  if (a == "on" || a == "true" || a == "1") return true;
-  if (a == "off" || a == "false" || a == "0") return false;
-  return !current;  // no argument: toggle
-}
-
-bool number(const std::string& a, float& out) {
-  char* end = nullptr;
-  out = std::strtof(a.c_str(), &end);
-  return !a.empty() && *end == 0 && std::isfinite(out);
-}
-
-Status needsHost(const ActionContext& c, const std::string& name) {
-  if (c.host) return Ok{};
-  return Error{name + " needs the viewer's window"};
-}
-
-// A choice among named values: `what` names the action in the error.
-template <class T>
-Status choose(const std::map<std::string, T>& values, const std::string& a, const std::string& what, T& out) {
-  auto it = values.find(a);
-  if (it != values.end()) {
-    out = it->second;
-    return Ok{};
-  }
-  std::string names;
-  for (const auto& [k, v] : values) names += (names.empty() ? "" : ", ") + k;
-  return Error{what + " needs one of " + names};
-}
-
-Status methodArgument(const std::string& a, const std::string& what, Method& out) {
-  if (auto m = findMethod(a)) {
-    out = *m;
-    return Ok{};
-  }
-  return Error{what + " needs a method: " + methodChoices()};
-}
-
-Status skinSlot(const ActionContext& c, const std::string& joint, uint16_t& slot) {
-  const int node = findNode(c.s, joint), skin = activeSkin(c.s);
-  if (node < 0 || skin < 0) return Error{"no joint '" + joint + "'"};
-  const int j = skinSlotOf(c.s.doc.model.skins[skin], node);
-  if (j < 0) return Error{"'" + joint + "' is not a joint of the skin"};
-  slot = static_cast<uint16_t>(j);
-  return Ok{};
-}
-
-Status toggle(bool& flag, const std::string& a) {
-  flag = parseOnOff(a, flag);
-  return Ok{};
-}
+using namespace args;
 
 std::vector<Action> makeActions() {
   using C = ActionContext;
@@ -377,108 +328,17 @@ std::vector<Action> makeActions() {
            }
          return Ok{};
        }},
-      // Weight painting.
-      {"paint", "[on|off]", "weight paint mode", false,
-       [](C& c, A a) -> Status {
-         const bool was = c.s.paintMode;
-         c.s.paintMode = parseOnOff(a, c.s.paintMode);
-         if (was && !c.s.paintMode) c.s.painter->endStroke(c.s);
-         return Ok{};
-       }},
-      {"brush", "add|subtract|set|smooth", "the brush", false,
-       [](C& c, A a) {
-         return choose<paint::BrushMode>({{"add", paint::BrushMode::Add},
-                                          {"subtract", paint::BrushMode::Subtract},
-                                          {"set", paint::BrushMode::Set},
-                                          {"smooth", paint::BrushMode::Smooth}},
-                                         a, "brush", c.s.paint.brush.mode);
-       }},
-      {"strength", "S", "brush strength (0 to 1)", false,
-       [](C& c, A a) -> Status {
-         float f = 0;
-         if (!number(a, f) || f < 0) return Error{"strength needs a number"};
-         c.s.paint.brush.strength = std::min(f, 1.0f);
-         return Ok{};
-       }},
-      {"radius", "PX", "brush radius in screen pixels", false,
-       [](C& c, A a) -> Status {
-         float f = 0;
-         if (!number(a, f) || f < 0) return Error{"radius needs a number"};
-         c.s.paint.radiusPixels = f;
-         return Ok{};
-       }},
-      {"weight", "W", "the weight Set and the fill paint toward", false,
-       [](C& c, A a) -> Status {
-         float f = 0;
-         if (!number(a, f) || f < 0) return Error{"weight needs a number"};
-         c.s.paint.brush.value = std::min(f, 1.0f);
-         return Ok{};
-       }},
-      {"mirror", "[on|off]", "X-mirror painting", false, [](C& c, A a) { return toggle(c.s.paint.mirror, a); }},
-      {"lock", "JOINT", "lock a joint's weights", false,
-       [](C& c, A a) -> Status {
-         uint16_t slot = 0;
-         if (Status st = skinSlot(c, a, slot); !st) return st;
-         c.s.paint.rules.locked.insert(slot);
-         return Ok{};
-       }},
-      {"unlock", "JOINT", "unlock a joint's weights", false,
-       [](C& c, A a) -> Status {
-         uint16_t slot = 0;
-         if (Status st = skinSlot(c, a, slot); !st) return st;
-         c.s.paint.rules.locked.erase(slot);
-         return Ok{};
-       }},
-      {"weights-op", "normalize|prune|smooth|limit", "a whole-mesh weight operation", true,
-       [](C& c, A a) -> Status {
-         PaintSession::Operation op{};
-         if (Status st = choose<PaintSession::Operation>({{"normalize", PaintSession::Operation::Normalize},
-                                                          {"prune", PaintSession::Operation::Prune},
-                                                          {"smooth", PaintSession::Operation::Smooth},
-                                                          {"limit", PaintSession::Operation::Limit}},
-                                                         a, "weights-op", op);
-             !st)
-           return st;
-         c.s.painter->applyToAll(c.s, op);
-         return Ok{};
-       }},
-      {"fill", "", "fill the selected joint's weight over the whole mesh", true,
-       [](C& c, A) -> Status {
-         c.s.painter->floodFill(c.s, nullptr, c.s.paint.brush.value);
-         return Ok{};
-       }},
-      {"autoweights", weights::autoWeightsMethodIds(), "compute weights from the skeleton (a worker thread)", true,
-       [](C& c, A a) -> Status {
-         const weights::AutoWeightsMethod* m = weights::findAutoWeightsMethod(a);
-         if (!m) return Error{"autoweights needs " + weights::autoWeightsMethodIds(", ")};
-         c.s.paint.autoMethod = AutoMethod(*m);
-         c.s.painter->startAutoWeights(c.s);
-         return Ok{};
-       }},
-      {"cancel-autoweights", "", "cancel the automatic weights being computed", false,
-       [](C& c, A) -> Status {
-         c.s.painter->cancelAutoWeights();
-         return Ok{};
-       }},
-      {"envelope", "JOINT INNER OUTER", "a bone's envelope radii", false,
-       [](C& c, A a) -> Status {
-         std::istringstream in(a);
-         std::string joint;
-         float inner = 0, outer = 0;
-         if (!(in >> joint >> inner >> outer) || inner < 0 || outer < inner)
-           return Error{"envelope needs JOINT INNER OUTER"};
-         uint16_t slot = 0;
-         if (Status st = skinSlot(c, joint, slot); !st) return st;
-         c.s.paint.envelopes[slot] = {inner, outer};
-         return Ok{};
-       }},
   };
 }
 
 }  // namespace
 
 const std::vector<Action>& actions() {
-  static const std::vector<Action> table = makeActions();
+  static const std::vector<Action> table = [] {
+    std::vector<Action> all = makeActions();
+    for (auto& a : paintingActions()) all.push_back(std::move(a));
+    return all;
+  }();
   return table;
 }
 

@@ -1,0 +1,112 @@
+// The weight-painting entries of the viewer's action table.
+#include <sstream>
+
+#include "app/action_arguments.h"
+#include "core/weights/methods.h"
+
+namespace skin::app {
+
+using namespace args;
+
+std::vector<Action> paintingActions() {
+  using C = ActionContext;
+  using A = const std::string&;
+  return {
+      {"paint", "[on|off]", "weight paint mode", false,
+       [](C& c, A a) -> Status {
+         const bool was = c.s.paintMode;
+         c.s.paintMode = parseOnOff(a, c.s.paintMode);
+         if (was && !c.s.paintMode) c.s.painter->endStroke(c.s);
+         return Ok{};
+       }},
+      {"brush", "add|subtract|set|smooth", "the brush", false,
+       [](C& c, A a) {
+         return choose<paint::BrushMode>({{"add", paint::BrushMode::Add},
+                                          {"subtract", paint::BrushMode::Subtract},
+                                          {"set", paint::BrushMode::Set},
+                                          {"smooth", paint::BrushMode::Smooth}},
+                                         a, "brush", c.s.paint.brush.mode);
+       }},
+      {"strength", "S", "brush strength (0 to 1)", false,
+       [](C& c, A a) -> Status {
+         float f = 0;
+         if (!number(a, f) || f < 0) return Error{"strength needs a number"};
+         c.s.paint.brush.strength = std::min(f, 1.0f);
+         return Ok{};
+       }},
+      {"radius", "PX", "brush radius in screen pixels", false,
+       [](C& c, A a) -> Status {
+         float f = 0;
+         if (!number(a, f) || f < 0) return Error{"radius needs a number"};
+         c.s.paint.radiusPixels = f;
+         return Ok{};
+       }},
+      {"weight", "W", "the weight Set and the fill paint toward", false,
+       [](C& c, A a) -> Status {
+         float f = 0;
+         if (!number(a, f) || f < 0) return Error{"weight needs a number"};
+         c.s.paint.brush.value = std::min(f, 1.0f);
+         return Ok{};
+       }},
+      {"mirror", "[on|off]", "X-mirror painting", false, [](C& c, A a) { return toggle(c.s.paint.mirror, a); }},
+      {"lock", "JOINT", "lock a joint's weights", false,
+       [](C& c, A a) -> Status {
+         uint16_t slot = 0;
+         if (Status st = skinSlot(c, a, slot); !st) return st;
+         c.s.paint.rules.locked.insert(slot);
+         return Ok{};
+       }},
+      {"unlock", "JOINT", "unlock a joint's weights", false,
+       [](C& c, A a) -> Status {
+         uint16_t slot = 0;
+         if (Status st = skinSlot(c, a, slot); !st) return st;
+         c.s.paint.rules.locked.erase(slot);
+         return Ok{};
+       }},
+      {"weights-op", "normalize|prune|smooth|limit", "a whole-mesh weight operation", true,
+       [](C& c, A a) -> Status {
+         PaintSession::Operation op{};
+         if (Status st = choose<PaintSession::Operation>({{"normalize", PaintSession::Operation::Normalize},
+                                                          {"prune", PaintSession::Operation::Prune},
+                                                          {"smooth", PaintSession::Operation::Smooth},
+                                                          {"limit", PaintSession::Operation::Limit}},
+                                                         a, "weights-op", op);
+             !st)
+           return st;
+         c.s.painter->applyToAll(c.s, op);
+         return Ok{};
+       }},
+      {"fill", "", "fill the selected joint's weight over the whole mesh", true,
+       [](C& c, A) -> Status {
+         c.s.painter->floodFill(c.s, nullptr, c.s.paint.brush.value);
+         return Ok{};
+       }},
+      {"autoweights", weights::autoWeightsMethodIds(), "compute weights from the skeleton (a worker thread)", true,
+       [](C& c, A a) -> Status {
+         const weights::AutoWeightsMethod* m = weights::findAutoWeightsMethod(a);
+         if (!m) return Error{"autoweights needs " + weights::autoWeightsMethodIds(", ")};
+         c.s.paint.autoMethod = AutoMethod(*m);
+         c.s.painter->startAutoWeights(c.s);
+         return Ok{};
+       }},
+      {"cancel-autoweights", "", "cancel the automatic weights being computed", false,
+       [](C& c, A) -> Status {
+         c.s.painter->cancelAutoWeights();
+         return Ok{};
+       }},
+      {"envelope", "JOINT INNER OUTER", "a bone's envelope radii", false,
+       [](C& c, A a) -> Status {
+         std::istringstream in(a);
+         std::string joint;
+         float inner = 0, outer = 0;
+         if (!(in >> joint >> inner >> outer) || inner < 0 || outer < inner)
+           return Error{"envelope needs JOINT INNER OUTER"};
+         uint16_t slot = 0;
+         if (Status st = skinSlot(c, joint, slot); !st) return st;
+         c.s.paint.envelopes[slot] = {inner, outer};
+         return Ok{};
+       }},
+  };
+}
+
+}  // namespace skin::app
