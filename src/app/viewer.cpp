@@ -398,7 +398,7 @@ void Viewer::frame(float dt) {
   s_.doc.touched.clear();
   // The GPU mirrors the document: joint data when the pose or the weights changed, the touched
   // weight ranges above, the methods' per-vertex data when the weights changed.
-  if (s_.doc.changes.since(Change::Weights, gpuSeen_)) gpu_->invalidateMethodData(s_.doc.model);
+  if (s_.doc.changes.since(Change::Weights, gpuSeen_)) gpu_->invalidateMethodData();
   gpu_->prepareMethods(s_.doc.model, measuredMethods(s_.view));
   if (s_.doc.changes.anySince(gpuSeen_)) {
     gpu_->update(s_.doc.model, s_.doc.pose, measuredMethods(s_.view));

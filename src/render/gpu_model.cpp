@@ -182,6 +182,10 @@ void GpuModel::update(const Model& model, const Pose& pose, const std::vector<Me
 void GpuModel::prepareMethods(const Model& model, const std::vector<Method>& methods) {
   for (Method m : methods) {
     if (!m->precompute) continue;
+    if (skinnedStale_) {
+      skinned_ = skinnedDraws(model);
+      skinnedStale_ = false;
+    }
     for (size_t i = 0; i < draws_.size(); ++i) {
       const GpuDraw& d = draws_[i];
       if (d.skinned < 0 || methodBuffers_.count({m, static_cast<int>(i)})) continue;
@@ -213,10 +217,18 @@ void GpuModel::bindMethodData(GLuint program, const GpuDraw& draw, const std::ve
   glActiveTexture(GL_TEXTURE0);
 }
 
-void GpuModel::invalidateMethodData(const Model& model) {
-  skinned_ = skinnedDraws(model);  // vertices that gained or lost every weight resolve again
+void GpuModel::invalidateMethodData() {
+  // Vertices that gained or lost every weight resolve again, but only once a method needs it:
+  // a stroke marks the weights changed every frame.
+  skinnedStale_ = true;
   methodData_.invalidate();
   methodBuffers_.clear();
+}
+
+const GpuDraw* GpuModel::skinnedDraw(int node, int primitive) const {
+  for (const auto& d : draws_)
+    if (d.node == node && d.primitive == primitive && d.skin >= 0) return &d;
+  return nullptr;
 }
 
 GLuint GpuModel::texture(int t) const {

@@ -48,7 +48,7 @@ class GpuModel {
   // from kMethodDataUnit on, and points the program's samplers at them.
   void bindMethodData(GLuint program, const GpuDraw& draw, const std::vector<Method>& methods) const;
   // The weights changed: method data is made again on the next update().
-  void invalidateMethodData(const Model& model);
+  void invalidateMethodData();
   static constexpr int kMethodDataUnit = 2;  // 0: joints, 1: base colour
 
   // Re-uploads the influences of vertices [first, last] of one mesh primitive, in every draw of
@@ -58,6 +58,8 @@ class GpuModel {
                         uint32_t first, uint32_t last);
 
   std::vector<GpuDraw>& draws() { return draws_; }
+  // The skinned draw of a (node, primitive), or null.
+  const GpuDraw* skinnedDraw(int node, int primitive) const;
   const JointTexture& joints(int skin) const { return *jointTextures_.at(skin); }
   GLuint texture(int textureIndex) const;  // 0 when the texture has no decodable image
 
@@ -68,6 +70,7 @@ class GpuModel {
   };
   std::vector<GpuDraw> draws_;
   std::vector<SkinnedDraw> skinned_;  // what the methods' precomputations read
+  bool skinnedStale_ = false;         // the weights changed: skinned_ is made again when needed
   MethodDataCache methodData_;
   std::map<std::pair<Method, int>, MethodBuffer> methodBuffers_;  // (method, draw index)
   std::map<int, std::unique_ptr<JointTexture>> jointTextures_;

@@ -157,9 +157,7 @@ TEST(ThirdMethod, GpuCaptureAgreesWithItsCpuKernel) {
     const float size = posedBounds(*model, restPose(*model), Method::Lbs).diagonal();
     test::Worst worst;
     for (size_t i = 0; i < draws.size(); ++i) {
-      const render::GpuDraw* g = nullptr;
-      for (const auto& d : (*gpu)->draws())
-        if (d.node == draws[i].node && d.primitive == draws[i].primitive && d.skin >= 0) g = &d;
+      const render::GpuDraw* g = (*gpu)->skinnedDraw(draws[i].node, draws[i].primitive);
       ASSERT_NE(g, nullptr);
       DeformedPrimitive out;
       ASSERT_TRUE(capture->capture(**gpu, *g, rigid(), out).ok());

@@ -62,12 +62,10 @@ TEST_P(Agreement, GpuMatchesCpuReference) {
     if (c.animation >= 0) applyAnimation(*model, model->animations[c.animation], c.time, pose);
     (*gpu)->update(*model, pose);
     const double diag = std::max(1e-6f, posedBounds(*model, pose, Method::Lbs).diagonal());
-    for (Method method : {Method::Lbs, Method::Dqs}) {
+    for (Method method : skinningMethods()) {  // every registered method: here LBS and DQS
       auto cpu = deformDraws(*model, draws, pose, {method, Kernel::Reference, 1});
       for (size_t i = 0; i < draws.size(); ++i) {
-        const render::GpuDraw* g = nullptr;
-        for (const auto& d : (*gpu)->draws())
-          if (d.node == draws[i].node && d.primitive == draws[i].primitive && d.skin >= 0) g = &d;
+        const render::GpuDraw* g = (*gpu)->skinnedDraw(draws[i].node, draws[i].primitive);
         ASSERT_NE(g, nullptr);
         DeformedPrimitive out;
         ASSERT_TRUE(capture->capture(**gpu, *g, method, out).ok());
