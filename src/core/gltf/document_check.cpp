@@ -261,21 +261,8 @@ struct Checker {
         path += u[i];
       }
     }
-    namespace fs = std::filesystem;
-    std::error_code ec;
-    fs::path full = fs::weakly_canonical(fs::path(root.folder) / path, ec);
-    std::string f = full.string();
-    const bool inside = f == root.folder || (f.size() > root.folder.size() &&
-                                             f.compare(0, root.folder.size(), root.folder) == 0 &&
-                                             f[root.folder.size()] == '/');
-    if (ec || !inside)
-      return problem("'" + u + "' lies outside the model's folder " + root.folder);
-    auto st = fs::status(full, ec);
-    if (ec || !fs::exists(st)) return problem("'" + u + "': no such file beside the model");
-    if (fs::is_directory(st)) return problem("'" + u + "' is a directory");
-    if (!fs::is_regular_file(st)) return problem("'" + u + "' is not a regular file");
-    uint64_t size = fs::file_size(full, ec);
-    if (size > kMaxResourceBytes) return problem("'" + u + "' is " + std::to_string(size) + " bytes, over the limit");
+    uint64_t size = 0;
+    if (auto e = statResource(root, path, u, size); !e.empty()) return problem(e);
     if (isBuffer) {
       auto len = obj.find("byteLength");
       if (len != obj.end() && len->is_number_integer() && static_cast<uint64_t>(len->get<int64_t>()) > size)

@@ -521,16 +521,12 @@ struct Converter {
 
 }  // namespace
 
-Result<Model> importGltf(const std::string& path, Warnings& warnings) {
+namespace {
+
+Result<Model> importBytes(std::vector<unsigned char> bytes, const std::string& path, const ResourceRoot& root,
+                          Warnings& warnings) {
   const std::string file = fileNameOf(path);
-  std::vector<unsigned char> bytes;
-  if (auto e = readWholeFile(path, bytes); !e.empty()) return Error{file + ": " + e};
   if (bytes.empty()) return Error{file + ": the file is empty"};
-
-  std::error_code ec;
-  fs::path folder = fs::weakly_canonical(fs::absolute(fs::path(path), ec).parent_path(), ec);
-  ResourceRoot root{folder.string()};
-
   const bool binary = bytes.size() >= 4 && std::memcmp(bytes.data(), "glTF", 4) == 0;
   {
     Warnings found;
@@ -539,7 +535,7 @@ Result<Model> importGltf(const std::string& path, Warnings& warnings) {
     if (!problem.empty()) return Error{file + ": " + problem};
   }
   tinygltf::TinyGLTF loader;
-  loader.SetFsCallbacks(tinygltf::FsCallbacks{fsExists, fsExpand, fsRead, fsWrite, &root});
+  loader.SetFsCallbacks(tinygltf::FsCallbacks{fsExists, fsExpand, fsRead, fsWrite, const_cast<ResourceRoot*>(&root)});
   loader.SetImageLoader(keepEncodedImage, nullptr);
   tinygltf::Model g;
   std::string err, warn;
@@ -583,6 +579,23 @@ Result<Model> importGltf(const std::string& path, Warnings& warnings) {
                    " joint matrices mirror (negative determinant) in the rest pose; DQS uses LBS for their vertices");
   }
   return model;
+}
+
+}  // namespace
+
+Result<Model> importGltf(const std::string& path, Warnings& warnings) {
+  std::vector<unsigned char> bytes;
+  if (auto e = readWholeFile(path, bytes); !e.empty()) return Error{fileNameOf(path) + ": " + e};
+  std::error_code ec;
+  fs::path folder = fs::weakly_canonical(fs::absolute(fs::path(path), ec).parent_path(), ec);
+  return importBytes(std::move(bytes), path, ResourceRoot{folder.string()}, warnings);
+}
+
+Result<Model> importGltfFromMemory(const std::string& name, std::vector<unsigned char> bytes, const MemoryFiles& files,
+                                   Warnings& warnings) {
+  // A folder that cannot exist on disk: nothing is ever looked up there, every file comes from `files`.
+  ResourceRoot root{"/memory", &files};
+  return importBytes(std::move(bytes), root.folder + "/" + name, root, warnings);
 }
 
 }  // namespace skin
