@@ -138,6 +138,9 @@ struct Model {
   // Every node once, parents before children: the order forward kinematics walks.
   std::vector<int> nodeOrder;
   std::vector<std::string> extensionsUsed;
+  // Compression the importer decoded (KHR_draco_mesh_compression, EXT_meshopt_compression): the
+  // arrays above hold the decoded data, and a save writes them uncompressed.
+  std::vector<std::string> decodedCompression;
 
   // Nodes of the default scene (each reachable node once), ascending.
   std::vector<int> sceneNodes() const;
