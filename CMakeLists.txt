@@ -26,6 +26,10 @@ find_package(Threads REQUIRED)
 # Sparse matrices for the cotangent Laplacian, sparse Cholesky for bone heat and BBW (Debian's
 # libeigen3-dev, header-only; public because core/mesh/laplacian.h hands out Eigen matrices).
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+# Compressed glTF meshes: Debian's libdraco-dev (KHR_draco_mesh_compression) and
+# libmeshoptimizer-dev (EXT_meshopt_compression), used only inside src/core/gltf.
+find_package(draco CONFIG REQUIRED)
+find_package(meshoptimizer CONFIG REQUIRED)
 
 # Core: GL-free. glm + tinygltf (tinygltf only inside src/core/gltf/*.cpp).
 add_library(skin_core STATIC
@@ -42,6 +46,9 @@ add_library(skin_core STATIC
   src/core/gltf/validate.cpp
   src/core/gltf/document_check.cpp
   src/core/gltf/import.cpp
+  src/core/gltf/decompress.cpp
+  src/core/gltf/draco_decode.cpp
+  src/core/gltf/meshopt_decode.cpp
   src/core/gltf/export.cpp
   src/core/gltf/save_edited.cpp
   src/core/rig/pose.cpp
@@ -85,7 +92,8 @@ target_include_directories(skin_core PRIVATE ${TINYGLTF_INCLUDE_DIR})
 # Images stay encoded in core (the renderer decodes them), so tinygltf needs no stb here.
 target_compile_definitions(skin_core PRIVATE TINYGLTF_NO_STB_IMAGE TINYGLTF_NO_STB_IMAGE_WRITE TINYGLTF_NO_INCLUDE_STB_IMAGE TINYGLTF_NO_INCLUDE_STB_IMAGE_WRITE)
 target_compile_definitions(skin_core PUBLIC GLM_FORCE_XYZW_ONLY GLM_ENABLE_EXPERIMENTAL)
-target_link_libraries(skin_core PUBLIC glm::glm Threads::Threads Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(skin_core PUBLIC glm::glm Threads::Threads Eigen3::Eigen
+                      PRIVATE nlohmann_json::nlohmann_json draco::draco meshoptimizer::meshoptimizer)
 # The SIMD kernels pick AVX2+FMA at run time; the rest stays baseline x86-64.
 set_source_files_properties(src/core/skinning/fast.cpp PROPERTIES COMPILE_OPTIONS "-O3;-fno-math-errno")
 # Eigen's sparse solvers are unusably slow unoptimised: these stay optimised in Debug builds too.

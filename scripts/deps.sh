@@ -6,6 +6,7 @@ skinlab_packages=(
   libgtest-dev libbenchmark-dev
   libosmesa6-dev libegl-dev libegl-mesa0 libglfw3-dev python3-glad
   libimgui-dev xvfb xauth xdotool libeigen3-dev
+  libdraco-dev libmeshoptimizer-dev libwebp-dev
 )
 
 skinlab_install_deps() {

@@ -10,6 +10,9 @@ in float v_weight;
 uniform vec4 u_baseColor;
 uniform bool u_hasTexture;
 uniform sampler2D u_baseColorTexture;  // sRGB texture: sampled values are linear
+uniform mat3 u_uvTransform;             // KHR_texture_transform of the base colour texture
+uniform vec3 u_emissive;                // linear, added after lighting
+uniform bool u_unlit;                   // KHR_materials_unlit: the base colour is the colour
 uniform vec3 u_eye;
 uniform float u_exposure;
 uniform bool u_weightView;
@@ -37,7 +40,7 @@ vec3 srgbEncode(vec3 c) {
 
 void main() {
   vec4 base = u_baseColor;
-  if (u_hasTexture) base *= texture(u_baseColorTexture, v_texcoord);
+  if (u_hasTexture) base *= texture(u_baseColorTexture, (u_uvTransform * vec3(v_texcoord, 1.0)).xy);
   if (u_alphaCutoff >= 0.0 && base.a < u_alphaCutoff) discard;
   vec3 albedo = u_weightView ? (v_weight >= 0.0 ? weightRamp(v_weight) : vec3(0.2)) : base.rgb;
   vec3 n = u_flatNormals ? normalize(cross(dFdx(v_world), dFdy(v_world))) : normalize(v_normal);
@@ -49,6 +52,8 @@ void main() {
   float spec = u_weightView ? 0.0 : 0.25 * pow(max(dot(n, h), 0.0), 32.0);
   vec3 light = vec3(2.6, 2.5, 2.4) * max(dot(n, key), 0.0) + vec3(0.55, 0.6, 0.7) * max(dot(n, fill), 0.0) +
                vec3(0.25, 0.26, 0.3);
-  vec3 c = albedo * light + spec;
+  // Unlit materials keep their colour (the weight view still lights its ramp so shapes read).
+  vec3 c = u_unlit && !u_weightView ? albedo : albedo * light + spec;
+  if (!u_weightView) c += u_emissive;
   fragColor = vec4(srgbEncode(tonemap(c * u_exposure)), 1.0);
 }

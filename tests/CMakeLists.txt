@@ -16,7 +16,8 @@ function(skinlab_add_tests dir library timeout)
       SKINLAB_SHARED_DIR="${SKINLAB_SHARED}"
       SKINLAB_ASSETS_DIR="${CMAKE_SOURCE_DIR}/assets"
       SKINLAB_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/render/golden"
-      SKINLAB_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/render-output")
+      SKINLAB_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/render-output"
+      SKINLAB_FIXTURES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fixtures")
     target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
     # A hang is a failure: the timeout is ample for the slowest case under the sanitizers.
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${timeout})
@@ -38,14 +39,20 @@ add_subdirectory(measure)
 set(bake_all ${CMAKE_CURRENT_SOURCE_DIR}/cli/bake_all.sh)
 add_test(NAME cli_bake_shared_assets_present
   COMMAND ${bake_all} $<TARGET_FILE:skinlab> ${SKINLAB_SHARED}/assets --least 10 --count-only)
-file(GLOB shared_models CONFIGURE_DEPENDS RELATIVE ${SKINLAB_SHARED}/assets
-     ${SKINLAB_SHARED}/assets/*/*.glb ${SKINLAB_SHARED}/assets/*/*.gltf ${SKINLAB_SHARED}/assets/*/glTF/*.gltf)
-foreach(model ${shared_models})
-  string(MAKE_C_IDENTIFIER "${model}" id)
-  foreach(method lbs dqs)
-    add_test(NAME cli_bake_${id}_${method}
-      COMMAND ${bake_all} $<TARGET_FILE:skinlab> ${SKINLAB_SHARED}/assets --only ${model} --method ${method})
-    set_tests_properties(cli_bake_${id}_${method} PROPERTIES TIMEOUT 300)
+# The real-world files from today's exporters (MANIFEST.md there: 4 folders) get the same.
+add_test(NAME cli_bake_real_world_present
+  COMMAND ${bake_all} $<TARGET_FILE:skinlab> ${SKINLAB_SHARED}/real-world --least 4 --count-only)
+foreach(folder assets real-world)
+  file(GLOB shared_models CONFIGURE_DEPENDS RELATIVE ${SKINLAB_SHARED}/${folder}
+       ${SKINLAB_SHARED}/${folder}/*/*.glb ${SKINLAB_SHARED}/${folder}/*/*.gltf ${SKINLAB_SHARED}/${folder}/*/*.vrm
+       ${SKINLAB_SHARED}/${folder}/*/glTF/*.gltf)
+  foreach(model ${shared_models})
+    string(MAKE_C_IDENTIFIER "${model}" id)
+    foreach(method lbs dqs)
+      add_test(NAME cli_bake_${id}_${method}
+        COMMAND ${bake_all} $<TARGET_FILE:skinlab> ${SKINLAB_SHARED}/${folder} --only ${model} --method ${method})
+      set_tests_properties(cli_bake_${id}_${method} PROPERTIES TIMEOUT 300)
+    endforeach()
   endforeach()
 endforeach()
 # ...and the script itself fails where there is nothing to bake.

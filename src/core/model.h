@@ -114,6 +114,11 @@ struct Material {
   glm::vec4 baseColorFactor{1.0f};
   int baseColorTexture = -1;  // index into textures
   int baseColorTexCoord = 0;
+  // KHR_texture_transform of the base colour texture: uv' = (baseColorUv * vec3(uv, 1)).xy.
+  glm::mat3 baseColorUv{1.0f};
+  // emissiveFactor x KHR_materials_emissive_strength (linear, added to the lit colour).
+  glm::vec3 emissive{0.0f};
+  bool unlit = false;  // KHR_materials_unlit: the base colour as it is, no lighting
   bool doubleSided = false;
   float alphaCutoff = 0.5f;
   int alphaMode = 0;  // 0 OPAQUE, 1 MASK, 2 BLEND

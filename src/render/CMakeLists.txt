@@ -3,6 +3,8 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+# WebP textures (EXT_texture_webp): Debian's libwebp-dev.
+pkg_check_modules(WEBP REQUIRED IMPORTED_TARGET libwebp)
 find_package(glfw3 REQUIRED)
 
 # The GL loader, generated offline by Debian's python3-glad (the python3 first on PATH may be
@@ -38,4 +40,4 @@ add_library(skin_render STATIC
   readback.cpp
   renderer.cpp
 )
-target_link_libraries(skin_render PUBLIC skin_core skin_glad PRIVATE PkgConfig::OSMESA PkgConfig::EGL PkgConfig::STB glfw)
+target_link_libraries(skin_render PUBLIC skin_core skin_glad PRIVATE PkgConfig::OSMESA PkgConfig::EGL PkgConfig::STB PkgConfig::WEBP glfw)

@@ -1,6 +1,8 @@
 #include "render/gpu_model.h"
 
+#include <cstring>
 #include <stb_image.h>
+#include <webp/decode.h>
 
 #include "core/mesh/morph.h"
 #include "core/skinning/influence_packing.h"
@@ -37,14 +39,46 @@ GLenum glMode(PrimitiveMode m) {
   }
 }
 
-// sRGB colour textures with mipmaps, decoded from the file's PNG/JPEG bytes.
-gl::Texture decodeImage(const Image& im, std::string& error) {
-  int w = 0, h = 0, comp = 0;
-  stbi_uc* pixels = stbi_load_from_memory(im.encoded.data(), static_cast<int>(im.encoded.size()), &w, &h, &comp, 4);
-  if (!pixels) {
-    error = stbi_failure_reason() ? stbi_failure_reason() : "undecodable";
-    return {};
+bool isWebp(const std::vector<unsigned char>& b) {
+  return b.size() >= 12 && std::memcmp(b.data(), "RIFF", 4) == 0 && std::memcmp(b.data() + 8, "WEBP", 4) == 0;
+}
+
+// RGBA8 pixels of PNG/JPEG (stb_image) or WebP (libwebp, for EXT_texture_webp) bytes; the kind
+// is told by the bytes' signature, not the mimeType, which files get wrong.
+struct Pixels {
+  int w = 0, h = 0;
+  unsigned char* data = nullptr;
+  bool webp = false;
+  ~Pixels() {
+    if (!data) return;
+    if (webp) WebPFree(data);
+    else stbi_image_free(data);
   }
+};
+
+bool decodePixels(const std::vector<unsigned char>& bytes, Pixels& px, std::string& error) {
+  if (bytes.size() > 0x7FFFFFFF) {
+    error = "larger than 2 GiB";
+    return false;
+  }
+  if (isWebp(bytes)) {
+    px.webp = true;
+    px.data = WebPDecodeRGBA(bytes.data(), bytes.size(), &px.w, &px.h);
+    if (!px.data) error = "libwebp cannot decode it";
+    return px.data != nullptr;
+  }
+  int comp = 0;
+  px.data = stbi_load_from_memory(bytes.data(), static_cast<int>(bytes.size()), &px.w, &px.h, &comp, 4);
+  if (!px.data) error = stbi_failure_reason() ? stbi_failure_reason() : "undecodable";
+  return px.data != nullptr;
+}
+
+// sRGB colour textures with mipmaps, decoded from the file's PNG/JPEG/WebP bytes.
+gl::Texture decodeImage(const Image& im, std::string& error) {
+  Pixels px;
+  if (!decodePixels(im.encoded, px, error)) return {};
+  const int w = px.w, h = px.h;
+  const unsigned char* pixels = px.data;
   gl::Texture t = gl::makeTexture();
   glBindTexture(GL_TEXTURE_2D, t.id());
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
@@ -54,7 +88,6 @@ gl::Texture decodeImage(const Image& im, std::string& error) {
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
-  stbi_image_free(pixels);
   return t;
 }
 

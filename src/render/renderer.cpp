@@ -117,6 +117,9 @@ void Renderer::drawRect(const Model& model, GpuModel& gpu, const Pose& pose, con
     GLuint tex = mat && d.texcoords ? gpu.texture(mat->baseColorTexture) : 0;
     u.set("u_baseColor", base);
     u.set("u_hasTexture", tex ? 1 : 0);
+    u.set("u_uvTransform", mat ? mat->baseColorUv : glm::mat3(1.0f));
+    u.set("u_emissive", mat ? mat->emissive : glm::vec3(0.0f));
+    u.set("u_unlit", mat && mat->unlit ? 1 : 0);
     u.set("u_flatNormals", d.hasNormals ? 0 : 1);
     u.set("u_alphaCutoff", mat && mat->alphaMode == 1 ? mat->alphaCutoff : -1.0f);
     glActiveTexture(GL_TEXTURE1);

@@ -32,7 +32,7 @@ check() {
 }
 
 models=0 baked=0 rest=0 count=0
-for model in "$assets"/*/*.glb "$assets"/*/*.gltf "$assets"/*/glTF/*.gltf; do
+for model in "$assets"/*/*.glb "$assets"/*/*.gltf "$assets"/*/*.vrm "$assets"/*/glTF/*.gltf; do
   [ -f "$model" ] || continue
   models=$((models + 1))
   [ "$countOnly" -eq 0 ] || continue

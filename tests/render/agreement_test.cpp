@@ -23,9 +23,7 @@ namespace {
 namespace fs = std::filesystem;
 
 std::vector<std::string> models() {
-  std::vector<std::string> out;
-  for (const auto& e : fs::recursive_directory_iterator(test::assetsDir()))
-    if (e.path().extension() == ".glb" || e.path().extension() == ".gltf") out.push_back(e.path().string());
+  std::vector<std::string> out = test::sharedModelFiles();
   for (const auto& e : fs::directory_iterator(test::projectAssets()))
     if (e.path().extension() == ".glb") out.push_back(e.path().string());
   std::sort(out.begin(), out.end());

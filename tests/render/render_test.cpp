@@ -250,13 +250,7 @@ TEST_P(EveryModel, RendersAndCoversTheFrame) {
   }
 }
 
-std::vector<std::string> sharedModels() {
-  std::vector<std::string> out;
-  for (const auto& e : fs::recursive_directory_iterator(test::assetsDir()))
-    if (e.path().extension() == ".glb" || e.path().extension() == ".gltf") out.push_back(e.path().string());
-  std::sort(out.begin(), out.end());
-  return out;
-}
+std::vector<std::string> sharedModels() { return test::sharedModelFiles(); }
 
 INSTANTIATE_TEST_SUITE_P(Shared, EveryModel, ::testing::ValuesIn(sharedModels()),
                          [](const ::testing::TestParamInfo<std::string>& info) {

@@ -12,6 +12,7 @@ namespace {
 
 using json = nlohmann::json;
 constexpr uint64_t kMaxPlaceholderBytes = 16u << 20;
+constexpr uint64_t kMaxFallbackBytes = 1u << 30;  // decoded meshopt data of one buffer
 constexpr uint32_t kChunkJson = 0x4E4F534Au, kChunkBin = 0x004E4942u;
 
 uint32_t le32(const unsigned char* p) {
@@ -115,11 +116,21 @@ struct Checker {
   json& doc;
   const ResourceRoot& root;
   Warnings& w;
+  ParseFixups& fixups;
   bool changed = false;
   std::string error;
 
   bool fail(std::string e) {
     if (error.empty()) error = std::move(e);
+    return false;
+  }
+
+  // WebP images are glTF only through EXT_texture_webp.
+  bool webpDeclared() const {
+    auto used = doc.find("extensionsUsed");
+    if (used == doc.end() || !used->is_array()) return false;
+    for (const auto& e : *used)
+      if (e.is_string() && e.get<std::string>() == "EXT_texture_webp") return true;
     return false;
   }
 
@@ -225,8 +236,9 @@ struct Checker {
                                               "': only ';base64' data URIs are supported");
       if (isBuffer && mime != "application/octet-stream" && mime != "application/gltf-buffer")
         return problem("data URI of type '" + mime + "'; buffers use application/octet-stream");
-      if (!isBuffer && mime != "image/png" && mime != "image/jpeg")
-        return problem("data URI of type '" + mime + "'; images must be image/png or image/jpeg");
+      if (!isBuffer && mime != "image/png" && mime != "image/jpeg" && !(mime == "image/webp" && webpDeclared()))
+        return problem("data URI of type '" + mime + "'; images must be image/png or image/jpeg" +
+                       (mime == "image/webp" ? " (or image/webp with EXT_texture_webp in extensionsUsed)" : ""));
       for (size_t i = comma + 1; i < u.size(); ++i) {
         char c = u[i];
         if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '+' || c == '/' || c == '='))
@@ -320,22 +332,37 @@ struct Checker {
                       if (len > glb->binLength)
                         return fail(bw + ".byteLength: " + std::to_string(len) + " is more than the GLB's BIN chunk (" +
                                     std::to_string(glb->binLength) + " bytes)");
-                      if (glb->binLength > len + 3)
+                      if (glb->binLength > len + 3) {
+                        // Some exporters (a widely used VRM one) declare less than they write and
+                        // point bufferViews into the rest; three.js and Godot read the whole chunk,
+                        // and so does skinlab. Views past the chunk are still refused.
                         w.add(bw + ".byteLength: " + std::to_string(len) + ", but the BIN chunk has " +
-                              std::to_string(glb->binLength) + " bytes");
-                    } else if (static_cast<uint64_t>(b["byteLength"].get<int64_t>()) <= kMaxPlaceholderBytes) {
-                      // A placeholder (glTF allows it; tinygltf does not): zeros stand in for its data.
-                      uint64_t n = static_cast<uint64_t>(b["byteLength"].get<int64_t>());
-                      std::string s = "data:application/octet-stream;base64,";
-                      s.reserve(s.size() + (n + 2) / 3 * 4);
-                      for (uint64_t k = 0; k < n / 3; ++k) s += "AAAA";
-                      if (n % 3 == 1) s += "AA==";
-                      if (n % 3 == 2) s += "AAA=";
-                      b["uri"] = s;
-                      changed = true;
-                      w.add(bw + ": no uri (a placeholder buffer; it reads as zeros)");
+                              std::to_string(glb->binLength) + " bytes; all " + std::to_string(glb->binLength) +
+                              " are read, as three.js and Godot do");
+                        b["byteLength"] = glb->binLength;
+                        changed = true;
+                      }
                     } else {
-                      return fail(bw + ": no uri");
+                      // A placeholder (glTF allows it; tinygltf does not): zeros stand in for its
+                      // data. An EXT_meshopt_compression fallback is one by design: the decoder
+                      // fills it. tinygltf gets one byte, the importer makes it the real length.
+                      const uint64_t n = static_cast<uint64_t>(b["byteLength"].get<int64_t>());
+                      auto ext = b.find("extensions");
+                      bool fallback = false;
+                      if (ext != b.end() && ext->is_object()) {
+                        auto mo = ext->find("EXT_meshopt_compression");
+                        if (mo != ext->end() && mo->is_object()) {
+                          auto f = mo->find("fallback");
+                          fallback = f != mo->end() && f->is_boolean() && f->get<bool>();
+                        }
+                      }
+                      if (n > (fallback ? kMaxFallbackBytes : kMaxPlaceholderBytes))
+                        return fail(bw + ": no uri, and " + std::to_string(n) + " bytes is too large for a placeholder");
+                      fixups.placeholders.push_back({i, n});
+                      b["uri"] = "data:application/octet-stream;base64,AA==";
+                      b["byteLength"] = 1;
+                      changed = true;
+                      if (!fallback) w.add(bw + ": no uri (a placeholder buffer; it reads as zeros)");
                     }
                   }
                   return true;
@@ -391,8 +418,10 @@ struct Checker {
                     return fail(iw + ": needs exactly one of uri and bufferView");
                   if (im.contains("bufferView") && !im.contains("mimeType"))
                     w.add(iw + ": mimeType is required with bufferView");
-                  if (im.contains("mimeType") && im["mimeType"] != "image/png" && im["mimeType"] != "image/jpeg")
-                    w.add(iw + ".mimeType: '" + im["mimeType"].get<std::string>() + "' is not image/png or image/jpeg");
+                  if (im.contains("mimeType") && im["mimeType"] != "image/png" && im["mimeType"] != "image/jpeg" &&
+                      !(im["mimeType"] == "image/webp" && webpDeclared()))
+                    w.add(iw + ".mimeType: '" + im["mimeType"].get<std::string>() + "' is not image/png or image/jpeg" +
+                          (im["mimeType"] == "image/webp" ? " (image/webp needs EXT_texture_webp in extensionsUsed)" : ""));
                   return ref(im, "bufferView", "bufferViews", iw) && uri(im, iw, false);
                 }) &&
         objects(doc, "textures", "", false,
@@ -403,8 +432,8 @@ struct Checker {
         objects(doc, "materials", "", false, [&](json&, const std::string&, size_t) { return true; }) &&
         objects(doc, "cameras", "", false, [&](json&, const std::string&, size_t) { return true; }) &&
         objects(doc, "meshes", "", false,
-                [&](json& m, const std::string& mw, size_t) {
-                  return objects(m, "primitives", mw, true, [&](json& p, const std::string& pw, size_t) {
+                [&](json& m, const std::string& mw, size_t meshIndex) {
+                  return objects(m, "primitives", mw, true, [&](json& p, const std::string& pw, size_t primitiveIndex) {
                     if (!prop(p, "attributes", Want::Object, pw, true) || !prop(p, "indices", Want::Integer, pw, false) ||
                         !prop(p, "material", Want::Integer, pw, false) || !prop(p, "mode", Want::Integer, pw, false) ||
                         !ref(p, "indices", "accessors", pw))
@@ -415,7 +444,17 @@ struct Checker {
                         return false;
                     if (p.contains("indices")) {
                       // tinygltf requires index data in a bufferView (glTF allows zeros + sparse).
-                      json& a = doc["accessors"][p["indices"].get<int64_t>()];
+                      const int64_t ia = p["indices"].get<int64_t>();
+                      json& a = doc["accessors"][ia];
+                      auto ext = p.find("extensions");
+                      if (!a.contains("bufferView") && ext != p.end() && ext->is_object() &&
+                          ext->contains("KHR_draco_mesh_compression")) {
+                        // Draco fills it: out of tinygltf's sight until the decoder puts it back.
+                        fixups.dracoIndices.push_back({meshIndex, primitiveIndex, static_cast<int>(ia)});
+                        p.erase("indices");
+                        changed = true;
+                        return true;
+                      }
                       if (!a.contains("bufferView"))
                         return fail(pw + ".indices: accessor " + std::to_string(p["indices"].get<int64_t>()) +
                                     " has no bufferView (index data without a bufferView is not supported)");
@@ -489,7 +528,7 @@ struct Checker {
 }  // namespace
 
 std::string checkDocument(std::vector<unsigned char>& bytes, bool binary, const ResourceRoot& root,
-                          Warnings& warnings) {
+                          Warnings& warnings, ParseFixups& fixups) {
   Glb glb;
   if (binary)
     if (auto e = parseGlb(bytes, glb, warnings); !e.empty()) return e;
@@ -509,7 +548,7 @@ std::string checkDocument(std::vector<unsigned char>& bytes, bool binary, const 
     auto p = what.find("] ");
     return "invalid JSON: " + (p == std::string::npos ? what : what.substr(p + 2));
   }
-  Checker c{doc, root, warnings};
+  Checker c{doc, root, warnings, fixups};
   if (!c.run(binary ? &glb : nullptr)) return c.error;
   if (!c.changed) return {};
   std::string out = doc.dump();

@@ -8,6 +8,7 @@
 #include <tiny_gltf.h>
 
 #include "core/gltf/accessor_reader.h"
+#include "core/gltf/decompress.h"
 #include "core/gltf/document_check.h"
 #include "core/gltf/safe_fs.h"
 #include "core/gltf/validate.h"
@@ -465,20 +466,72 @@ struct Converter {
     return true;
   }
 
+  // A number of an extension object, or `fallback` when absent or not a finite number.
+  static double number(const tinygltf::Value& o, const char* key, double fallback) {
+    if (!o.IsObject() || !o.Has(key) || !o.Get(key).IsNumber()) return fallback;
+    const double d = o.Get(key).GetNumberAsDouble();
+    return std::isfinite(d) ? d : fallback;
+  }
+  static glm::vec2 pair(const tinygltf::Value& o, const char* key, glm::vec2 fallback) {
+    if (!o.IsObject() || !o.Has(key)) return fallback;
+    const auto& a = o.Get(key);
+    if (!a.IsArray() || a.ArrayLen() != 2 || !a.Get(0).IsNumber() || !a.Get(1).IsNumber()) return fallback;
+    glm::vec2 v(a.Get(0).GetNumberAsDouble(), a.Get(1).GetNumberAsDouble());
+    return std::isfinite(v.x) && std::isfinite(v.y) ? v : fallback;
+  }
+
+  // KHR_texture_transform: translation x rotation x scale, as the extension's GLSL writes it.
+  static glm::mat3 uvTransform(const tinygltf::Value& t, int& texCoord) {
+    const glm::vec2 offset = pair(t, "offset", glm::vec2(0.0f)), scale = pair(t, "scale", glm::vec2(1.0f));
+    const float r = static_cast<float>(number(t, "rotation", 0.0));
+    const double tc = number(t, "texCoord", -1.0);
+    if (tc >= 0 && tc < 8 && tc == std::floor(tc)) texCoord = static_cast<int>(tc);
+    glm::mat3 T(1.0f), R(1.0f), S(1.0f);
+    T[2] = glm::vec3(offset, 1.0f);
+    R[0] = glm::vec3(std::cos(r), std::sin(r), 0.0f);
+    R[1] = glm::vec3(-std::sin(r), std::cos(r), 0.0f);
+    S[0][0] = scale.x;
+    S[1][1] = scale.y;
+    return T * R * S;
+  }
+
   void materials() {
     for (const auto& gm : g.materials) {
       Material m;
       m.name = gm.name;
       const auto& f = gm.pbrMetallicRoughness.baseColorFactor;
       m.baseColorFactor = glm::vec4(f[0], f[1], f[2], f[3]);
-      m.baseColorTexture = gm.pbrMetallicRoughness.baseColorTexture.index;
-      m.baseColorTexCoord = gm.pbrMetallicRoughness.baseColorTexture.texCoord;
+      const auto& base = gm.pbrMetallicRoughness.baseColorTexture;
+      m.baseColorTexture = base.index;
+      m.baseColorTexCoord = base.texCoord;
+      if (auto t = base.extensions.find("KHR_texture_transform"); t != base.extensions.end())
+        m.baseColorUv = uvTransform(t->second, m.baseColorTexCoord);
+      if (gm.emissiveFactor.size() == 3) {
+        m.emissive = glm::vec3(gm.emissiveFactor[0], gm.emissiveFactor[1], gm.emissiveFactor[2]);
+        if (auto e = gm.extensions.find("KHR_materials_emissive_strength"); e != gm.extensions.end())
+          m.emissive *= static_cast<float>(std::max(0.0, number(e->second, "emissiveStrength", 1.0)));
+        if (!(glm::all(glm::greaterThanEqual(m.emissive, glm::vec3(0.0f))))) m.emissive = glm::vec3(0.0f);
+      }
+      m.unlit = gm.extensions.count("KHR_materials_unlit") > 0;
       m.doubleSided = gm.doubleSided;
       m.alphaCutoff = static_cast<float>(gm.alphaCutoff);
       m.alphaMode = gm.alphaMode == "MASK" ? 1 : gm.alphaMode == "BLEND" ? 2 : 0;
       out.materials.push_back(m);
     }
-    for (const auto& t : g.textures) out.textures.push_back(Texture{t.source});
+    // EXT_texture_webp names a WebP image the renderer decodes with libwebp; it wins over the
+    // fallback PNG/JPEG `source` when both are there, as the extension intends.
+    for (size_t i = 0; i < g.textures.size(); ++i) {
+      const auto& t = g.textures[i];
+      int source = t.source;
+      if (auto e = t.extensions.find("EXT_texture_webp"); e != t.extensions.end()) {
+        const double s = number(e->second, "source", -1.0);
+        if (s >= 0 && s < static_cast<double>(g.images.size()) && s == std::floor(s))
+          source = static_cast<int>(s);
+        else
+          warn(where("textures", i) + ".extensions.EXT_texture_webp.source: not an image of the file (the fallback is used)");
+      }
+      out.textures.push_back(Texture{source});
+    }
     for (size_t i = 0; i < g.images.size(); ++i) {
       const auto& gi = g.images[i];
       Image im;
@@ -503,8 +556,9 @@ struct Converter {
   }
 
   bool run() {
-    static const std::set<std::string> supported = {"KHR_mesh_quantization", "KHR_materials_emissive_strength",
-                                                    "KHR_texture_transform", "KHR_materials_unlit"};
+    static const std::set<std::string> supported = {
+        "KHR_mesh_quantization", "KHR_materials_emissive_strength", "KHR_texture_transform", "KHR_materials_unlit",
+        "KHR_draco_mesh_compression", "EXT_meshopt_compression", "EXT_texture_webp"};
     for (size_t i = 0; i < g.extensionsRequired.size(); ++i)
       if (!supported.count(g.extensionsRequired[i]))
         return fail("extensionsRequired[" + std::to_string(i) + "]: " + g.extensionsRequired[i] +
@@ -528,9 +582,10 @@ Result<Model> importBytes(std::vector<unsigned char> bytes, const std::string& p
   const std::string file = fileNameOf(path);
   if (bytes.empty()) return Error{file + ": the file is empty"};
   const bool binary = bytes.size() >= 4 && std::memcmp(bytes.data(), "glTF", 4) == 0;
+  gltf::ParseFixups fixups;
   {
     Warnings found;
-    std::string problem = gltf::checkDocument(bytes, binary, root, found);
+    std::string problem = gltf::checkDocument(bytes, binary, root, found, fixups);
     for (auto& w : found.items) warnings.add(file + ": " + w);
     if (!problem.empty()) return Error{file + ": " + problem};
   }
@@ -558,6 +613,13 @@ Result<Model> importBytes(std::vector<unsigned char> bytes, const std::string& p
     std::replace(err.begin(), err.end(), '\n', ';');
     return Error{file + ": " + err};
   }
+  std::vector<std::string> decoded;
+  {
+    Warnings found;
+    std::string problem = gltf::decompress(g, fixups, found, decoded);
+    for (auto& w : found.items) warnings.add(file + ": " + w);
+    if (!problem.empty()) return Error{file + ": " + problem};
+  }
   Warnings structural;
   std::string problem = gltf::validateStructure(g, structural);
   for (auto& w : structural.items) warnings.add(file + ": " + w);
@@ -565,6 +627,7 @@ Result<Model> importBytes(std::vector<unsigned char> bytes, const std::string& p
 
   Converter c{g, file, warnings, {}, {}};
   c.out.path = path;
+  c.out.decodedCompression = decoded;
   if (!c.run()) return Error{c.error};
   Model model = std::move(c.out);
   // Joint matrices with a negative determinant at rest: DQS falls back to LBS for their vertices.

@@ -522,9 +522,14 @@ struct Checker {
             if (bad) warn(aw + ": " + std::to_string(bad) + " colour values outside [0, 1]");
           } else if (name == "NORMAL" || name == "TANGENT") {
             size_t sign = 0;
+            // Quantized vectors (KHR_mesh_quantization) are unit only to their step: 1/127 or 1/32767.
+            const int ct = m.accessors[acc].componentType;
+            const float unitTolerance = ct == TINYGLTF_COMPONENT_TYPE_BYTE    ? 0.02f
+                                        : ct == TINYGLTF_COMPONENT_TYPE_SHORT ? 2e-4f
+                                                                              : 5e-4f;
             for (size_t k = 0; k + 2 < v.size(); k += comps) {
               float l = std::sqrt(v[k] * v[k] + v[k + 1] * v[k + 1] + v[k + 2] * v[k + 2]);
-              bad += std::abs(l - 1) > 5e-4f;
+              bad += std::abs(l - 1) > unitTolerance;
               if (comps == 4) sign += std::abs(v[k + 3]) != 1.0f;
             }
             if (bad) warn(aw + ": " + std::to_string(bad) + " vectors are not unit length (normalized)");
@@ -582,15 +587,23 @@ struct Checker {
   }
 
   void animationData() {
-    for (size_t ai = 0; ai < m.animations.size(); ++ai)
+    for (size_t ai = 0; ai < m.animations.size(); ++ai) {
+      // One line per animation, not per sampler: exporters that stride do it for every sampler.
+      size_t strided = 0, firstStrided = 0;
+      for (size_t si = 0; si < m.animations[ai].samplers.size(); ++si)
+        if (hasStride(m.animations[ai].samplers[si].input) || hasStride(m.animations[ai].samplers[si].output))
+          if (strided++ == 0) firstStrided = si;
+      if (strided)
+        warn(at("animations", ai) + ".samplers[" + std::to_string(firstStrided) + "]" +
+             (strided > 1 ? " and " + std::to_string(strided - 1) + " more" : std::string()) +
+             ": animation data must be tightly packed (its bufferView has a byteStride; read with the stride)");
       for (size_t si = 0; si < m.animations[ai].samplers.size(); ++si) {
         const auto& s = m.animations[ai].samplers[si];
         std::string sw = at("animations", ai) + ".samplers[" + std::to_string(si) + "]";
         if (m.accessors[s.input].minValues.empty() || m.accessors[s.input].maxValues.empty())
           warn(sw + ".input: accessor " + std::to_string(s.input) + " has no min/max (required for key times)");
-        if (hasStride(s.input) || hasStride(s.output))
-          warn(sw + ": animation data must be tightly packed (its bufferView has a byteStride)");
       }
+    }
   }
 
   // Skinned nodes whose joints the scene does not contain can only be drawn in their bind pose.
