@@ -6,6 +6,7 @@
 
 #include <filesystem>
 
+#include "../core/test_paths.h"
 #include "app/key_codes.h"
 #include "app/panels/panels.h"
 #include "app/viewport_input.h"
@@ -60,18 +61,7 @@ class NullBackend {
   }
 };
 
-std::vector<std::string> sharedModels() {
-  std::vector<std::string> out;
-  const fs::path root = fs::path(SKINLAB_SHARED_DIR) / "assets";
-  std::error_code ec;
-  for (const auto& dir : fs::directory_iterator(root, ec))
-    for (const auto& f : fs::directory_iterator(dir.path(), ec)) {
-      const auto ext = f.path().extension();
-      if (ext == ".glb" || ext == ".gltf") out.push_back(f.path().string());
-    }
-  std::sort(out.begin(), out.end());
-  return out;
-}
+std::vector<std::string> sharedModels() { return test::sharedModelFiles(); }
 
 void exerciseEveryPanel(app::ViewerState& s) {
   NullBackend imgui;

@@ -154,12 +154,10 @@ TEST(MirrorJoints, TheAxisFollowsTheSymmetry) {
   }
 }
 
-// Every .glb/.gltf under the shared assets.
+// Every model file under the shared assets and the real-world files.
 std::vector<fs::path> sharedModels() {
   std::vector<fs::path> out;
-  for (const auto& e : fs::recursive_directory_iterator(test::assetsDir()))
-    if (e.is_regular_file() && (e.path().extension() == ".glb" || e.path().extension() == ".gltf")) out.push_back(e.path());
-  std::sort(out.begin(), out.end());
+  for (const auto& f : test::sharedModelFiles()) out.push_back(f);
   return out;
 }
 
@@ -171,7 +169,7 @@ TEST(MirrorShared, EveryPairedJointsMirroredBindPositionIsItsPartners) {
       {"RiggedSimple.glb", {0, 0}}, {"SimpleSkin.gltf", {0, 0}},  {"RecursiveSkeletons.glb", {0, 0}},
   };
   const auto files = sharedModels();
-  ASSERT_GE(files.size(), 9u) << test::assetsDir();
+  ASSERT_GE(files.size(), 13u) << test::assetsDir() << " and " << test::realWorldDir();
   size_t checked = 0;
   for (const auto& file : files) {
     SCOPED_TRACE(file.string());

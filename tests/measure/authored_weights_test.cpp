@@ -21,10 +21,12 @@ namespace fs = std::filesystem;
 TEST(Agreement, WithTheAuthoredWeightsOfEverySharedModel) {
   std::vector<std::string> models;
   std::error_code ec;
-  for (const auto& e : fs::recursive_directory_iterator(fs::path(SKINLAB_SHARED_DIR) / "assets", ec))
-    if (e.path().extension() == ".glb" || e.path().extension() == ".gltf") models.push_back(e.path().string());
+  for (const char* folder : {"assets", "real-world"})
+    for (const auto& e : fs::recursive_directory_iterator(fs::path(SKINLAB_SHARED_DIR) / folder, ec))
+      if (e.path().extension() == ".glb" || e.path().extension() == ".gltf" || e.path().extension() == ".vrm")
+        models.push_back(e.path().string());
   std::sort(models.begin(), models.end());
-  ASSERT_GE(models.size(), 8u);
+  ASSERT_GE(models.size(), 12u);
   for (const auto& path : models) {
     test::compareWithAuthoredWeights(path);
     if (HasFatalFailure()) return;

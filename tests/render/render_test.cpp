@@ -57,7 +57,9 @@ Shot shoot(const std::string& path, int animation, float time, const render::Dra
   auto renderer = render::Renderer::create();
   EXPECT_TRUE(gpu.ok() && renderer.ok());
   Pose pose = restPose(*model);
-  if (animation >= 0) applyAnimation(*model, model->animations[animation], time, pose);
+  // Models without animations (Godette) are shot at rest.
+  if (animation >= 0 && animation < static_cast<int>(model->animations.size()))
+    applyAnimation(*model, model->animations[animation], time, pose);
   if (bend != 0.0f) bendEveryJoint(*model, pose, bend);
   (*gpu)->update(*model, pose);
   Bounds b = posedBounds(*model, pose, Method::Lbs);
