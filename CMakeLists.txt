@@ -44,6 +44,8 @@ add_library(skin_core STATIC
   src/core/gltf/import.cpp
   src/core/gltf/export.cpp
   src/core/gltf/save_edited.cpp
+  src/core/gltf/compact.cpp
+  src/core/gltf/source_file.cpp
   src/core/rig/pose.cpp
   src/core/rig/ik.cpp
   src/core/rig/pose_file.cpp

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
+#include "core/gltf/compact.h"
 #include "core/gltf/safe_fs.h"
 #include "core/mesh/obj_writer.h"
 #include "core/paint/influences.h"
@@ -76,13 +77,14 @@ struct Source {
   ResourceRoot root;  // the source's folder
 };
 
-Result<Source> readSource(const std::string& path) {
+// The source as it was loaded: its bytes, and the files it names served from memory.
+Result<Source> readSource(const SourceFile& file) {
   Source s;
-  const std::string name = fs::path(path).filename().string();
-  Bytes bytes;
-  if (auto e = readWholeFile(path, bytes); !e.empty()) return Error{name + ": " + e};
+  const std::string name = fs::path(file.path).filename().string();
+  const Bytes& bytes = file.bytes;
   std::error_code ec;
-  s.root.folder = fs::weakly_canonical(fs::absolute(path, ec).parent_path(), ec).string();
+  s.root.folder = fs::weakly_canonical(fs::absolute(file.path, ec).parent_path(), ec).string();
+  s.root.memory = &file.resources;
   std::string text;
   s.glb = bytes.size() >= 12 && std::memcmp(bytes.data(), "glTF", 4) == 0;
   if (s.glb) {
@@ -118,25 +120,50 @@ Result<Bytes> resolve(const Source& s, const Json& object, bool isGlbBuffer0, co
     return out;
   }
   // URIs are percent-encoded ("my%20model.bin"), as the importer reads them.
-  std::string path;
-  for (size_t i = 0; i < uri.size(); ++i) {
-    if (uri[i] == '%' && i + 2 < uri.size() && std::isxdigit(static_cast<unsigned char>(uri[i + 1])) &&
-        std::isxdigit(static_cast<unsigned char>(uri[i + 2]))) {
-      path += static_cast<char>(std::stoi(uri.substr(i + 1, 2), nullptr, 16));
-      i += 2;
-    } else {
-      path += uri[i];
-    }
-  }
+  const std::string path = uriToPath(uri);
   if (auto e = readResource(s.root, (fs::path(s.root.folder) / path).string(), out); !e.empty())
     return Error{where + ": " + e};
   return out;
 }
 
+// Whether the file `uri` names beside the source still holds the bytes that were loaded.
+bool externalUnchanged(const Source& s, const std::string& uri) {
+  const std::string rel = fs::path(uriToPath(uri)).lexically_normal().generic_string();
+  auto loaded = s.root.memory->find(rel);
+  if (loaded == s.root.memory->end()) return false;
+  Bytes now;
+  ResourceRoot disk{s.root.folder};
+  return readResource(disk, disk.folder + "/" + rel, now).empty() && now == loaded->second;
+}
+
+// Compaction, then every movable buffer of a .gltf as a data URI (a .glb's one buffer is the
+// BIN chunk and has no URI).
+Status compactAndEmbed(Json& j, std::vector<CompactBuffer>& data, bool toGlb, SaveReport& said) {
+  auto compacted = compactDocument(j, data);
+  if (!compacted) return compacted.error();
+  said.compaction = *compacted;
+  if (!compacted->keptAllBecause.empty()) said.notes.push_back(compacted->keptAllBecause);
+  for (size_t b = 0; b < data.size(); ++b) {
+    Json& buf = j["buffers"][b];
+    if (toGlb || !data[b].movable || buf.contains("uri")) continue;
+    buf["uri"] = "data:application/octet-stream;base64," + base64(data[b].bytes);
+    buf["byteLength"] = data[b].bytes.size();
+  }
+  return Ok{};
+}
+
 }  // namespace
 
 Status saveEdited(const std::string& sourcePath, const Model& model, const std::string& out) {
-  auto src = readSource(sourcePath);
+  auto file = readSourceFile(sourcePath);
+  if (!file) return file.error();
+  return saveEdited(*file, model, out);
+}
+
+Status saveEdited(const SourceFile& source, const Model& model, const std::string& out, SaveReport* report) {
+  SaveReport unused;
+  SaveReport& said = report ? *report : unused;
+  auto src = readSource(source);
   if (!src) return src.error();
   Source& s = *src;
   Json& j = s.json;
@@ -161,9 +188,12 @@ Status saveEdited(const std::string& sourcePath, const Model& model, const std::
   };
   std::vector<View> views;
   auto addView = [&](const void* data, size_t length) {
+    const auto* p = static_cast<const unsigned char*>(data);
+    // Primitives that share their vertices (Godette's) share one copy of identical skin data.
+    for (size_t v = 0; v < views.size(); ++v)
+      if (views[v].length == length && std::equal(p, p + length, blob.begin() + static_cast<long>(views[v].offset))) return v;
     pad4(blob);
     views.push_back({blob.size(), length});
-    const auto* p = static_cast<const unsigned char*>(data);
     blob.insert(blob.end(), p, p + length);
     return views.size() - 1;
   };
@@ -174,6 +204,12 @@ Status saveEdited(const std::string& sourcePath, const Model& model, const std::
     size_t count;
   };
   std::vector<NewAccessor> accessors;
+  auto addAccessor = [&](size_t view, int componentType, size_t count) {
+    for (size_t a = 0; a < accessors.size(); ++a)
+      if (accessors[a].view == view && accessors[a].componentType == componentType && accessors[a].count == count) return a;
+    accessors.push_back({view, componentType, count});
+    return accessors.size() - 1;
+  };
   struct Attribute {
     size_t mesh, primitive;
     std::string name;
@@ -207,16 +243,15 @@ Status saveEdited(const std::string& sourcePath, const Model& model, const std::
           attrs.erase("WEIGHTS_" + std::to_string(k));
         }
         for (size_t k = 0; k < sets; ++k) {
-          accessors.push_back({addView(js[k].data(), js[k].size() * 2), 5123, n});
-          attributes.push_back({m, p, "JOINTS_" + std::to_string(k), accessors.size() - 1});
-          accessors.push_back({addView(ws[k].data(), ws[k].size() * 4), 5126, n});
-          attributes.push_back({m, p, "WEIGHTS_" + std::to_string(k), accessors.size() - 1});
+          attributes.push_back({m, p, "JOINTS_" + std::to_string(k), addAccessor(addView(js[k].data(), js[k].size() * 2), 5123, n)});
+          attributes.push_back({m, p, "WEIGHTS_" + std::to_string(k), addAccessor(addView(ws[k].data(), ws[k].size() * 4), 5126, n)});
         }
       }
     }
   }
 
   Bytes bin;  // the output's BIN chunk (.glb)
+  std::vector<CompactBuffer> data;  // .gltf: each buffer's bytes, embedded after compaction
   size_t blobBuffer = 0, blobBase = 0;
   if (toGlb) {
     // Every buffer into one BIN chunk, in order; bufferViews move with their buffer.
@@ -260,10 +295,19 @@ Status saveEdited(const std::string& sourcePath, const Model& model, const std::
       Json& buf = buffers[b];
       const bool glbBin = s.glb && b == 0 && !buf.contains("uri");
       const std::string uri = buf.value("uri", std::string());
-      if (!glbBin && (isDataUri(uri) || sameFolder)) continue;  // stays as the file had it
+      // A file beside the output stays referenced while it holds what was loaded; any other
+      // buffer is embedded (as a data URI once compacted, below).
+      if (!glbBin && !isDataUri(uri) && sameFolder) {
+        if (externalUnchanged(s, uri)) {
+          data.push_back({{}, false});
+          continue;
+        }
+        said.notes.push_back(uri + " changed on disk since the model was loaded: the loaded data is embedded instead");
+      }
       auto bytes = resolve(s, buf, glbBin, "buffers[" + std::to_string(b) + "]");
       if (!bytes) return bytes.error();
-      buf["uri"] = "data:application/octet-stream;base64," + base64(*bytes);
+      data.push_back({std::move(*bytes), true});
+      buf.erase("uri");
     }
     if (!sameFolder && j.contains("images") && j["images"].is_array())
       for (size_t i = 0; i < j["images"].size(); ++i) {
@@ -275,7 +319,8 @@ Status saveEdited(const std::string& sourcePath, const Model& model, const std::
       }
     if (!blob.empty()) {
       blobBuffer = buffers.size();
-      buffers.push_back(Json{{"byteLength", blob.size()}, {"uri", "data:application/octet-stream;base64," + base64(blob)}});
+      buffers.push_back(Json{{"byteLength", blob.size()}});
+      data.push_back({std::move(blob), true});
     }
   }
   // The new bufferViews and accessors, then the attributes that name them.
@@ -289,6 +334,11 @@ Status saveEdited(const std::string& sourcePath, const Model& model, const std::
                                   {"count", a.count}, {"type", "VEC4"}});
   for (const auto& at : attributes)
     j["meshes"][at.mesh]["primitives"][at.primitive]["attributes"][at.name] = firstAccessor + at.accessor;
+
+  // Only what something references is written (the replaced skin data goes).
+  if (toGlb) data = {{std::move(bin), true}};
+  if (Status st = compactAndEmbed(j, data, toGlb, said); !st) return Error{outName + ": " + st.error().message};
+  if (toGlb) bin = data.empty() ? Bytes{} : std::move(data[0].bytes);
 
   std::string text = j.dump();
   std::string file;
@@ -311,6 +361,7 @@ Status saveEdited(const std::string& sourcePath, const Model& model, const std::
     file = j.dump(2) + "\n";
   }
   if (Status st = writeFileAtomic(out, file); !st) return Error{outName + ": " + st.error().message};
+  said.written.assign(file.begin(), file.end());
   return Ok{};
 }
 
