@@ -102,7 +102,16 @@ add_test(NAME ui_recovery
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/ui/recovery)
 set_tests_properties(ui_recovery PROPERTIES TIMEOUT 300)
 
+# Save asks before replacing a model file that changed on disk since it was loaded.
+file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/ui/source_changed)
+add_test(NAME ui_source_changed
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/ui/source_changed.sh $<TARGET_FILE:skinlab> ${SKINLAB_SHARED}/assets/CesiumMan/CesiumMan.glb
+          ${SKINLAB_SHARED}/assets/RiggedSimple/RiggedSimple.glb
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/ui/source_changed)
+set_tests_properties(ui_source_changed PROPERTIES TIMEOUT 300)
+
 # `xvfb-run -a` picks a free display by looking for lock files, which races when two start at
 # once: the window tests take turns.
 set_tests_properties(ui_candy_wrapper ui_shared_model ui_ik_and_files ui_file_browser ui_real_input
-                     ui_layout_persists ui_paint ui_recovery ui_autoweights ui_grid_views PROPERTIES RESOURCE_LOCK xvfb)
+                     ui_layout_persists ui_paint ui_recovery ui_autoweights ui_grid_views ui_source_changed
+                     PROPERTIES RESOURCE_LOCK xvfb)

@@ -40,6 +40,7 @@ add_library(skin_app STATIC
   viewport_input.cpp
   panels/layout.cpp
   panels/recovery_popup.cpp
+  panels/source_changed_popup.cpp
   panels/menu_bar.cpp
   panels/joint_tree.cpp
   panels/inspector.cpp

@@ -250,9 +250,12 @@ std::vector<Action> makeActions() {
        [](C& c, A a) -> Status {
          // PATH as the Save As dialog gives it: it has asked about replacing.
          if (a.empty()) saveDocument(c.s, c.ui);
-         else saveDocumentAs(c.s, a);
+         else saveDocumentAs(c.s, c.ui, a);
          return Ok{};
        }},
+      {"source-changed", "overwrite|save-as|cancel",
+       "answer \"changed on disk since it was loaded\": replace the file, save elsewhere, or leave it", false,
+       [](C& c, A a) { return answerSourceChanged(c.s, c.ui, a); }},
       {"quit", "", "quit (asks about unsaved edits first)", false,
        [](C& c, A) -> Status {
          if (!c.host->asksBeforeQuitting() || !unsavedEdits(c.s)) {

@@ -34,7 +34,10 @@ Status autosave(const ViewerState& s) {
   std::error_code ec;
   fs::create_directories(autosaveFolder(), ec);
   const std::string base = autosaveFolder() + "/" + stemFor(s.path);
-  Status st = s.path.empty() ? exportGltf(s.doc.model, base + ".glb") : saveEdited(s.path, s.doc.model, base + ".glb");
+  // From the source as loaded: a file changed on disk since does not mix into the copy.
+  Status st = s.path.empty()  ? exportGltf(s.doc.model, base + ".glb")
+              : s.source      ? saveEdited(*s.source, s.doc.model, base + ".glb")
+                              : saveEdited(s.path, s.doc.model, base + ".glb");
   if (!st) return st;
   const std::time_t now = std::time(nullptr);
   char when[64];

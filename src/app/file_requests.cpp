@@ -6,14 +6,28 @@
 #include "app/panels/panels.h"
 
 namespace skin::app {
+namespace {
 
-void saveDocument(ViewerState& s, UiState& ui) {
-  if (s.path.empty()) ui::openBrowser(ui, BrowseFor::SaveModel, ".");
-  else if (Status st = saveModel(s, s.path); !st) s.error = st.error().message;
+namespace fs = std::filesystem;
+
+bool sameFile(const std::string& a, const std::string& b) {
+  std::error_code ec;
+  return a == b || fs::weakly_canonical(fs::absolute(a, ec), ec) == fs::weakly_canonical(fs::absolute(b, ec), ec);
+}
+
+// Whether writing `path` must ask first: it is the document's own file, and that changed.
+bool askFirst(ViewerState& s, UiState& ui, const std::string& path, bool saveAs) {
+  if (s.path.empty() || !sameFile(path, s.path) || sourceOnDisk(s) != DiskState::Changed) return false;
+  ui.sourceChanged = {path, saveAs};
+  return true;
+}
+
+void writeOwnFile(ViewerState& s) {
+  if (Status st = saveModel(s, s.path); !st) s.error = st.error().message;
   else removeAutosaveOf(s.path);
 }
 
-void saveDocumentAs(ViewerState& s, const std::string& path) {
+void writeAs(ViewerState& s, const std::string& path) {
   const std::string before = s.path;
   if (Status st = saveModel(s, path); !st) {
     s.error = st.error().message;
@@ -23,8 +37,37 @@ void saveDocumentAs(ViewerState& s, const std::string& path) {
   // A recovered copy, now saved where it belongs, is not offered again.
   if (before.rfind(autosaveFolder(), 0) == 0) removeRecovery({before, "", ""});
   std::error_code ec;
-  const auto absolute = std::filesystem::absolute(path, ec);
+  const auto absolute = fs::absolute(path, ec);
   s.settings.addRecent(ec ? path : absolute.lexically_normal().string());
+}
+
+}  // namespace
+
+void saveDocument(ViewerState& s, UiState& ui) {
+  if (s.path.empty()) ui::openBrowser(ui, BrowseFor::SaveModel, ".");
+  else if (!askFirst(s, ui, s.path, false)) writeOwnFile(s);
+}
+
+void saveDocumentAs(ViewerState& s, UiState& ui, const std::string& path) {
+  if (!askFirst(s, ui, path, true)) writeAs(s, path);
+}
+
+Status answerSourceChanged(ViewerState& s, UiState& ui, const std::string& answer) {
+  if (ui.sourceChanged.target.empty()) return Error{"no question about a file changed on disk is open"};
+  if (answer != "overwrite" && answer != "save-as" && answer != "cancel")
+    return Error{"source-changed needs overwrite, save-as or cancel"};
+  const SourceChangedQuestion q = ui.sourceChanged;
+  ui.sourceChanged = {};
+  if (answer == "overwrite") {
+    if (q.saveAs) writeAs(s, q.target);
+    else writeOwnFile(s);
+  } else if (answer == "save-as") {
+    const fs::path folder = fs::path(q.target).parent_path();
+    ui::openBrowser(ui, BrowseFor::SaveModel, folder.empty() ? "." : folder.string());
+  } else {
+    s.info = "Not saved: " + fs::path(q.target).filename().string() + " was left as it is on disk";
+  }
+  return Ok{};
 }
 
 }  // namespace skin::app

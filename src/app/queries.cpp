@@ -130,6 +130,13 @@ std::vector<Query> makeQueries() {
        [](C& c, A) { return std::to_string(std::lround(c.ui.leftWidth)) + " " + std::to_string(std::lround(c.ui.rightWidth)); }},
       {"window", "the window's size", [](C& c, A) { return c.host ? c.host->windowSize() : std::string("none"); }},
       {"prompt", "the message popup showing", [](C& c, A) { return c.ui.prompt; }},
+      {"source_question", "the question about the model's file changed on disk is open or closed",
+       [](C& c, A) { return std::string(c.ui.sourceChanged.target.empty() ? "closed" : "open"); }},
+      {"source_on_disk", "the model's file on disk: same (as loaded or last saved), changed or missing",
+       [](C& c, A) {
+         const DiskState d = sourceOnDisk(c.s);
+         return std::string(d == DiskState::Same ? "same" : d == DiskState::Changed ? "changed" : "missing");
+       }},
       {"paint", "weight paint mode", [](C& c, A) { return onOff(c.s.paintMode); }},
       {"autoweights", "running or idle", [](C& c, A) { return std::string(c.s.painter->job() ? "running" : "idle"); }},
       {"recovered", "the document is an autosaved copy",

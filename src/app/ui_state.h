@@ -31,6 +31,13 @@ struct FileBrowserState {
   bool stale = true;             // re-list the folder
 };
 
+// Save was asked for while the document's file had changed on disk since it was loaded: the
+// question "Overwrite it / Save As... / Cancel" is open while `target` is set.
+struct SourceChangedQuestion {
+  std::string target;   // the file that would be replaced (the document's own)
+  bool saveAs = false;  // asked by Save As (the recent files follow), not Save
+};
+
 // What scripts mark to compare against later (`command mark`, `command mark-weights`).
 struct ScriptMarks {
   Pose pose;
@@ -54,8 +61,9 @@ struct UiState {
   // when it is empty.
   bool askDiscard = false;
   std::string discardThenOpen;
-  std::string prompt = "none";  // the message popup showing: none, error, discard, recover
+  std::string prompt = "none";  // the message popup showing: none, error, discard, recover, source-changed
   bool offerRecovery = false;    // autosaved weights were found at start
+  SourceChangedQuestion sourceChanged;
   bool scrollTreeToSelection = false;
   int lastSelected = -1;
   // Where some widgets were drawn this frame (window pixels, centre), so scripts can click them

@@ -18,10 +18,14 @@ namespace skin::app {
 
 Result<LoadedModel> loadModelFile(const std::string& path) {
   LoadedModel l;
-  auto m = importGltf(path, l.warnings);
+  // Imported from the bytes kept for saving, so the model and what a save rebuilds agree.
+  auto source = readSourceFile(path);
+  if (!source) return source.error();
+  auto m = importSource(*source, l.warnings);
   if (!m) return m.error();
   l.model = std::move(*m);
   l.displayName = std::filesystem::path(path).filename().string();
+  l.source = std::make_shared<const SourceFile>(std::move(*source));
   return l;
 }
 
@@ -38,6 +42,7 @@ void adoptModel(ViewerState& s, LoadedModel loaded, const std::string& path) {
   s.doc.model = std::move(loaded.model);
   s.doc.pose = restPose(s.doc.model);
   s.path = path;
+  s.source = std::move(loaded.source);
   s.displayName = loaded.displayName;
   s.loadWarnings = std::move(loaded.warnings);
   s.draws = skinnedDraws(s.doc.model);
@@ -157,8 +162,20 @@ bool unsavedEdits(const ViewerState& s) { return s.weightsModified || s.poseEdit
 
 Status saveModel(ViewerState& s, const std::string& path) {
   if (path.empty()) return Error{"the built-in rig has no file yet: use File > Save As"};
-  Status st = s.path.empty() ? exportGltf(s.doc.model, path) : saveEdited(s.path, s.doc.model, path);
-  if (!st) return st;
+  SaveReport report;
+  if (s.path.empty()) {
+    if (Status st = exportGltf(s.doc.model, path); !st) return st;
+    if (auto written = readSourceFile(path)) s.source = std::make_shared<const SourceFile>(std::move(*written));
+  } else {
+    // A document adopted without its source (tests) reads it now, as saves used to.
+    if (!s.source) {
+      auto read = readSourceFile(s.path);
+      if (!read) return read.error();
+      s.source = std::make_shared<const SourceFile>(std::move(*read));
+    }
+    if (Status st = saveEdited(*s.source, s.doc.model, path, &report); !st) return st;
+    s.source = std::make_shared<const SourceFile>(savedSource(*s.source, path, std::move(report.written)));
+  }
   s.history.markSaved(EditKind::Weights);
   s.weightsModified = false;
   if (path != s.path) {
@@ -167,7 +184,22 @@ Status saveModel(ViewerState& s, const std::string& path) {
     s.doc.model.path = path;
   }
   s.info = "Saved " + path;
+  if (const std::string note = compressionNote(s.doc.model); !note.empty()) s.info += ", " + note;
+  for (const auto& n : report.notes) s.info += "; " + n;
   return Ok{};
+}
+
+DiskState sourceOnDisk(const ViewerState& s) {
+  if (s.path.empty()) return DiskState::Same;  // the built-in rig: nothing on disk to differ
+  if (!s.source) return DiskState::Same;
+  return compareWithDisk(*s.source);
+}
+
+std::string compressionNote(const Model& model) {
+  if (model.decodedCompression.empty()) return "";
+  std::string list;
+  for (const auto& c : model.decodedCompression) list += (list.empty() ? "" : ", ") + c;
+  return "saved uncompressed (the source used " + list + ")";
 }
 
 void beginPoseGesture(ViewerState& s) {

@@ -15,6 +15,7 @@
 #include "app/settings.h"
 #include "app/view_options.h"
 #include "core/doc/document.h"
+#include "core/gltf/source_file.h"
 #include "core/mesh/bounds.h"
 #include "core/skinning/compare.h"
 #include "core/skinning/skin_model.h"
@@ -35,6 +36,7 @@ struct LoadedModel {
   Model model;
   Warnings warnings;
   std::string displayName;
+  std::shared_ptr<const SourceFile> source;  // the file as loaded; none for the built-in rig
 };
 Result<LoadedModel> loadModelFile(const std::string& path);
 LoadedModel builtInCandyWrapper();
@@ -61,6 +63,9 @@ struct ModelState {
   Document doc;
   History history;
   std::string path;         // the file, or "" for the built-in rig
+  // The file as it was loaded (or last saved): saves rebuild from it, and Save compares it with
+  // the disk before writing over the file. Shared, so an autosave needs no copy.
+  std::shared_ptr<const SourceFile> source;
   std::string displayName;  // title bar and status bar
   Warnings loadWarnings;
   std::vector<SkinnedDraw> draws;
@@ -140,8 +145,13 @@ void weightsChanged(ViewerState& s);
 // Edits that quitting or opening another model would lose (asked about first).
 bool unsavedEdits(const ViewerState& s);
 // Writes the model with its painted weights: over its own file (Save) or to `path` (Save As,
-// which then becomes the document's file). The built-in rig has no file: Save As only.
+// which then becomes the document's file). The built-in rig has no file: Save As only. It does
+// not ask about anything: file_requests.h asks first when the file changed on disk.
 Status saveModel(ViewerState& s, const std::string& path);
+// Whether the document's own file still holds what was loaded or last saved.
+DiskState sourceOnDisk(const ViewerState& s);
+// The note a save of this model carries: the compression it is saved without, or "".
+std::string compressionNote(const Model& model);
 
 // Adopting a model: a fresh ModelState (document, history, selection, animation, caches), the
 // camera framed by the caller.

@@ -9,6 +9,7 @@
 #include "cli/commands.h"
 #include "core/gltf/import.h"
 #include "core/gltf/save_edited.h"
+#include "core/gltf/source_file.h"
 #include "core/skinning/skin_model.h"
 #include "core/util/text.h"
 #include "core/weights/methods.h"
@@ -68,7 +69,10 @@ int runAutoweights(int argc, char** argv) {
   if (!outputAllowed(in, out, args->has("--force"))) return 1;
 
   Warnings warnings;
-  auto model = importGltf(in, warnings);
+  // The model and the file saved from it come from one read of MODEL (source_file.h).
+  auto source = readSourceFile(in);
+  if (!source) return std::cerr << "error: " << source.error().message << "\n", 1;
+  auto model = importSource(*source, warnings);
   printWarningLines(warnings.items);
   if (!model) return std::cerr << "error: " << model.error().message << "\n", 1;
   if (skinIndex >= static_cast<int>(model->skins.size()))
@@ -98,7 +102,9 @@ int runAutoweights(int argc, char** argv) {
     vertices += prim.vertexCount();
     ++done;
   }
-  if (Status s = saveEdited(in, *model, out); !s) return std::cerr << "error: " << s.error().message << "\n", 1;
+  SaveReport saved;
+  if (Status s = saveEdited(*source, *model, out, &saved); !s) return std::cerr << "error: " << s.error().message << "\n", 1;
+  for (const auto& note : saved.notes) std::cerr << "note: " << out << ": " << note << "\n";
   std::cout << out << ": " << method << " weights for " << vertices << " vertices of " << primitives.size()
             << " primitive(s), " << bones.size() << " bones, at most " << k << " influences\n";
   return 0;

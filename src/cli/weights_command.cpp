@@ -9,6 +9,7 @@
 #include "cli/commands.h"
 #include "core/gltf/import.h"
 #include "core/gltf/save_edited.h"
+#include "core/gltf/source_file.h"
 #include "core/paint/mesh_ops.h"
 #include "core/util/text.h"
 
@@ -57,7 +58,10 @@ int runWeights(int argc, char** argv) {
   if (!outputAllowed(in, out, args->has("--force"))) return 1;
 
   Warnings warnings;
-  auto model = importGltf(in, warnings);
+  // The model and the file saved from it come from one read of MODEL (source_file.h).
+  auto source = readSourceFile(in);
+  if (!source) return std::cerr << "error: " << source.error().message << "\n", 1;
+  auto model = importSource(*source, warnings);
   printWarningLines(warnings.items);
   if (!model) return std::cerr << "error: " << model.error().message << "\n", 1;
   paint::Rules rules;
@@ -89,7 +93,9 @@ int runWeights(int argc, char** argv) {
       }
     }
   if (primitives == 0) std::cerr << "warning: " << in << ": no skinned primitive; the file is written unchanged\n";
-  if (Status s = saveEdited(in, *model, out); !s) return std::cerr << "error: " << s.error().message << "\n", 1;
+  SaveReport saved;
+  if (Status s = saveEdited(*source, *model, out, &saved); !s) return std::cerr << "error: " << s.error().message << "\n", 1;
+  for (const auto& note : saved.notes) std::cerr << "note: " << out << ": " << note << "\n";
   std::cout << out << ": " << primitives << " skinned primitive(s); vertices changed: smooth " << changed[0]
             << ", normalize " << changed[1] << ", prune " << changed[2] << ", limit " << changed[3] << "\n";
   return 0;

@@ -58,7 +58,7 @@ bool accept(ViewerState& s, UiState& ui, FileBrowserState& b, const std::string&
         b.askReplace = true;
         return false;
       }
-      saveDocumentAs(s, path);
+      saveDocumentAs(s, ui, path);
       return true;
     }
     case BrowseFor::SavePose:

@@ -25,6 +25,7 @@ std::vector<ViewportRect> drawPanels(ViewerState& s, UiState& ui) {
   statusBar(s, {0, display.y - statusH}, {display.x, statusH});
   fileBrowser(s, ui);
   messagePopups(s, ui);
+  sourceChangedPopup(s, ui);
   // The panels may have been resized this frame: their widths are read back in the panels.
   left = std::clamp(ui.leftWidth * ui.uiScale, 120.0f, maxSide);
   right = std::clamp(ui.rightWidth * ui.uiScale, 160.0f, maxSide);

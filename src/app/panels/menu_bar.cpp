@@ -69,8 +69,12 @@ void menuBar(ViewerState& s, UiState& ui) {
       }
       if (ImGui::MenuItem("Open the candy-wrapper rig")) run("open-asking", ":candy_wrapper");
       ImGui::Separator();
+      // A model whose compression was decoded is written uncompressed: said before and after.
+      const std::string note = compressionNote(s.doc.model);
       if (ImGui::MenuItem("Save", "Ctrl+S")) run("save");
+      if (!note.empty() && ImGui::IsItemHovered()) ImGui::SetTooltip("Will be %s", note.c_str());
       if (ImGui::MenuItem("Save As...")) openBrowser(ui, BrowseFor::SaveModel, startFolder(s));
+      if (!note.empty() && ImGui::IsItemHovered()) ImGui::SetTooltip("Will be %s", note.c_str());
       ImGui::Separator();
       if (ImGui::MenuItem("Load Pose...")) openBrowser(ui, BrowseFor::LoadPose, ".");
       if (ImGui::MenuItem("Save Pose...")) openBrowser(ui, BrowseFor::SavePose, ".");

@@ -175,6 +175,8 @@ void paintSection(ViewerState& s, UiState& ui) {
   for (const auto& note : s.painter->autoNotes()) ImGui::TextWrapped("%s", note.c_str());
   ImGui::Separator();
   if (ImGui::Button("Save (Ctrl+S)")) saveDocument(s, ui);
+  if (const std::string note = compressionNote(s.doc.model); !note.empty() && ImGui::IsItemHovered())
+    ImGui::SetTooltip("Will be %s", note.c_str());
   ImGui::SameLine();
   if (ImGui::Button("Save As...")) openBrowser(ui, BrowseFor::SaveModel, ".");
   if (s.weightsModified) {

@@ -32,6 +32,8 @@ void paintSection(ViewerState& s, UiState& ui);
 void statusBar(ViewerState& s, glm::vec2 pos, glm::vec2 size);
 void fileBrowser(ViewerState& s, UiState& ui);
 void messagePopups(ViewerState& s, UiState& ui);
+// "<file> changed on disk since it was loaded": Overwrite it / Save As... / Cancel.
+void sourceChangedPopup(ViewerState& s, UiState& ui);
 void viewportOverlays(ViewerState& s, const std::vector<ViewportRect>& viewports);
 // Autosaved weights from an earlier run: `open` opens a copy as the document.
 void recoveryPopup(ViewerState& s, UiState& ui, std::vector<Recovery>& recoveries,
