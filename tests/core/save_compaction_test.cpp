@@ -202,21 +202,24 @@ Model importOf(const std::string& path) {
   return m ? std::move(*m) : Model{};
 }
 
-// Changes some weights of the first skinned primitive: a fill of the connected part around a
-// vertex that moves with the round. (Only one: primitives that share their vertices in the file,
-// as Godette's do, need one copy of the skin data while they are painted alike, and two once
-// they are not.)
+// Changes some weights of the first skinned primitive: 200 vertices from one that moves with
+// the round get more of one joint, as a brush would give them. (Only one primitive: primitives
+// that share their vertices in the file, as Godette's do, need one copy of the skin data while
+// they are painted alike, and two once they are not.)
 void paintRound(Model& m, int round) {
+  paint::Rules rules;
+  rules.maxInfluences = 4;  // the viewer's default: the file keeps one JOINTS/WEIGHTS set
   for (auto& mesh : m.meshes)
     for (auto& prim : mesh.primitives) {
       if (prim.influences == 0 || prim.vertexCount() == 0) continue;
-      const auto topology = paint::buildTopology(prim);
-      const uint32_t seed = topology.weld[(prim.vertexCount() / 11 * static_cast<size_t>(round + 1)) % prim.vertexCount()];
-      const auto j = static_cast<uint16_t>(prim.joints[0] == kFollowRoot ? 0 : prim.joints[0]);
-      paint::Rules rules;
-      rules.maxInfluences = 4;  // the viewer's default: the file keeps one JOINTS/WEIGHTS set
-      paint::applyChanges(prim, paint::floodFill(prim, topology, paint::island(topology, seed), j,
-                                                 0.3f + 0.05f * static_cast<float>(round), rules));
+      const size_t n = prim.vertexCount(), start = n / 11 * static_cast<size_t>(round + 1);
+      for (size_t k = 0; k < std::min<size_t>(200, n); ++k) {
+        const size_t v = (start + k) % n;
+        auto list = paint::read(prim, v);
+        const uint16_t j = list.front().joint == kFollowRoot ? 0 : list.front().joint;
+        paint::setWeight(list, j, std::min(1.0f, paint::weightOf(list, j) + 0.05f * static_cast<float>(round + 1)), rules);
+        paint::write(prim, v, list);
+      }
       return;
     }
 }
@@ -301,16 +304,20 @@ TEST_P(RepeatedSaves, DoNotGrowAndReloadTheSame) {
     expectSameModel(*m, importOf(out), "unpainted");
   }
 
-  // Save, reload, paint, save: ten times over the same file.
+  // Save, reload, paint, save: ten times over the same file. Each reload is compared with the
+  // model the round before saved.
   std::string path = model;
   const std::string target = (dir / ("painted" + c.saveAs)).string();
   uint64_t first = 0;
-  for (int round = 0; round < 10; ++round) {
+  Model saved;
+  for (int round = 0; round <= 10; ++round) {
     auto src = readSourceFile(path);
     ASSERT_TRUE(src);
     Warnings w;
     auto m = importSource(*src, w);
     ASSERT_TRUE(m) << m.error().message;
+    if (round > 0) expectSameModel(saved, *m, "reloaded after round " + std::to_string(round - 1));
+    if (round == 10 || ::testing::Test::HasFatalFailure()) break;
     paintRound(*m, round);
     ASSERT_TRUE(saveEdited(*src, *m, target));
     path = target;
@@ -318,8 +325,7 @@ TEST_P(RepeatedSaves, DoNotGrowAndReloadTheSame) {
     if (round == 0) first = size;
     EXPECT_LE(size, first + first / 100) << "round " << round;
     EXPECT_GE(size, first - first / 100) << "round " << round;
-    expectSameModel(*m, importOf(target), "round " + std::to_string(round));
-    if (::testing::Test::HasFatalFailure()) return;
+    saved = std::move(*m);
   }
   std::printf("%s: ten painted saves, first %llu bytes, last %llu bytes\n", c.name.c_str(),
               static_cast<unsigned long long>(first), static_cast<unsigned long long>(fs::file_size(target)));
