@@ -6,8 +6,10 @@
 // moved or deleted. Saving over the source first compares the disk with the fingerprint, so the
 // viewer can ask before replacing what someone else wrote.
 //
-// Memory: the file and its resources once more (the model holds decoded arrays, not these);
-// a 4 MB .glb costs 4 MB. tests/core/save_compaction_test.cpp prints the figures.
+// Memory: the file and its resources once more (the model holds decoded arrays, not these): as
+// measured by tests/core/save_compaction_test.cpp, 491 KB for CesiumMan.glb, 515 KB for its
+// .gltf + .bin + .jpg, 591 KB for Godette's .vrm; a 4 MB .glb costs 4 MB. Reading and hashing
+// them took 15 to 40 ms under the sanitizers on a loaded machine.
 #include <cstdint>
 #include <string>
 #include <vector>
