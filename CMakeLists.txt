@@ -30,6 +30,7 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 # Core: GL-free. glm + tinygltf (tinygltf only inside src/core/gltf/*.cpp).
 add_library(skin_core STATIC
   src/core/model.cpp
+  src/core/avatar.cpp
   src/core/util/result.cpp
   src/core/util/text.cpp
   src/core/math/transform.cpp
@@ -42,9 +43,12 @@ add_library(skin_core STATIC
   src/core/gltf/validate.cpp
   src/core/gltf/document_check.cpp
   src/core/gltf/import.cpp
+  src/core/gltf/vrm.cpp
+  src/core/gltf/file_types.cpp
   src/core/gltf/export.cpp
   src/core/gltf/save_edited.cpp
   src/core/rig/pose.cpp
+  src/core/rig/facing.cpp
   src/core/rig/ik.cpp
   src/core/rig/pose_file.cpp
   src/core/doc/document.cpp

@@ -7,6 +7,7 @@
 
 #include <glm/glm.hpp>
 
+#include "core/avatar.h"
 #include "core/math/transform.h"
 
 namespace skin {
@@ -141,6 +142,8 @@ struct Model {
   // Compression the importer decoded (KHR_draco_mesh_compression, EXT_meshopt_compression): the
   // arrays above hold the decoded data, and a save writes them uncompressed.
   std::vector<std::string> decodedCompression;
+  // A VRM avatar's humanoid bone map and meta (core/gltf/vrm.h); version None for other files.
+  Avatar avatar;
 
   // Nodes of the default scene (each reachable node once), ascending.
   std::vector<int> sceneNodes() const;

@@ -80,6 +80,15 @@ std::string describeModel(const Model& m, const Warnings& warnings) {
     o << "  " << i << " '" << (a.name.empty() ? "<unnamed>" : a.name) << "': " << a.channels.size() << " channels, "
       << formatG9(a.duration()) << " s (" << formatG9(a.start) << " to " << formatG9(a.end) << ")\n";
   }
+  if (m.avatar.isVrm()) {  // what retargeting reads; the not-simulated parts are among the warnings
+    const Avatar& a = m.avatar;
+    o << "avatar: " << vrmVersionName(a.version) << (a.title.empty() ? "" : " '" + a.title + "'")
+      << (a.author.empty() ? "" : " by " + a.author) << (a.licence.empty() ? "" : ", licence " + a.licence) << ", "
+      << a.humanBones.size() << " humanoid bones";
+    if (a.springChains) o << ", " << a.springChains << " spring chains";
+    if (a.constraints) o << ", " << a.constraints << " node constraints";
+    o << "\n";
+  }
   o << "warnings: " << warnings.items.size() << "\n";
   for (const auto& w : warnings.items) o << "  " << w << "\n";
   return o.str();

@@ -11,6 +11,7 @@
 #include "core/gltf/document_check.h"
 #include "core/gltf/safe_fs.h"
 #include "core/gltf/validate.h"
+#include "core/gltf/vrm.h"
 #include "core/rig/pose.h"
 #include "core/util/text.h"
 
@@ -515,6 +516,7 @@ struct Converter {
     if (!nodes() || !meshes() || !skins() || !animations()) return false;
     materials();
     scenes();
+    gltf::readVrm(g, file, out, warnings);  // VRM avatars: humanoid bones, meta; never fails
     return true;
   }
 };
