@@ -73,6 +73,14 @@ foreach(ui candy_wrapper shared_model ik_and_files paint autoweights grid_views)
     WORKING_DIRECTORY ${dir})
   set_tests_properties(ui_${ui} PROPERTIES TIMEOUT 300)
 endforeach()
+# A VRM avatar (real-world file): opened from its front, humanoid bones in the joint tree.
+set(dir ${CMAKE_CURRENT_BINARY_DIR}/ui/vrm)
+file(MAKE_DIRECTORY ${dir})
+add_test(NAME ui_vrm
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/ui/run_script.sh $<TARGET_FILE:skinlab> ${CMAKE_CURRENT_SOURCE_DIR}/ui/vrm.txt
+          ${SKINLAB_SHARED}/real-world/Godette/Godette_vrm_v4.vrm
+  WORKING_DIRECTORY ${dir})
+set_tests_properties(ui_vrm PROPERTIES TIMEOUT 300 RESOURCE_LOCK xvfb)
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/ui/ik_and_files/bad.gltf "{ this is not json")
 # File > Open and Save Pose through the ImGui file browser (the script needs absolute paths).
 set(UI_DIR ${CMAKE_CURRENT_BINARY_DIR}/ui/file_browser)

@@ -42,6 +42,7 @@ add_library(skin_app STATIC
   panels/recovery_popup.cpp
   panels/menu_bar.cpp
   panels/joint_tree.cpp
+  panels/avatar_section.cpp
   panels/inspector.cpp
   panels/paint_panel.cpp
   panels/status_bar.cpp

@@ -51,6 +51,12 @@ std::vector<Action> makeActions() {
          frameView(c.s, v.empty() ? 1.0f : v[0].size.x / std::max(v[0].size.y, 1.0f));
          return Ok{};
        }},
+      {"front", "", "view the model from its front at the opening angles, all of it in view", false,
+       [](C& c, A) -> Status {
+         const auto& v = c.ui.viewports;
+         viewFromFront(c.s, v.empty() ? 1.0f : v[0].size.x / std::max(v[0].size.y, 1.0f));
+         return Ok{};
+       }},
       // Methods and views.
       {"method", "METHOD", "the first viewport's skinning method", false,
        [](C& c, A a) { return methodArgument(a, "method", c.s.view.methods[0]); }},

@@ -14,6 +14,7 @@ const std::vector<KeyBinding>& keyBindings() {
       {letter('s'), true, false, "save", "", "Ctrl+S", "save the model with its weights"},
       {letter('q'), true, false, "quit", "", "Ctrl+Q", "quit (asks about unsaved edits)"},
       {letter('f'), false, false, "frame", "", "F", "frame the selected joint, or the model"},
+      {keys::kHome, false, false, "front", "", "Home", "view the model from its front, all of it"},
       {letter('r'), false, false, "tool", "rotate", "R", "the Rotate tool"},
       {letter('i'), false, false, "tool", "ik", "I", "the IK tool"},
       {letter('s'), false, false, "split", "", "S", "split view (two methods side by side)"},

@@ -6,6 +6,7 @@
 
 #include "app/actions.h"
 #include "app/autosave.h"
+#include "app/panels/panels.h"
 
 namespace skin::app {
 namespace {
@@ -17,6 +18,18 @@ std::string fixed(float v, int digits) {
   char b[64];
   std::snprintf(b, sizeof b, "%.*f", digits, v);
   return b;
+}
+
+// Which side of the model the camera looks from, by the angle between the camera's direction
+// from the target and the model's front, both flattened onto the ground: within 60 degrees
+// "front", beyond 120 "back", else "side".
+std::string viewedFrom(const ViewerState& s) {
+  const render::Camera& cam = s.camera.camera();
+  glm::vec3 toEye = cam.eye() - cam.target, front = s.facing.front;
+  toEye.y = front.y = 0;
+  if (glm::length(toEye) < 1e-6f || glm::length(front) < 1e-6f) return "above";
+  const float c = glm::dot(glm::normalize(toEye), glm::normalize(front));
+  return c > 0.5f ? "front" : c < -0.5f ? "back" : "side";
 }
 
 bool samePose(const Pose& a, const Pose& b, float modelSize) {
@@ -95,6 +108,35 @@ std::vector<Query> makeQueries() {
       {"difference", "the difference view", [](C& c, A) { return onOff(c.s.view.difference); }},
       {"camera_distance", "the camera's distance to its target (model units, 4 digits)",
        [](C& c, A) { return fixed(c.s.camera.camera().distance, 4); }},
+      {"camera_yaw", "the camera's yaw in degrees, -180 to 180 (0: on +Z looking toward -Z)",
+       [](C& c, A) {
+         const float y = std::remainder(c.s.camera.camera().yawDegrees, 360.0f);
+         return std::to_string(std::lround(y) == -180 ? 180 : std::lround(y));
+       }},
+      {"viewed_from", "front, back or side: where the camera is around the model (its front: `front`)",
+       [](C& c, A) { return viewedFrom(c.s); }},
+      {"front", "the direction the model faces, x y z (1 decimal; VRM 0.x avatars 0 0 -1), and from what",
+       [](C& c, A) {
+         const glm::vec3 f = c.s.facing.front + glm::vec3(0.0f);  // +0: no "-0.0"
+         auto one = [](float v) { return fixed(std::abs(v) < 0.05f ? 0.0f : v, 1); };
+         return one(f.x) + " " + one(f.y) + " " + one(f.z) +
+                (c.s.facing.source == FacingSource::HumanoidBones ? " bones" : " convention");
+       }},
+      {"humanoid_bone", "humanoid_bone:NODE, the VRM humanoid bone of a node (shown beside it in the tree), or none",
+       [](C& c, A a) {
+         const std::string* b = c.s.doc.model.avatar.boneOf(findNode(c.s, a));
+         return b ? *b : std::string("none");
+       }},
+      {"humanoid_bones", "how many humanoid bones the avatar maps (0: no VRM)",
+       [](C& c, A) { return std::to_string(c.s.doc.model.avatar.humanBones.size()); }},
+      {"tree_matches", "tree_matches:TEXT, the nodes the joint tree's search lists for TEXT, comma separated",
+       [](C& c, A a) {
+         std::string out;
+         for (size_t n = 0; n < c.s.doc.model.nodes.size(); ++n)
+           if (ui::jointTreeMatches(c.s.doc.model, static_cast<int>(n), a.c_str()))
+             out += (out.empty() ? "" : ",") + nodeName(c.s.doc.model, static_cast<int>(n));
+         return out.empty() ? std::string("none") : out;
+       }},
       {"in_view", "every viewport shows the whole posed model (its bounding box projects inside)",
        [](C& c, A) {
          if (c.ui.viewports.empty()) return std::string("false");

@@ -378,7 +378,7 @@ void Viewer::frame(float dt) {
     s_.camera.keepFraming(b.empty() ? s_.restBounds : b, framedAspect_, aspect);
   }
   if (!framedOnce_) {
-    frameView(s_, aspect, true);  // a new model: the whole of it
+    viewFromFront(s_, aspect);  // a new model: the whole of it, from its front
     framedOnce_ = true;
   }
   framedViewports_ = viewports_.size();

@@ -47,6 +47,7 @@ void adoptModel(ViewerState& s, LoadedModel loaded, const std::string& path) {
   s.posable = posableNodes(s.doc.model);
   s.restBounds = posedBounds(s.doc.model, s.doc.pose, Method::Lbs);
   s.modelSize = std::max(s.restBounds.diagonal(), 1e-6f);
+  s.facing = facingOf(facingInputOf(s.doc.model));
   for (int n : s.doc.model.sceneNodes())
     if (int mesh = s.doc.model.nodes[n].mesh; mesh >= 0)
       for (const auto& p : s.doc.model.meshes[mesh].primitives) s.vertexCount += p.positions.size();

@@ -16,6 +16,7 @@
 #include "app/view_options.h"
 #include "core/doc/document.h"
 #include "core/mesh/bounds.h"
+#include "core/rig/facing.h"
 #include "core/skinning/compare.h"
 #include "core/skinning/skin_model.h"
 #include "render/renderer.h"
@@ -68,6 +69,7 @@ struct ModelState {
   std::vector<char> posable;  // per node: its transform moves something drawn (posableNodes)
   Bounds restBounds;
   float modelSize = 1.0f;
+  Facing facing;  // which way the model faces: the default camera looks at its front
   size_t vertexCount = 0;
 
   int selected = -1;  // node

@@ -96,6 +96,13 @@ void frameView(ViewerState& s, float aspect, bool wholeModel) {
   if (!b.empty()) s.camera.frame(b, aspect);
 }
 
+void viewFromFront(ViewerState& s, float aspect) {
+  const render::Camera defaults;
+  s.camera.camera().yawDegrees = frontYawDegrees(s.facing.front) + defaults.yawDegrees;
+  s.camera.camera().pitchDegrees = defaults.pitchDegrees;
+  frameView(s, aspect, true);
+}
+
 void updateHover(ViewerState& s, const ui::ViewportRect& v, int viewport, glm::vec2 cursor) {
   // Picking again only when the pointer, the view, the pose or the weights moved.
   const bool changed = s.doc.changes.since(Change::Pose, s.hoverSeen) || s.doc.changes.since(Change::Weights, s.hoverSeen);

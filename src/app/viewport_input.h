@@ -34,5 +34,8 @@ int jointUnderCursor(const ViewerState& s, const ui::ViewportRect& v, glm::vec2 
 // F: the selected joint with its bones around it, or the whole posed model (always the whole
 // model when `wholeModel`).
 void frameView(ViewerState& s, float aspect, bool wholeModel = false);
+// The view a model opens with: the camera's default angles (yaw 30, pitch 15) taken about the
+// model's front (s.facing: a VRM 0.x avatar faces -Z, most glTF +Z), framing all of it.
+void viewFromFront(ViewerState& s, float aspect);
 
 }  // namespace skin::app

@@ -7,6 +7,7 @@
 
 #include "cli/args.h"
 #include "cli/commands.h"
+#include "core/gltf/file_types.h"
 #include "core/gltf/import.h"
 #include "core/gltf/save_edited.h"
 #include "core/skinning/skin_model.h"
@@ -21,7 +22,7 @@ std::string autoweightsHelp() {
   for (const auto& m : weights::autoWeightsMethods()) methods += "    " + m.id + ": " + m.description + "\n";
   return "usage: skinlab autoweights MODEL --method " + weights::autoWeightsMethodIds() +
          " [--skin N] [--max-influences K]\n"
-         "                           [--force] -o OUT.glb|OUT.gltf\n"
+         "                           [--force] -o OUT.glb|OUT.gltf|OUT.vrm\n"
          "  Computes skinning weights for every primitive skin N (default 0) deforms, from its bones\n"
          "  (joint to child; see the README), with one of:\n" +
          methods +
@@ -52,7 +53,7 @@ int runAutoweights(int argc, char** argv) {
                          {"--output", true, "OUT"}},
                         error);
   if (!args) return usageError("autoweights", error, kAutoweightsHelp);
-  if (args->positional.size() != 1) return usageError("autoweights", "expected one MODEL (.gltf or .glb)", kAutoweightsHelp);
+  if (args->positional.size() != 1) return usageError("autoweights", "expected one MODEL (" + modelFileList() + ")", kAutoweightsHelp);
   if (!args->has("--output")) return usageError("autoweights", "missing -o OUT.glb", kAutoweightsHelp);
   const std::string method = args->get("--method").value_or("");
   const weights::AutoWeightsMethod* chosen = weights::findAutoWeightsMethod(method);
@@ -63,8 +64,8 @@ int runAutoweights(int argc, char** argv) {
   if (auto v = args->get("--max-influences"); v && (!parseIndex(*v, k) || k < 1 || k > 8))
     return usageError("autoweights", "--max-influences '" + *v + "': expected 1 to 8", kAutoweightsHelp);
   const std::string in = args->positional[0], out = *args->get("--output");
-  const auto ext = std::filesystem::path(out).extension();
-  if (ext != ".glb" && ext != ".gltf") return usageError("autoweights", "-o '" + out + "': expected a .glb or .gltf name", kAutoweightsHelp);
+  if (const ModelFileType* t = modelFileTypeOf(out); !t || !t->writable)
+    return usageError("autoweights", "-o '" + out + "': expected a " + modelFileList() + " name", kAutoweightsHelp);
   if (!outputAllowed(in, out, args->has("--force"))) return 1;
 
   Warnings warnings;

@@ -8,6 +8,7 @@
 #include "cli/args.h"
 #include "core/anim/sample.h"
 #include "core/gltf/export.h"
+#include "core/gltf/file_types.h"
 #include "core/gltf/import.h"
 #include "core/mesh/obj_writer.h"
 #include "core/model_info.h"
@@ -92,7 +93,7 @@ int runInfo(int argc, char** argv) {
   std::string error;
   auto args = parseArgs(argc, argv, 2, {}, error);
   if (!args) return usageError("info", error, kInfoHelp);
-  if (args->positional.size() != 1) return usageError("info", "expected one MODEL (.gltf or .glb)", kInfoHelp);
+  if (args->positional.size() != 1) return usageError("info", "expected one MODEL (" + modelFileList() + ")", kInfoHelp);
   Warnings warnings;
   auto model = importGltf(args->positional[0], warnings);
   if (!model) {
@@ -118,7 +119,7 @@ int runBake(int argc, char** argv) {
                          {"--threads", true, "N"}},
                         error);
   if (!args) return usageError("bake", error, kBakeHelp);
-  if (args->positional.size() != 1) return usageError("bake", "expected one MODEL (.gltf or .glb)", kBakeHelp);
+  if (args->positional.size() != 1) return usageError("bake", "expected one MODEL (" + modelFileList() + ")", kBakeHelp);
   if (!args->has("--output")) return usageError("bake", "missing -o OUT.obj", kBakeHelp);
   DeformOptions opt;
   const std::string method = args->get("--method").value_or(Method::Lbs.id());

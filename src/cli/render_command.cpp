@@ -9,7 +9,9 @@
 #include "cli/commands.h"
 #include "core/anim/sample.h"
 #include "core/gltf/import.h"
+#include "core/gltf/file_types.h"
 #include "core/mesh/bounds.h"
+#include "core/rig/facing.h"
 #include "core/util/text.h"
 #include "render/context/context.h"
 #include "render/gpu_model.h"
@@ -38,7 +40,8 @@ std::string renderHelp() {
     "  --skeleton   draws joints as points and bones as lines on top\n"
     "  --exposure   linear scale before tone mapping (default 1); --tonemap (default reinhard)\n"
     "  --white      the white point of reinhard-ext (default 4): that linear value maps to 1\n"
-    "  --yaw --pitch  camera angles in degrees (default 30, 15); --distance overrides framing\n"
+    "  --yaw --pitch  camera angles in degrees (default 30, 15), yaw from the model's front\n"
+    "                 (+Z; a VRM 0.x avatar's -Z); --distance overrides framing\n"
     "  --frames N   a contact sheet of N frames spread over the animation\n"
     "  --turntable N  N views around the model\n"
     "  --backend    auto (default: egl, then osmesa), osmesa or egl\n";
@@ -133,7 +136,7 @@ int runRender(int argc, char** argv) {
                          {"--output", true, "OUT.png"}},
                         error);
   if (!args) return usage(error);
-  if (args->positional.size() != 1) return usage("expected one MODEL (.gltf or .glb)");
+  if (args->positional.size() != 1) return usage("expected one MODEL (" + modelFileList() + ")");
   if (!args->has("--output")) return usage("missing -o OUT.png");
   std::vector<Method> methods;
   if (!parseMethods(args->get("--method").value_or(Method::Lbs.id()), methods, error)) return usage(error);
@@ -207,6 +210,8 @@ int runRender(int argc, char** argv) {
   // One panel, two side by side, or a 2x2 grid (three leave the last cell empty): W x H overall.
   const int columns = methods.size() == 1 ? 1 : 2, rows = methods.size() > 2 ? 2 : 1;
   const int panelW = static_cast<int>(width) / columns, panelH = static_cast<int>(height) / rows;
+  // --yaw counts from the model's front, as the viewer's opening view does (VRM 0.x avatars face -Z).
+  const float frontYaw = frontYawDegrees(facingOf(facingInputOf(*model)).front);
   // One frame: a time and a yaw. Contact sheets vary the time, turntables the yaw.
   auto renderFrame = [&](float t, float frameYaw, render::RgbaImage& out) -> Status {
     Pose pose = restPose(*model);
@@ -219,7 +224,7 @@ int runRender(int argc, char** argv) {
       b.add(mb.min);
       b.add(mb.max);
     }
-    render::Camera cam = render::frame(b, frameYaw, static_cast<float>(pitch), float(panelW) / float(panelH));
+    render::Camera cam = render::frame(b, frontYaw + frameYaw, static_cast<float>(pitch), float(panelW) / float(panelH));
     if (distance > 0) {
       cam.distance = static_cast<float>(distance);
       cam.nearPlane = cam.distance * 1e-3f;

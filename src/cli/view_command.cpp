@@ -12,7 +12,7 @@ namespace skin::cli {
 
 static const char* kViewHelp =
     "usage: skinlab [view] [MODEL] [--script FILE] [--size WxH] [--ui-scale S] [--report-frame-times]\n"
-    "  Opens the viewer: MODEL (.gltf or .glb), or the built-in candy-wrapper rig.\n"
+    "  Opens the viewer: MODEL (.gltf, .glb or .vrm), or the built-in candy-wrapper rig.\n"
     "  --script FILE          run a script of input events and commands, then quit\n"
     "                         (exit 1 when an expectation fails; see src/app/script.h)\n"
     "  --size WxH             window size (default: the last one used)\n"

@@ -7,6 +7,7 @@
 
 #include "cli/args.h"
 #include "cli/commands.h"
+#include "core/gltf/file_types.h"
 #include "core/gltf/import.h"
 #include "core/gltf/save_edited.h"
 #include "core/paint/mesh_ops.h"
@@ -17,7 +18,7 @@ namespace {
 
 const char* kWeightsHelp =
     "usage: skinlab weights MODEL [--smooth N] [--normalize] [--prune T] [--max-influences K]\n"
-    "                       [--force] -o OUT.glb|OUT.gltf\n"
+    "                       [--force] -o OUT.glb|OUT.gltf|OUT.vrm\n"
     "  Runs whole-mesh weight operations on every skinned primitive, in this order: smooth N\n"
     "  iterations, normalize, prune weights below T (0..1), keep the K largest influences (1..32),\n"
     "  then writes OUT with everything but the skin attributes as MODEL had it. OUT is never\n"
@@ -37,11 +38,11 @@ int runWeights(int argc, char** argv) {
                          {"--output", true, "OUT"}},
                         error);
   if (!args) return usageError("weights", error, kWeightsHelp);
-  if (args->positional.size() != 1) return usageError("weights", "expected one MODEL (.gltf or .glb)", kWeightsHelp);
+  if (args->positional.size() != 1) return usageError("weights", "expected one MODEL (" + modelFileList() + ")", kWeightsHelp);
   if (!args->has("--output")) return usageError("weights", "missing -o OUT.glb", kWeightsHelp);
   const std::string in = args->positional[0], out = *args->get("--output");
-  const auto ext = std::filesystem::path(out).extension();
-  if (ext != ".glb" && ext != ".gltf") return usageError("weights", "-o '" + out + "': expected a .glb or .gltf name", kWeightsHelp);
+  if (const ModelFileType* t = modelFileTypeOf(out); !t || !t->writable)
+    return usageError("weights", "-o '" + out + "': expected a " + modelFileList() + " name", kWeightsHelp);
   int smooth = 0, limitTo = 0;
   float prune = -1;
   if (auto v = args->get("--smooth"); v && (!parseIndex(*v, smooth) || smooth > 10000))

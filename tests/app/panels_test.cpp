@@ -4,8 +4,10 @@
 #include <gtest/gtest.h>
 #include <imgui.h>
 
+#include <cmath>
 #include <filesystem>
 
+#include "app/actions.h"
 #include "app/key_codes.h"
 #include "app/panels/panels.h"
 #include "app/viewport_input.h"
@@ -170,6 +172,38 @@ TEST(Panels, EveryPanelOnEverySharedModel) {
     app::adoptModel(s, std::move(*loaded), path);
     exerciseEveryPanel(s);
   }
+}
+
+// A VRM 0.x avatar: the Avatar section, the bones beside the tree's nodes, the search by bone
+// name, and the view from its front (it faces -Z).
+TEST(Panels, EveryPanelOnAVrmAvatar) {
+  const std::string path = std::string(SKINLAB_SHARED_DIR) + "/real-world/Godette/Godette_vrm_v4.vrm";
+  if (!fs::exists(path)) GTEST_SKIP() << path << " is missing";
+  auto loaded = app::loadModelFile(path);
+  ASSERT_TRUE(loaded) << loaded.error().message;
+  app::ViewerState s;
+  app::adoptModel(s, std::move(*loaded), path);
+  EXPECT_NEAR(s.facing.front.z, -1.0f, 1e-3f);
+  const int arm = app::findNode(s, "upper_arm.l_Armature");
+  ASSERT_GE(arm, 0);
+  EXPECT_TRUE(app::ui::jointTreeMatches(s.doc.model, arm, "LeftUpperArm"));  // by bone, any case
+  EXPECT_TRUE(app::ui::jointTreeMatches(s.doc.model, arm, "arm.l"));         // by name
+  EXPECT_FALSE(app::ui::jointTreeMatches(s.doc.model, arm, "rightUpperArm"));
+  exerciseEveryPanel(s);
+  NullBackend imgui;
+  app::UiState ui;
+  std::snprintf(ui.jointFilter, sizeof ui.jointFilter, "%s", "upperarm");
+  auto v = imgui.frame(s, ui);
+  ASSERT_FALSE(v.empty());
+  s.camera.camera().yawDegrees = 0;  // looking at her back
+  app::ActionContext c{s, ui, nullptr};
+  ASSERT_TRUE(app::runAction(c, "front"));
+  EXPECT_NEAR(std::remainder(s.camera.camera().yawDegrees, 360.0f), -150.0f, 0.1f);
+  EXPECT_EQ(app::runQuery(c, "viewed_from"), "front");
+  EXPECT_EQ(app::runQuery(c, "humanoid_bone:upper_arm.l_Armature"), "leftUpperArm");
+  EXPECT_EQ(app::runQuery(c, "tree_matches:leftUpperLeg"), "thigh.l_Armature");
+  s.camera.camera().yawDegrees += 180;
+  EXPECT_EQ(app::runQuery(c, "viewed_from"), "back");
 }
 
 class ViewportMouse : public ::testing::Test {

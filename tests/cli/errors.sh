@@ -33,7 +33,7 @@ rig=$(dirname "$0")/../../assets/candy_wrapper.glb
 cp "$rig" "$dir/rig.glb"
 expect 2 "missing -o" -- weights "$dir/rig.glb"
 expect 2 "expected a weight from 0 to 1" -- weights "$dir/rig.glb" --prune 2 -o "$dir/w.glb"
-expect 2 "expected a .glb or .gltf" -- weights "$dir/rig.glb" -o "$dir/w.obj"
+expect 2 "expected a .glb, .gltf or .vrm name" -- weights "$dir/rig.glb" -o "$dir/w.obj"
 expect 1 "the model itself" -- weights "$dir/rig.glb" --normalize -o "$dir/rig.glb"
 printf 'keep me' >"$dir/taken.glb"
 expect 1 "add --force" -- weights "$dir/rig.glb" --normalize -o "$dir/taken.glb"

@@ -9,6 +9,7 @@
 #include "app/actions.h"
 #include "app/file_requests.h"
 #include "app/panels/panels.h"
+#include "core/gltf/file_types.h"
 
 namespace skin::app::ui {
 namespace {
@@ -28,7 +29,7 @@ const char* titleOf(BrowseFor p) {
 bool isSave(BrowseFor p) { return p == BrowseFor::SavePose || p == BrowseFor::ExportKeys || p == BrowseFor::SaveModel; }
 
 std::vector<std::string> extensionsOf(BrowseFor p) {
-  if (p == BrowseFor::OpenModel || p == BrowseFor::SaveModel) return {".glb", ".gltf"};
+  if (p == BrowseFor::OpenModel || p == BrowseFor::SaveModel) return modelFileExtensions();
   return {".json"};
 }
 
@@ -50,8 +51,8 @@ bool accept(ViewerState& s, UiState& ui, FileBrowserState& b, const std::string&
       if (Status st = loadPoseFile(s, path); !st) s.error = st.error().message;
       return true;
     case BrowseFor::SaveModel: {
-      const auto ext = std::filesystem::path(path).extension();
-      if (ext != ".glb" && ext != ".gltf") return accept(s, ui, b, path + ".glb", confirmed);
+      const ModelFileType* type = modelFileTypeOf(path);
+      if (!type || !type->writable) return accept(s, ui, b, path + ".glb", confirmed);
       std::error_code ec;
       if (!confirmed && std::filesystem::exists(path, ec)) {
         b.confirmOverwrite = path;
@@ -174,7 +175,9 @@ void fileBrowser(ViewerState& s, UiState& ui) {
     }
   }
   if (b.entries.empty() && b.listError.empty())
-    ImGui::TextDisabled(b.purpose == BrowseFor::OpenModel || b.purpose == BrowseFor::SaveModel ? "No .glb or .gltf files here" : "No .json files here");
+    ImGui::TextDisabled("%s", b.purpose == BrowseFor::OpenModel || b.purpose == BrowseFor::SaveModel
+                                  ? ("No " + modelFileList() + " files here").c_str()
+                                  : "No .json files here");
   ImGui::EndChild();
   if (isSave(b.purpose)) {
     ImGui::SetNextItemWidth(-1);

@@ -42,6 +42,7 @@ void jointSection(ViewerState& s, UiState& ui) {
       ImGui::SameLine();
       ImGui::TextDisabled("child of %s", nodeName(m, m.nodes[n].parent).c_str());
     }
+    if (const std::string* bone = m.avatar.boneOf(n)) ImGui::TextDisabled("humanoid bone %s", bone->c_str());
   }
   const bool posable = isPosable(s, n);
   ImGui::BeginDisabled(!posable);
@@ -303,6 +304,7 @@ void inspectorPanel(ViewerState& s, UiState& ui, glm::vec2 pos, glm::vec2 size) 
       compareSection(s, ui);
     }
     if (ImGui::CollapsingHeader("View")) viewSection(s, ui);
+    if (s.doc.model.avatar.isVrm() && ImGui::CollapsingHeader("Avatar (VRM)", ImGuiTreeNodeFlags_DefaultOpen)) avatarSection(s);
     if (ImGui::CollapsingHeader("Model")) {
       const Model& m = s.doc.model;
       ImGui::TextWrapped("%s", s.path.empty() ? s.displayName.c_str() : s.path.c_str());

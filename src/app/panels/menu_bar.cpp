@@ -98,6 +98,7 @@ void menuBar(ViewerState& s, UiState& ui) {
       if (ImGui::MenuItem("Skeleton", nullptr, s.view.skeleton)) run("skeleton");
       if (ImGui::MenuItem("Grid", nullptr, s.view.grid)) run("grid");
       if (ImGui::MenuItem("Frame", "F")) run("frame");
+      if (ImGui::MenuItem("Front View", "Home")) run("front");
       ImGui::EndMenu();
     }
     if (ImGui::BeginMenu("Help")) {

@@ -22,6 +22,9 @@ std::vector<ViewportRect> drawPanels(ViewerState& s, UiState& ui);
 
 void menuBar(ViewerState& s, UiState& ui);
 void jointTreePanel(ViewerState& s, UiState& ui, glm::vec2 pos, glm::vec2 size);
+// The tree's search: the node's name or its humanoid bone contains `filter` (any case).
+bool jointTreeMatches(const Model& m, int node, const char* filter);
+void avatarSection(ViewerState& s);
 void inspectorPanel(ViewerState& s, UiState& ui, glm::vec2 pos, glm::vec2 size);
 void jointSection(ViewerState& s, UiState& ui);
 void toolSection(ViewerState& s, UiState& ui);

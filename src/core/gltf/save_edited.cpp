@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
+#include "core/gltf/file_types.h"
 #include "core/gltf/safe_fs.h"
 #include "core/mesh/obj_writer.h"
 #include "core/paint/influences.h"
@@ -143,8 +144,10 @@ Status saveEdited(const std::string& sourcePath, const Model& model, const std::
   const std::string outName = fs::path(out).filename().string();
   std::string outExt = fs::path(out).extension().string();
   for (char& c : outExt) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  // .glb (any case), or any other name that is not .gltf when the source is binary (.vrm ...).
-  const bool toGlb = outExt == ".glb" || (outExt != ".gltf" && s.glb);
+  // What the name's entry in the model file table says (.glb and .vrm are GLB, any case); a name
+  // outside the table keeps the source's container.
+  const ModelFileType* outType = modelFileTypeOf(out);
+  const bool toGlb = outType ? outType->binary : s.glb;
   std::error_code ec;
   const std::string outFolder = fs::weakly_canonical(fs::absolute(out, ec).parent_path(), ec).string();
   const bool sameFolder = outFolder == s.root.folder;
