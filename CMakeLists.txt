@@ -34,6 +34,7 @@ find_package(meshoptimizer CONFIG REQUIRED)
 # Core: GL-free. glm + tinygltf (tinygltf only inside src/core/gltf/*.cpp).
 add_library(skin_core STATIC
   src/core/model.cpp
+  src/core/avatar.cpp
   src/core/util/result.cpp
   src/core/util/text.cpp
   src/core/math/transform.cpp
@@ -49,11 +50,14 @@ add_library(skin_core STATIC
   src/core/gltf/decompress.cpp
   src/core/gltf/draco_decode.cpp
   src/core/gltf/meshopt_decode.cpp
+  src/core/gltf/vrm.cpp
+  src/core/gltf/file_types.cpp
   src/core/gltf/export.cpp
   src/core/gltf/save_edited.cpp
   src/core/gltf/compact.cpp
   src/core/gltf/source_file.cpp
   src/core/rig/pose.cpp
+  src/core/rig/facing.cpp
   src/core/rig/ik.cpp
   src/core/rig/pose_file.cpp
   src/core/doc/document.cpp

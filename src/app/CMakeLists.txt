@@ -43,6 +43,7 @@ add_library(skin_app STATIC
   panels/source_changed_popup.cpp
   panels/menu_bar.cpp
   panels/joint_tree.cpp
+  panels/avatar_section.cpp
   panels/inspector.cpp
   panels/paint_panel.cpp
   panels/status_bar.cpp

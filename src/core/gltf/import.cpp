@@ -12,6 +12,7 @@
 #include "core/gltf/document_check.h"
 #include "core/gltf/safe_fs.h"
 #include "core/gltf/validate.h"
+#include "core/gltf/vrm.h"
 #include "core/rig/pose.h"
 #include "core/util/text.h"
 
@@ -556,9 +557,15 @@ struct Converter {
   }
 
   bool run() {
-    static const std::set<std::string> supported = {
-        "KHR_mesh_quantization", "KHR_materials_emissive_strength", "KHR_texture_transform", "KHR_materials_unlit",
-        "KHR_draco_mesh_compression", "EXT_meshopt_compression", "EXT_texture_webp"};
+    // Every extension skinlab reads, one entry each (README: "What skinlab does with a glTF file").
+    static const std::set<std::string> supported = [] {
+      std::set<std::string> s = {"KHR_mesh_quantization",      "KHR_materials_emissive_strength",
+                                 "KHR_texture_transform",      "KHR_materials_unlit",
+                                 "KHR_draco_mesh_compression", "EXT_meshopt_compression",
+                                 "EXT_texture_webp"};
+      for (const auto& e : gltf::vrmExtensions()) s.insert(e);
+      return s;
+    }();
     for (size_t i = 0; i < g.extensionsRequired.size(); ++i)
       if (!supported.count(g.extensionsRequired[i]))
         return fail("extensionsRequired[" + std::to_string(i) + "]: " + g.extensionsRequired[i] +
@@ -569,6 +576,7 @@ struct Converter {
     if (!nodes() || !meshes() || !skins() || !animations()) return false;
     materials();
     scenes();
+    gltf::readVrm(g, file, out, warnings);  // VRM avatars: humanoid bones, meta; never fails
     return true;
   }
 };
