@@ -50,6 +50,7 @@ add_library(skin_core STATIC
   src/core/gltf/decompress.cpp
   src/core/gltf/draco_decode.cpp
   src/core/gltf/meshopt_decode.cpp
+  src/core/gltf/uncompress_document.cpp
   src/core/gltf/vrm.cpp
   src/core/gltf/file_types.cpp
   src/core/gltf/export.cpp

@@ -8,6 +8,7 @@
 
 #include "core/gltf/compact.h"
 #include "core/gltf/file_types.h"
+#include "core/gltf/uncompress_document.h"
 #include "core/gltf/safe_fs.h"
 #include "core/mesh/obj_writer.h"
 #include "core/paint/influences.h"
@@ -183,6 +184,19 @@ Status saveEdited(const SourceFile& source, const Model& model, const std::strin
   if (!j.contains("bufferViews") || !j["bufferViews"].is_array()) j["bufferViews"] = Json::array();
   if (!j.contains("accessors") || !j["accessors"].is_array()) j["accessors"] = Json::array();
   Json& buffers = j["buffers"];
+
+  // A compressed source is saved uncompressed (uncompress_document.h says why): its decoded data
+  // becomes one more buffer, and the rest of the save sees a plain document.
+  auto plain = uncompressDocument(j, [&](size_t b) {
+    return resolve(s, buffers[b], s.glb && b == 0 && !buffers[b].contains("uri"), "buffers[" + std::to_string(b) + "]");
+  });
+  if (!plain) return Error{fs::path(source.path).filename().string() + ": " + plain.error().message};
+  if (!plain->removed.empty()) {
+    buffers.back()["uri"] = "data:application/octet-stream;base64," + base64(plain->bytes);
+    std::string names;
+    for (const auto& e : plain->removed) names += (names.empty() ? "" : ", ") + e;
+    said.notes.push_back("saved uncompressed (the source used " + names + ")");
+  }
 
   // The new skin data, in one blob that becomes its own buffer (or the tail of the BIN chunk).
   Bytes blob;
