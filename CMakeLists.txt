@@ -57,6 +57,7 @@ add_library(skin_core STATIC
   src/core/weights/heat.cpp
   src/core/weights/bbw.cpp
   src/core/weights/methods.cpp
+  src/core/weights/bind_mesh.cpp
   src/core/anim/sample.cpp
   src/core/anim/record.cpp
   src/core/skinning/reference.cpp

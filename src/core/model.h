@@ -48,6 +48,9 @@ struct Primitive {
   std::vector<float> weights;    // vertexCount * influences, normalised to sum 1 on import
   std::vector<MorphTarget> targets;
   int material = -1;
+  // The geometry is no longer the file's (binding baked the node's transform into it): saving
+  // writes POSITION, NORMAL, TANGENT, the indices and the targets' deltas anew.
+  bool geometryEdited = false;
 
   size_t vertexCount() const { return positions.size(); }
   // Triangle list over the vertices, whatever the mode (strips and fans expanded). Empty for
@@ -60,6 +63,9 @@ struct Mesh {
   std::string name;
   std::vector<Primitive> primitives;
   std::vector<float> defaultWeights;
+  // A mesh the file does not have: a copy of the file's mesh `copyOf`, made when one node of
+  // several drawing it was bound to a skin. Saving appends it after the file's meshes.
+  int copyOf = -1;
 };
 
 struct Skin {

@@ -1,6 +1,7 @@
 #include "core/gltf/export.h"
 
 #include <cstring>
+#include <map>
 #include <limits>
 #include <sstream>
 #include <tiny_gltf.h>
@@ -78,6 +79,7 @@ Status exportGltf(const Model& model, const std::string& path) {
   for (const auto& m : model.meshes) {
     tinygltf::Mesh t;
     t.name = m.name;
+    t.weights.assign(m.defaultWeights.begin(), m.defaultWeights.end());
     for (const auto& p : m.primitives) {
       tinygltf::Primitive q;
       q.mode = static_cast<int>(p.mode);
@@ -103,6 +105,16 @@ Status exportGltf(const Model& model, const std::string& path) {
             j.data(), n, TINYGLTF_TYPE_VEC4, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT, 4, TINYGLTF_TARGET_ARRAY_BUFFER);
         q.attributes["WEIGHTS_" + std::to_string(set)] = w.accessor(
             wt.data(), n, TINYGLTF_TYPE_VEC4, TINYGLTF_COMPONENT_TYPE_FLOAT, 4, TINYGLTF_TARGET_ARRAY_BUFFER);
+      }
+      for (const auto& target : p.targets) {
+        std::map<std::string, int> t;
+        if (!target.positions.empty())
+          t["POSITION"] = w.accessor(target.positions.data(), n, TINYGLTF_TYPE_VEC3, TINYGLTF_COMPONENT_TYPE_FLOAT, 3,
+                                     TINYGLTF_TARGET_ARRAY_BUFFER, true);
+        if (!target.normals.empty())
+          t["NORMAL"] = w.accessor(target.normals.data(), n, TINYGLTF_TYPE_VEC3, TINYGLTF_COMPONENT_TYPE_FLOAT, 3,
+                                   TINYGLTF_TARGET_ARRAY_BUFFER);
+        q.targets.push_back(t);
       }
       if (!p.indices.empty())
         q.indices = w.accessor(p.indices.data(), p.indices.size(), TINYGLTF_TYPE_SCALAR,

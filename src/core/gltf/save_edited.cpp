@@ -158,11 +158,12 @@ Status saveEdited(const std::string& sourcePath, const Model& model, const std::
   Bytes blob;
   struct View {
     size_t offset, length;
+    int target = 34962;  // ARRAY_BUFFER; indices: ELEMENT_ARRAY_BUFFER
   };
   std::vector<View> views;
-  auto addView = [&](const void* data, size_t length) {
+  auto addView = [&](const void* data, size_t length, int target = 34962) {
     pad4(blob);
-    views.push_back({blob.size(), length});
+    views.push_back({blob.size(), length, target});
     const auto* p = static_cast<const unsigned char*>(data);
     blob.insert(blob.end(), p, p + length);
     return views.size() - 1;
@@ -172,6 +173,8 @@ Status saveEdited(const std::string& sourcePath, const Model& model, const std::
     size_t view;
     int componentType;
     size_t count;
+    std::string type = "VEC4";
+    Json min = nullptr, max = nullptr;  // POSITION (and its morph deltas) must have them
   };
   std::vector<NewAccessor> accessors;
   struct Attribute {
@@ -181,6 +184,38 @@ Status saveEdited(const std::string& sourcePath, const Model& model, const std::
   };
   std::vector<Attribute> attributes;
 
+  // Meshes the file does not have: copies of its meshes made for one node (binding a shared mesh).
+  if (j.contains("meshes") && j["meshes"].is_array())
+    for (size_t m = j["meshes"].size(); m < model.meshes.size(); ++m) {
+      const int from = model.meshes[m].copyOf;
+      if (from < 0 || from >= static_cast<int>(j["meshes"].size())) break;
+      Json copy = j["meshes"][from];
+      j["meshes"].push_back(std::move(copy));
+    }
+  // A Vec3 attribute (positions, normals, deltas) as a new accessor.
+  auto addVec3 = [&](const std::vector<glm::vec3>& values, bool bounds) {
+    NewAccessor a{addView(values.data(), values.size() * sizeof(glm::vec3)), 5126, values.size(), "VEC3"};
+    if (bounds && !values.empty()) {
+      glm::vec3 lo = values[0], hi = values[0];
+      for (const auto& v : values) lo = glm::min(lo, v), hi = glm::max(hi, v);
+      a.min = Json::array({lo.x, lo.y, lo.z});
+      a.max = Json::array({hi.x, hi.y, hi.z});
+    }
+    accessors.push_back(a);
+    return accessors.size() - 1;
+  };
+  // Targets' attributes are written after the primitive's (they live in another JSON object).
+  struct TargetAttribute {
+    size_t mesh, primitive, target;
+    std::string name;
+    size_t accessor;
+  };
+  std::vector<TargetAttribute> targetAttributes;
+  struct IndexAccessor {
+    size_t mesh, primitive, accessor;
+  };
+  std::vector<IndexAccessor> indexAccessors;
+
   if (j.contains("meshes") && j["meshes"].is_array()) {
     for (size_t m = 0; m < model.meshes.size() && m < j["meshes"].size(); ++m) {
       Json& jm = j["meshes"][m];
@@ -188,7 +223,34 @@ Status saveEdited(const std::string& sourcePath, const Model& model, const std::
       for (size_t p = 0; p < model.meshes[m].primitives.size() && p < jm["primitives"].size(); ++p) {
         const Primitive& prim = model.meshes[m].primitives[p];
         Json& attrs = jm["primitives"][p]["attributes"];
-        if (prim.influences == 0 || !attrs.is_object() || !attrs.contains("JOINTS_0")) continue;
+        if (prim.influences == 0 || !attrs.is_object() || (!attrs.contains("JOINTS_0") && !prim.geometryEdited)) continue;
+        if (prim.geometryEdited) {
+          // Bound to a skin: the baked geometry replaces the file's (morph deltas and indices too).
+          Json& jp = jm["primitives"][p];
+          attributes.push_back({m, p, "POSITION", addVec3(prim.positions, true)});
+          if (!prim.normals.empty()) attributes.push_back({m, p, "NORMAL", addVec3(prim.normals, false)});
+          if (!prim.tangents.empty()) {
+            accessors.push_back({addView(prim.tangents.data(), prim.tangents.size() * sizeof(glm::vec4)), 5126,
+                                 prim.tangents.size(), "VEC4"});
+            attributes.push_back({m, p, "TANGENT", accessors.size() - 1});
+          }
+          if (!prim.indices.empty()) {
+            accessors.push_back({addView(prim.indices.data(), prim.indices.size() * 4, 34963), 5125,
+                                 prim.indices.size(), "SCALAR"});
+            indexAccessors.push_back({m, p, accessors.size() - 1});
+          }
+          jp["mode"] = static_cast<int>(prim.mode);
+          if (jp.contains("targets") && jp["targets"].is_array())
+            for (size_t t = 0; t < prim.targets.size() && t < jp["targets"].size(); ++t) {
+              const MorphTarget& mt = prim.targets[t];
+              const std::pair<const char*, const std::vector<glm::vec3>*> parts[] = {
+                  {"POSITION", &mt.positions}, {"NORMAL", &mt.normals}, {"TANGENT", &mt.tangents}};
+              for (const auto& [name, values] : parts) {
+                if (values->empty() || !jp["targets"][t].contains(name)) continue;
+                targetAttributes.push_back({m, p, t, name, addVec3(*values, std::string(name) == "POSITION")});
+              }
+            }
+        }
         const size_t n = prim.vertexCount();
         size_t most = 1;
         for (size_t v = 0; v < n; ++v) most = std::max(most, paint::read(prim, v).size());
@@ -215,6 +277,20 @@ Status saveEdited(const std::string& sourcePath, const Model& model, const std::
       }
     }
   }
+
+  // Nodes given a skin (binding): their skin and mesh, and their transform where it was baked.
+  if (j.contains("nodes") && j["nodes"].is_array())
+    for (size_t n = 0; n < model.nodes.size() && n < j["nodes"].size(); ++n) {
+      const Node& node = model.nodes[n];
+      Json& jn = j["nodes"][n];
+      if (node.skin < 0 || node.mesh < 0 || (jn.contains("skin") && jn["skin"] == node.skin && jn.value("mesh", -1) == node.mesh))
+        continue;
+      const bool hadSkin = jn.contains("skin");
+      jn["skin"] = node.skin;
+      jn["mesh"] = node.mesh;
+      if (!hadSkin && node.rest == Trs{} && node.restMatrix == glm::mat4(1.0f))
+        for (const char* key : {"matrix", "translation", "rotation", "scale"}) jn.erase(key);
+    }
 
   Bytes bin;  // the output's BIN chunk (.glb)
   size_t blobBuffer = 0, blobBase = 0;
@@ -282,13 +358,18 @@ Status saveEdited(const std::string& sourcePath, const Model& model, const std::
   const size_t firstView = j["bufferViews"].size();
   for (const auto& v : views)
     j["bufferViews"].push_back(Json{{"buffer", blobBuffer}, {"byteOffset", blobBase + v.offset}, {"byteLength", v.length},
-                                    {"target", 34962}});
+                                    {"target", v.target}});
   const size_t firstAccessor = j["accessors"].size();
-  for (const auto& a : accessors)
-    j["accessors"].push_back(Json{{"bufferView", firstView + a.view}, {"componentType", a.componentType},
-                                  {"count", a.count}, {"type", "VEC4"}});
+  for (const auto& a : accessors) {
+    Json acc{{"bufferView", firstView + a.view}, {"componentType", a.componentType}, {"count", a.count}, {"type", a.type}};
+    if (!a.min.is_null()) acc["min"] = a.min, acc["max"] = a.max;
+    j["accessors"].push_back(std::move(acc));
+  }
   for (const auto& at : attributes)
     j["meshes"][at.mesh]["primitives"][at.primitive]["attributes"][at.name] = firstAccessor + at.accessor;
+  for (const auto& at : targetAttributes)
+    j["meshes"][at.mesh]["primitives"][at.primitive]["targets"][at.target][at.name] = firstAccessor + at.accessor;
+  for (const auto& at : indexAccessors) j["meshes"][at.mesh]["primitives"][at.primitive]["indices"] = firstAccessor + at.accessor;
 
   std::string text = j.dump();
   std::string file;

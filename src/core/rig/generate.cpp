@@ -139,6 +139,38 @@ Model makeCandyWrapperRig() {
   return m;
 }
 
+Model makeUnboundCandyWrapperRig() {
+  using S = CandyWrapperShape;
+  Model m = makeCandyWrapperRig();
+  m.path = "unbound_candy_wrapper.glb";
+  m.animations.resize(1);  // twist is enough to see it deform
+  Node& node = m.nodes[2];
+  node.skin = -1;
+  node.rest.translation = glm::vec3(0.7f, 0.2f, -0.1f);
+  node.rest.rotation = glm::normalize(glm::angleAxis(glm::radians(35.0f), glm::normalize(glm::vec3(1, 2, 3))));
+  node.rest.scale = glm::vec3(0.5f, 2.0f, 1.25f);
+  node.restMatrix = toMatrix(node.rest);
+  const glm::mat4 meshFromWorld = glm::inverse(node.restMatrix);
+  const glm::mat3 normalFromWorld = glm::transpose(glm::mat3(node.restMatrix));  // inverse transpose of the inverse
+  Primitive p = tube(0, S::kLength, S::kRadius, 24, 16, 0, [](float) { return std::vector<std::pair<uint16_t, float>>{}; });
+  p.material = 0;
+  MorphTarget bulge;
+  for (const auto& q : p.positions) {
+    const float u = std::clamp(1.0f - std::abs(q.x - S::kJointX) / 0.5f, 0.0f, 1.0f);
+    bulge.positions.push_back(glm::vec3(0, q.y, q.z) * (0.6f * u));
+  }
+  for (size_t v = 0; v < p.positions.size(); ++v) {
+    p.positions[v] = glm::vec3(meshFromWorld * glm::vec4(p.positions[v], 1.0f));
+    p.normals[v] = glm::normalize(normalFromWorld * p.normals[v]);
+    bulge.positions[v] = glm::mat3(meshFromWorld) * bulge.positions[v];
+  }
+  p.targets = {bulge};
+  m.meshes[0].primitives = {p};
+  m.meshes[0].defaultWeights = {0.5f};
+  node.morphWeights = {0.5f};
+  return m;
+}
+
 Model makeEightInfluenceRig() {
   constexpr int kJoints = 8;
   constexpr float kSpacing = 0.5f, kLength = kJoints * kSpacing;

@@ -22,4 +22,12 @@ Model makeCandyWrapperRig();
 // JOINTS_1), Gaussian in the distance to each joint. Animation 0 `wave` bends the chain.
 Model makeEightInfluenceRig();
 
+// The candy wrapper's skeleton with the cylinder not bound yet, as Blender exports a mesh before
+// it is parented to the armature: node `Cylinder` draws the mesh (coarser: 24 rings, 16 segments,
+// no JOINTS/WEIGHTS) with its own transform (translation, rotation and non-uniform scale), the
+// vertices stored so that in the world the cylinder lies where the skinned one does, and one
+// morph target `Bulge` (default weight 0.5) that swells the middle. For `skinlab bind` and its
+// tests (tests/data/unbound_candy_wrapper.glb).
+Model makeUnboundCandyWrapperRig();
+
 }  // namespace skin
