@@ -58,6 +58,7 @@ add_library(skin_core STATIC
   src/core/weights/bbw.cpp
   src/core/weights/methods.cpp
   src/core/weights/bind_mesh.cpp
+  src/core/doc/bind_edit.cpp
   src/core/anim/sample.cpp
   src/core/anim/record.cpp
   src/core/skinning/reference.cpp
@@ -98,7 +99,7 @@ add_subdirectory(src/app)
 
 # The headless commands, a library so that tests can run them in-process.
 add_library(skin_cli STATIC src/cli/commands.cpp src/cli/render_command.cpp src/cli/view_command.cpp
-  src/cli/weights_command.cpp src/cli/autoweights_command.cpp src/cli/args.cpp)
+  src/cli/weights_command.cpp src/cli/autoweights_command.cpp src/cli/bind_command.cpp src/cli/args.cpp)
 target_link_libraries(skin_cli PUBLIC skin_core skin_render skin_viewer)
 add_executable(skinlab src/main.cpp)
 target_link_libraries(skinlab PRIVATE skin_cli)

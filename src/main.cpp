@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   if (command == "render") return skin::cli::runRender(argc, argv);
   if (command == "weights") return skin::cli::runWeights(argc, argv);
   if (command == "autoweights") return skin::cli::runAutoweights(argc, argv);
+  if (command == "bind") return skin::cli::runBind(argc, argv);
   if (command == "view") return skin::cli::runView(argc, argv, 2);
   if (command == "--help" || command == "-h" || command == "help") {
     skin::cli::printUsage();

@@ -37,6 +37,9 @@ add_library(skin_app STATIC
   paint_session.cpp
   autosave.cpp
   autoweights_job.cpp
+  bind_job.cpp
+  binding.cpp
+  binding_actions.cpp
   viewport_input.cpp
   panels/layout.cpp
   panels/recovery_popup.cpp
@@ -44,6 +47,7 @@ add_library(skin_app STATIC
   panels/joint_tree.cpp
   panels/inspector.cpp
   panels/paint_panel.cpp
+  panels/bind_panel.cpp
   panels/status_bar.cpp
   panels/file_browser.cpp
   panels/overlays.cpp

@@ -67,4 +67,6 @@ inline Status toggle(bool& flag, const std::string& a) {
 namespace skin::app {
 // The weight-painting entries of the action table (painting_actions.cpp).
 std::vector<Action> paintingActions();
+// Binding a mesh to a skin (binding_actions.cpp).
+std::vector<Action> bindingActions();
 }  // namespace skin::app

@@ -337,6 +337,7 @@ const std::vector<Action>& actions() {
   static const std::vector<Action> table = [] {
     std::vector<Action> all = makeActions();
     for (auto& a : paintingActions()) all.push_back(std::move(a));
+    for (auto& a : bindingActions()) all.push_back(std::move(a));
     return all;
   }();
   return table;

@@ -56,6 +56,13 @@ class PaintSession {
   // The posed surface for the current pose and weights (cheap when nothing changed).
   void refresh(const ViewerState& s);
   void invalidate() { posedSeen_ = 0; }
+  // The model's meshes changed (a binding baked one): everything made from the geometry goes.
+  void forgetGeometry() {
+    posedSeen_ = 0;
+    triangles_.clear();
+    topology_.clear();
+    mirror_.clear();
+  }
 
   // The surface under `cursor` (viewport pixels) of a viewport of `size` pixels.
   RayHit pick(const ViewerState& s, const render::Camera& camera, glm::vec2 size, glm::vec2 cursor);

@@ -132,6 +132,12 @@ std::vector<Query> makeQueries() {
       {"prompt", "the message popup showing", [](C& c, A) { return c.ui.prompt; }},
       {"paint", "weight paint mode", [](C& c, A) { return onOff(c.s.paintMode); }},
       {"autoweights", "running or idle", [](C& c, A) { return std::string(c.s.painter->job() ? "running" : "idle"); }},
+      {"bind", "a binding is running or idle", [](C& c, A) { return std::string(c.s.bindJob ? "running" : "idle"); }},
+      {"skin_of", "skin_of:NODE, the skin a node's mesh is bound to, or none",
+       [](C& c, A a) {
+         const int n = findNode(c.s, a);
+         return n < 0 || c.s.doc.model.nodes[n].skin < 0 ? std::string("none") : std::to_string(c.s.doc.model.nodes[n].skin);
+       }},
       {"recovered", "the document is an autosaved copy",
        [](C& c, A) { return yesNo(c.s.path.rfind(autosaveFolder(), 0) == 0); }},
       {"weight", "weight:JOINT:VERTEX, of the first skinned primitive (3 decimals)",

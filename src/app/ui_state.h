@@ -61,6 +61,9 @@ struct UiState {
   // Where some widgets were drawn this frame (window pixels, centre), so scripts can click them
   // as a user would: `@ui:timeline`, `@ui:split`, `@ui:difference`, `@ui:play`.
   std::map<std::string, glm::vec2> widgets;
+  // "Bind to skin": the skin and the automatic-weight method (index into the table) chosen.
+  int bindSkin = 0;
+  int bindMethod = -1;  // -1: bone heat, what Blender's automatic weights use
 };
 
 // Records the last drawn ImGui item under `name` (panels call it after the widget).

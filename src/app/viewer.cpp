@@ -20,6 +20,7 @@
 #include <sstream>
 
 #include "app/actions.h"
+#include "app/binding.h"
 #include "app/autosave.h"
 #include "app/draw_settings.h"
 #include "app/file_requests.h"
@@ -390,6 +391,20 @@ void Viewer::frame(float dt) {
   }
   if (shownTitle_ != s_.displayName) updateTitle();
   s_.painter->poll(s_);  // automatic weights that finished on their thread
+  pollBind(s_);          // a binding that finished on its thread
+  // The model's structure changed (a mesh bound, or unbound by undo): the GPU model is made
+  // again from it (its draws are per node and primitive, and a bound one is skinned now).
+  if (gpuSeen_ != 0 && s_.doc.changes.since(Change::Model, gpuSeen_)) {
+    Warnings w;
+    if (auto gpu = render::GpuModel::upload(s_.doc.model, w)) {
+      gpu_ = std::move(*gpu);
+      for (const auto& line : w.items) std::cerr << "skinlab: warning: " << line << "\n";
+    } else {
+      s_.error = gpu.error().message;
+    }
+    s_.doc.touched.clear();  // the new upload has every weight
+    gpuSeen_ = 0;            // update() below refreshes everything
+  }
   autosaveIfDue(false);
   ui::recoveryPopup(s_, ui_, recoveries_, [&](const std::string& copy) { open(copy); });
   // Painted vertices go to the GPU: only the ranges that changed.

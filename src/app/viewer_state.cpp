@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <set>
 
+#include "app/binding.h"
 #include "core/anim/record.h"
 #include "core/anim/sample.h"
 #include "core/gltf/export.h"
@@ -139,8 +140,11 @@ namespace {
 bool stepHistory(ViewerState& s, bool forward) {
   if (gestureActive(s) || s.painter->stroking()) return false;
   const std::optional<EditKind> kind = forward ? s.history.redoKind() : s.history.undoKind();
+  const uint64_t before = s.doc.changes.latest();
   if (!kind || !(forward ? s.history.redo(s.doc) : s.history.undo(s.doc))) return false;
   if (*kind == EditKind::Weights) weightsChanged(s);
+  // An edit of the model's structure (binding a mesh) says so in the change log.
+  if (s.doc.changes.since(Change::Model, before)) modelChanged(s);
   // Back at the saved state (or away from it), the unsaved flags say so.
   s.weightsModified = s.history.modified(EditKind::Weights);
   s.poseEditsUnsaved = s.history.modified(EditKind::Pose);

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "app/animation_player.h"
+#include "app/bind_job.h"
 #include "app/joint_drag.h"
 #include "app/orbit_controller.h"
 #include "app/paint_session.h"
@@ -103,6 +104,11 @@ struct ModelState {
   uint64_t hoverSeen = 0;         // doc.changes.latest() when it was picked
   float hoverRadius = 0;          // the brush radius there, model units
   glm::vec2 lastDab{-1e9f};
+
+  // Binding an unskinned mesh to a skin (app/binding.h): the job computing it, and what the
+  // last one had to say.
+  std::shared_ptr<BindJob> bindJob;
+  std::vector<std::string> bindNotes;
 };
 
 struct ViewerState : ModelState {

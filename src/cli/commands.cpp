@@ -84,6 +84,7 @@ void printUsage() {
                "  weights MODEL -o OUT.glb   smooth, normalize, prune, limit weights (see weights --help)\n"
                "  autoweights MODEL -o OUT.glb  weights from the skeleton (see autoweights --help)\n"
                "                             --method " << weights::autoWeightsMethodIds() << "\n"
+               "  bind MODEL --mesh NODE -o OUT.glb  give an unskinned mesh a skin (see bind --help)\n"
                "  make-rigs [--output-dir D] write the project's own test rigs\n";
 }
 

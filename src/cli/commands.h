@@ -17,6 +17,7 @@ int runMakeRigs(int argc, char** argv);
 int runRender(int argc, char** argv);
 int runWeights(int argc, char** argv);
 int runAutoweights(int argc, char** argv);
+int runBind(int argc, char** argv);
 // The viewer, with arguments from argv[first].
 int runView(int argc, char** argv, int first);
 void printUsage();

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "app/binding.h"
 #include "app/panels/panels.h"
 #include "app/viewport_input.h"
 #include "core/math/euler.h"
@@ -295,6 +296,12 @@ void inspectorPanel(ViewerState& s, UiState& ui, glm::vec2 pos, glm::vec2 size) 
     // Only switching modes changes them (in paint mode the brush has the viewport, not the tools).
     if (!s.paintMode && ImGui::CollapsingHeader("Drag tool", ImGuiTreeNodeFlags_DefaultOpen)) toolSection(s, ui);
     if (ImGui::CollapsingHeader("Joint", ImGuiTreeNodeFlags_DefaultOpen)) jointSection(s, ui);
+    {
+      // Open at first only on a model with a mesh to bind; its rows stay whatever is selected.
+      bool any = false;
+      for (size_t k = 0; k < s.doc.model.nodes.size() && !any; ++k) any = bindable(s, static_cast<int>(k));
+      if (ImGui::CollapsingHeader("Bind to skin", any ? ImGuiTreeNodeFlags_DefaultOpen : 0)) bindSection(s, ui);
+    }
     if (ImGui::CollapsingHeader("Weight paint", ImGuiTreeNodeFlags_DefaultOpen)) paintSection(s, ui);
     if (ImGui::CollapsingHeader("Animation", ImGuiTreeNodeFlags_DefaultOpen)) animationSection(s, ui);
     s.comparisonWanted = s.view.difference;

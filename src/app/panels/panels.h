@@ -29,6 +29,7 @@ void animationSection(ViewerState& s, UiState& ui);
 void compareSection(ViewerState& s, UiState& ui);
 void viewSection(ViewerState& s, UiState& ui);
 void paintSection(ViewerState& s, UiState& ui);
+void bindSection(ViewerState& s, UiState& ui);
 void statusBar(ViewerState& s, glm::vec2 pos, glm::vec2 size);
 void fileBrowser(ViewerState& s, UiState& ui);
 void messagePopups(ViewerState& s, UiState& ui);
