@@ -61,12 +61,15 @@ add_test(NAME cli_errors COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/errors.sh $<TAR
 set_tests_properties(cli_errors PROPERTIES TIMEOUT 120)
 
 # The real window under Xvfb, driven by scripts of input events (tests/ui).
-foreach(ui candy_wrapper shared_model ik_and_files paint autoweights grid_views)
+foreach(ui candy_wrapper shared_model ik_and_files paint autoweights grid_views bind)
   set(dir ${CMAKE_CURRENT_BINARY_DIR}/ui/${ui})
   file(MAKE_DIRECTORY ${dir})
   set(model "")
   if(ui STREQUAL "shared_model" OR ui STREQUAL "paint" OR ui STREQUAL "autoweights")
     set(model ${SKINLAB_SHARED}/assets/CesiumMan/CesiumMan.glb)
+  endif()
+  if(ui STREQUAL "bind")
+    set(model ${CMAKE_CURRENT_SOURCE_DIR}/data/unbound_candy_wrapper.glb)
   endif()
   add_test(NAME ui_${ui}
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/ui/run_script.sh $<TARGET_FILE:skinlab> ${CMAKE_CURRENT_SOURCE_DIR}/ui/${ui}.txt ${model}
