@@ -12,8 +12,21 @@ endif()
 option(SKINLAB_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(SKINLAB_TESTS "Build the tests" ON)
 option(SKINLAB_BENCH "Build the benchmarks" ON)
+# libFuzzer targets (fuzz/, scripts/fuzz): clang only, its own build folder (build-fuzz). Builds the
+# core and the GL-free app formats with the fuzzer's coverage instrumentation and nothing else.
+option(SKINLAB_FUZZ "Build the libFuzzer targets (clang) instead of the program" OFF)
 
-if(SKINLAB_SANITIZE)
+if(SKINLAB_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "SKINLAB_FUZZ needs clang (CC=clang CXX=clang++), not ${CMAKE_CXX_COMPILER_ID}")
+  endif()
+  # Every library gets coverage and the sanitizers; the fuzz targets add libFuzzer's main (fuzz/).
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+  set(SKINLAB_TESTS OFF)
+  set(SKINLAB_BENCH OFF)
+elseif(SKINLAB_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
@@ -91,6 +104,15 @@ set_source_files_properties(src/core/skinning/fast.cpp PROPERTIES COMPILE_OPTION
 # Eigen's sparse solvers are unusably slow unoptimised: these stay optimised in Debug builds too.
 set_source_files_properties(src/core/weights/heat.cpp src/core/weights/bbw.cpp src/core/mesh/laplacian.cpp
                             PROPERTIES COMPILE_OPTIONS "-O2")
+
+# The viewer's text formats (test scripts, settings): GL-free, so that the fuzzers link them alone.
+add_library(skin_app_formats STATIC src/app/script.cpp src/app/settings.cpp)
+target_link_libraries(skin_app_formats PUBLIC skin_core PRIVATE nlohmann_json::nlohmann_json)
+
+if(SKINLAB_FUZZ)
+  add_subdirectory(fuzz)
+  return()
+endif()
 
 add_subdirectory(src/render)
 add_subdirectory(src/app)

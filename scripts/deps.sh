@@ -9,8 +9,13 @@ skinlab_packages=(
 )
 
 skinlab_install_deps() {
+  skinlab_install_packages "${skinlab_packages[@]}"
+}
+
+# Installs those of the given Debian packages that are missing (scripts/fuzz adds clang's).
+skinlab_install_packages() {
   local missing=()
-  for p in "${skinlab_packages[@]}"; do
+  for p in "$@"; do
     dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
   done
   [ ${#missing[@]} -eq 0 ] && return 0

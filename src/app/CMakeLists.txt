@@ -19,12 +19,10 @@ target_compile_options(skin_imgui_backends PRIVATE -w -fno-sanitize=all)
 
 add_library(skin_app STATIC
   orbit_controller.cpp
-  script.cpp
   script_runner.cpp
   joint_picking.cpp
   joint_drag.cpp
   animation_player.cpp
-  settings.cpp
   file_listing.cpp
   view_options.cpp
   draw_settings.cpp
@@ -48,7 +46,8 @@ add_library(skin_app STATIC
   panels/file_browser.cpp
   panels/overlays.cpp
 )
-target_link_libraries(skin_app PUBLIC skin_render PkgConfig::IMGUI PRIVATE nlohmann_json::nlohmann_json)
+# script.cpp and settings.cpp are skin_app_formats (top level), GL-free for the fuzzers.
+target_link_libraries(skin_app PUBLIC skin_render skin_app_formats PkgConfig::IMGUI PRIVATE nlohmann_json::nlohmann_json)
 
 # The window and its frame loop: GLFW and ImGui's backends.
 add_library(skin_viewer STATIC viewer.cpp)

@@ -7,6 +7,8 @@
 namespace skin::app {
 namespace {
 
+constexpr float kMaxCount = 1e6f;  // steps and frames: far more than any script needs
+
 bool toNumber(const std::string& s, float& out) {
   char* end = nullptr;
   out = std::strtof(s.c_str(), &end);
@@ -56,7 +58,14 @@ Result<std::vector<ScriptStep>> parseScript(const std::string& text, const std::
       return true;
     };
     const std::string& cmd = w[0];
-    float f[5];
+    // Counts (drag steps, wait frames, scroll steps) as ints: a larger number would overflow the
+    // conversion (undefined behaviour, found by fuzz/script_fuzzer.cpp) and no run is that long.
+    auto count = [&](size_t i, int& out) {
+      float c;
+      if (!numbers(i, 1, &c) || std::abs(c) > kMaxCount) return false;
+      out = static_cast<int>(c);
+      return true;
+    };
     // A position at w[i]: `@JOINT` (one word) or `X Y` (two); returns the words used, 0 if none.
     auto position = [&](size_t i, float& x, float& y, std::string& joint) -> size_t {
       if (i < w.size() && w[i].size() > 1 && w[i][0] == '@') {
@@ -97,16 +106,14 @@ Result<std::vector<ScriptStep>> parseScript(const std::string& text, const std::
       }
       st.count = 10;
       if (i + 1 == w.size()) {
-        if (!numbers(i, 1, f)) return usage;
-        st.count = static_cast<int>(f[0]);
+        if (!count(i, st.count)) return usage;
       } else if (i != w.size()) {
         return usage;
       }
       if (st.count < 1) return Error{where + "drag needs at least 1 step"};
     } else if (cmd == "scroll") {
-      if (w.size() != 2 || !numbers(1, 1, f)) return Error{where + "scroll needs STEPS"};
+      if (w.size() != 2 || !count(1, st.count)) return Error{where + "scroll needs STEPS"};
       st.kind = ScriptStep::Kind::Scroll;
-      st.count = static_cast<int>(f[0]);
     } else if (cmd == "key") {
       if (w.size() < 2 || !knownKey(w[1])) return Error{where + "key needs a key name (a-z, 0-9, f1-f12, space, ...)"};
       st.kind = ScriptStep::Kind::Key;
@@ -135,9 +142,8 @@ Result<std::vector<ScriptStep>> parseScript(const std::string& text, const std::
       st.argument = w[2];
       st.differ = w[3] == "differ";
     } else if (cmd == "wait") {
-      if (w.size() != 2 || !numbers(1, 1, f) || f[0] < 0) return Error{where + "wait needs FRAMES"};
+      if (w.size() != 2 || !count(1, st.count) || st.count < 0) return Error{where + "wait needs FRAMES"};
       st.kind = ScriptStep::Kind::Wait;
-      st.count = static_cast<int>(f[0]);
     } else if (cmd == "command") {
       if (w.size() < 2) return Error{where + "command needs NAME [ARG]"};
       st.kind = ScriptStep::Kind::Command;
@@ -157,13 +163,12 @@ Result<std::vector<ScriptStep>> parseScript(const std::string& text, const std::
       st.argument = w[2];  // the value is the rest of the line, single spaces between words
       for (size_t i = 3; i < w.size(); ++i) st.argument += " " + w[i];
     } else if (cmd == "waitfor") {
-      if (w.size() < 4 || !numbers(w.size() - 1, 1, f) || f[0] < 1)
+      if (w.size() < 4 || !count(w.size() - 1, st.count) || st.count < 1)
         return Error{where + "waitfor needs NAME VALUE FRAMES"};
       st.kind = ScriptStep::Kind::WaitFor;
       st.name = w[1];
       st.argument = w[2];  // the value: every word between the name and the frame count
       for (size_t i = 3; i + 1 < w.size(); ++i) st.argument += " " + w[i];
-      st.count = static_cast<int>(f[0]);
     } else if (cmd == "quit") {
       st.kind = ScriptStep::Kind::Quit;
     } else {

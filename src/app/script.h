@@ -15,7 +15,7 @@
 //   keydown NAME / keyup NAME        hold a key (X, Y, Z pick an axis during a rotate drag; shift,
 //                                    ctrl, alt stay held through the steps that follow)
 //   type TEXT             characters typed into the focused text field (the rest of the line)
-//   wait FRAMES           let the viewer run that many frames
+//   wait FRAMES           let the viewer run that many frames (counts: at most a million)
 //   command NAME [ARG]    a viewer command by name (e.g. `command select Tip`, `command method dqs`);
 //                         ARG is the rest of the line
 //   screenshot PATH [viewport]       the window's pixels as PNG (only the 3D viewports' area)

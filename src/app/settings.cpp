@@ -1,6 +1,7 @@
 #include "app/settings.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -33,23 +34,39 @@ Status saveSettings(const Settings& s, const std::string& path) {
 }
 
 Settings loadSettings(const std::string& path, Warnings& warnings) {
-  Settings s;
   std::ifstream in(path);
-  if (!in) return s;
+  if (!in) return Settings{};
   std::stringstream ss;
   ss << in.rdbuf();
-  auto doc = nlohmann::json::parse(ss.str(), nullptr, false);
+  return settingsFromJson(ss.str(), path, warnings);
+}
+
+Settings settingsFromJson(const std::string& text, const std::string& path, Warnings& warnings) {
+  Settings s;
+  auto doc = nlohmann::json::parse(text, nullptr, false);
   if (doc.is_discarded() || !doc.is_object()) {
     warnings.add(path + ": not a settings file (JSON object); using defaults");
     return s;
   }
   if (auto w = doc.find("window"); w != doc.end() && w->is_object()) {
-    int width = w->value("width", s.windowWidth), height = w->value("height", s.windowHeight);
+    // Read as numbers and range-checked before the int conversion: json::value() throws on a
+    // string and get<int>() of 1e30 is undefined (both crashed fuzz/pose_settings_fuzzer.cpp).
+    auto number = [&](const char* key, double fallback) {
+      auto it = w->find(key);
+      if (it == w->end()) return fallback;
+      return it->is_number() ? it->get<double>() : std::nan("");
+    };
+    double width = number("width", s.windowWidth), height = number("height", s.windowHeight);
     if (width >= 200 && width <= 16384 && height >= 150 && height <= 16384) {
-      s.windowWidth = width;
-      s.windowHeight = height;
+      s.windowWidth = static_cast<int>(width);
+      s.windowHeight = static_cast<int>(height);
     } else {
-      warnings.add(path + ": window size " + std::to_string(width) + "x" + std::to_string(height) + " ignored");
+      auto shown = [&](const char* key) {
+        auto it = w->find(key);
+        return it == w->end() ? std::string("(default)") : it->is_number() ? it->dump() : std::string("(not a number)");
+      };
+      warnings.add(path + ": window size " + shown("width") + "x" + shown("height") +
+                   " ignored (200x150 to 16384x16384 pixels)");
     }
   }
   if (auto p = doc.find("panels"); p != doc.end() && p->is_object()) {

@@ -25,5 +25,7 @@ std::string configFolder();
 Status saveSettings(const Settings& s, const std::string& path);
 // Missing file: defaults, no warning. Unreadable or malformed: defaults and a warning.
 Settings loadSettings(const std::string& path, Warnings& warnings);
+// The same from the file's text; `where` begins every warning (the path). For loadSettings and the fuzzer.
+Settings settingsFromJson(const std::string& text, const std::string& where, Warnings& warnings);
 
 }  // namespace skin::app
