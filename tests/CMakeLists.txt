@@ -23,6 +23,9 @@ function(skinlab_add_tests dir library timeout)
   endforeach()
 endfunction()
 skinlab_add_tests(core skin_core 120)
+# The fuzzers' findings (fuzz/): the GL-free script and settings parsers too, and the fuzz input format.
+target_link_libraries(fuzz_regressions_test PRIVATE skin_app_formats)
+target_include_directories(fuzz_regressions_test PRIVATE ${CMAKE_SOURCE_DIR}/fuzz)
 skinlab_add_tests(render skin_render 300)
 skinlab_add_tests(app skin_app 120)
 # Tests that extend skinlab from outside (a skinning method registered in the test binary).
