@@ -79,7 +79,9 @@ Agreement compare(const Model& plain, const Pose& plainPose, const Model& packed
   EXPECT_EQ(restA.size(), restB.size());
   Agreement g;
   for (size_t d = 0; d < std::min(restA.size(), restB.size()); ++d) {
-    if (sameCounts) EXPECT_EQ(restA[d].size(), restB[d].size()) << "draw " << d;
+    if (sameCounts) {
+      EXPECT_EQ(restA[d].size(), restB[d].size()) << "draw " << d;
+    }
     float worst;
     auto nearest = match(restA[d], restB[d], worst);
     g.rest = std::max(g.rest, worst / size);
