@@ -34,6 +34,15 @@ bool declares(const Model& m, const std::string& ext) {
   return std::find(m.extensionsUsed.begin(), m.extensionsUsed.end(), ext) != m.extensionsUsed.end();
 }
 
+// A vertex's non-zero influences as sorted (joint, weight) pairs.
+std::vector<std::pair<uint16_t, float>> influencesOf(const Primitive& p, size_t v) {
+  std::vector<std::pair<uint16_t, float>> out;
+  for (int k = 0; k < p.influences; ++k)
+    if (p.weights[v * p.influences + k] != 0.0f) out.push_back({p.joints[v * p.influences + k], p.weights[v * p.influences + k]});
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
 void expectSameData(const Model& a, const Model& b) {
   ASSERT_EQ(a.meshes.size(), b.meshes.size());
   for (size_t m = 0; m < a.meshes.size(); ++m) {
@@ -45,8 +54,11 @@ void expectSameData(const Model& a, const Model& b) {
       EXPECT_EQ(x.normals, y.normals);
       EXPECT_EQ(x.texcoords, y.texcoords);
       EXPECT_EQ(x.indices, y.indices);
-      EXPECT_EQ(x.joints, y.joints);
-      EXPECT_EQ(x.weights, y.weights);
+      // A save writes each vertex's influences largest first: compare them as sets.
+      ASSERT_EQ(x.vertexCount(), y.vertexCount());
+      size_t differ = 0;
+      for (size_t v = 0; v < x.vertexCount(); ++v) differ += influencesOf(x, v) != influencesOf(y, v);
+      EXPECT_EQ(differ, 0u);
     }
   }
   EXPECT_EQ(a.animations.size(), b.animations.size());
