@@ -136,3 +136,8 @@ set_tests_properties(ui_source_changed PROPERTIES TIMEOUT 300)
 set_tests_properties(ui_candy_wrapper ui_shared_model ui_ik_and_files ui_file_browser ui_real_input
                      ui_layout_persists ui_paint ui_recovery ui_autoweights ui_grid_views ui_source_changed
                      PROPERTIES RESOURCE_LOCK xvfb)
+
+# The WebP texture test encodes its image with libwebp itself.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(WEBP_FOR_TESTS REQUIRED IMPORTED_TARGET libwebp)
+target_link_libraries(webp_texture_test PRIVATE PkgConfig::WEBP_FOR_TESTS)
