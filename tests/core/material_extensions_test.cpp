@@ -108,7 +108,10 @@ TEST(MaterialExtensions, GodettesTextureTransformIsRead) {
     transformed += mat.baseColorUv != glm::mat3(1.0f);
     unlit += mat.unlit;
   }
-  EXPECT_GT(transformed + unlit, 0u);
+  // Face and Body carry KHR_texture_transform with scale 1 and offset 0 (identity), and three
+  // of the four materials are unlit.
+  EXPECT_EQ(transformed, 0u);
+  EXPECT_EQ(unlit, 3u);
   std::printf("[ Godette ] %zu materials: %zu with a texture transform, %zu unlit\n", m->materials.size(), transformed, unlit);
 }
 
