@@ -166,5 +166,52 @@ TEST(CompressedBrainStem, DracoAgreesWithThePlainFileThroughTheAnimation) {
   }
 }
 
+// Broken compressed data is refused with the place it is at, never decoded past its bounds.
+std::string importError(const std::string& json, const std::vector<unsigned char>& bin = std::vector<unsigned char>(64, 7)) {
+  Warnings w;
+  auto m = importGltfFromMemory("bad.gltf", std::vector<unsigned char>(json.begin(), json.end()), {{"b.bin", bin}}, w);
+  return m.ok() ? std::string() : m.error().message;
+}
+
+const std::string kMeshoptView = R"({"asset":{"version":"2.0"},"extensionsUsed":["EXT_meshopt_compression"],
+  "buffers":[{"byteLength":64,"uri":"b.bin"},{"byteLength":48,"extensions":{"EXT_meshopt_compression":{"fallback":true}}}],
+  "bufferViews":[{"buffer":1,"byteLength":48,"byteStride":12,"extensions":{"EXT_meshopt_compression":
+    {"buffer":0,"byteOffset":0,"byteLength":LENGTH,"byteStride":12,"count":4,"mode":"MODE"}}}]})";
+
+std::string meshopt(const std::string& length, const std::string& mode) {
+  std::string s = kMeshoptView;
+  s.replace(s.find("LENGTH"), 6, length);
+  s.replace(s.find("MODE"), 4, mode);
+  return s;
+}
+
+TEST(CompressedErrors, MeshoptViewsNameTheirPlace) {
+  EXPECT_NE(importError(meshopt("64", "NOPE")).find("bufferViews[0].extensions.EXT_meshopt_compression.mode: 'NOPE'"),
+            std::string::npos);
+  EXPECT_NE(importError(meshopt("65", "ATTRIBUTES")).find("run past the end of buffers[0] (64 bytes)"), std::string::npos);
+  EXPECT_NE(importError(meshopt("64", "ATTRIBUTES")).find("bufferViews[0].extensions.EXT_meshopt_compression: the meshopt data cannot be decoded"),
+            std::string::npos);
+  EXPECT_NE(importError(meshopt("64", "TRIANGLES")).find("count 4 is not a multiple of 3 for TRIANGLES"), std::string::npos);
+  EXPECT_NE(importError(meshopt("64", "INDICES")).find("byteStride 12 must be 2 or 4 for index data"), std::string::npos);
+}
+
+TEST(CompressedErrors, FallbackBuffersAreCapped) {
+  const std::string e = importError(R"({"asset":{"version":"2.0"},"buffers":[
+    {"byteLength":400000000,"extensions":{"EXT_meshopt_compression":{"fallback":true}}},
+    {"byteLength":400000000,"extensions":{"EXT_meshopt_compression":{"fallback":true}}}]})");
+  EXPECT_NE(e.find("buffers[1]: no uri, and 400000000 bytes (with the file's other meshopt fallback buffers) is too large"),
+            std::string::npos)
+      << e;
+}
+
+TEST(CompressedErrors, BrokenDracoDataNamesThePrimitive) {
+  const std::string e = importError(R"({"asset":{"version":"2.0"},"extensionsUsed":["KHR_draco_mesh_compression"],
+    "buffers":[{"byteLength":64,"uri":"b.bin"}],"bufferViews":[{"buffer":0,"byteLength":64}],
+    "accessors":[{"componentType":5126,"count":3,"type":"VEC3","min":[0,0,0],"max":[1,1,1]},{"componentType":5123,"count":3,"type":"SCALAR"}],
+    "meshes":[{"primitives":[{"attributes":{"POSITION":0},"indices":1,
+      "extensions":{"KHR_draco_mesh_compression":{"bufferView":0,"attributes":{"POSITION":0}}}}]}]})");
+  EXPECT_NE(e.find("bad.gltf: meshes[0].primitives[0].extensions.KHR_draco_mesh_compression: "), std::string::npos) << e;
+}
+
 }  // namespace
 }  // namespace skin

@@ -71,9 +71,9 @@ std::string meshopt(tinygltf::Model& m, bool& any) {
       return "bufferViews[" + std::to_string(i) + "]: bytes " + std::to_string(bv.byteOffset) + ".." +
              std::to_string(uint64_t(bv.byteOffset) + bv.byteLength) + " run past the end of buffers[" +
              std::to_string(bv.buffer) + "] (" + std::to_string(dst.size()) + " bytes)";
-    std::vector<unsigned char> out;
-    if (auto p = decodeMeshopt(view, src.data() + offset, length, out); !p.empty()) return w + ": " + p;
-    std::memcpy(dst.data() + bv.byteOffset, out.data(), out.size());
+    // Straight into place: a decoded copy beside the buffer would double the memory.
+    if (auto p = decodeMeshoptInto(view, src.data() + offset, length, dst.data() + bv.byteOffset); !p.empty())
+      return w + ": " + p;
     bv.extensions.erase(it);
     any = true;
   }

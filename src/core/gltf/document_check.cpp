@@ -12,7 +12,9 @@ namespace {
 
 using json = nlohmann::json;
 constexpr uint64_t kMaxPlaceholderBytes = 16u << 20;
-constexpr uint64_t kMaxFallbackBytes = 1u << 30;  // decoded meshopt data of one buffer
+// Decoded meshopt data, all fallback buffers together: a million-vertex character needs about
+// 100 MB; the cap keeps a few hostile bytes from asking for gigabytes of zeros.
+constexpr uint64_t kMaxFallbackBytes = 512u << 20;
 constexpr uint32_t kChunkJson = 0x4E4F534Au, kChunkBin = 0x004E4942u;
 
 uint32_t le32(const unsigned char* p) {
@@ -118,6 +120,7 @@ struct Checker {
   Warnings& w;
   ParseFixups& fixups;
   bool changed = false;
+  uint64_t placeholderBytes = 0, fallbackBytes = 0;  // buffers of zeros asked for so far
   std::string error;
 
   bool fail(std::string e) {
@@ -356,8 +359,12 @@ struct Checker {
                           fallback = f != mo->end() && f->is_boolean() && f->get<bool>();
                         }
                       }
-                      if (n > (fallback ? kMaxFallbackBytes : kMaxPlaceholderBytes))
-                        return fail(bw + ": no uri, and " + std::to_string(n) + " bytes is too large for a placeholder");
+                      uint64_t& total = fallback ? fallbackBytes : placeholderBytes;
+                      if (n > (fallback ? kMaxFallbackBytes : kMaxPlaceholderBytes) - total)
+                        return fail(bw + ": no uri, and " + std::to_string(n) + " bytes (with the file's other " +
+                                    std::string(fallback ? "meshopt fallback" : "placeholder") +
+                                    " buffers) is too large for a buffer of zeros");
+                      total += n;
                       fixups.placeholders.push_back({i, n});
                       b["uri"] = "data:application/octet-stream;base64,AA==";
                       b["byteLength"] = 1;

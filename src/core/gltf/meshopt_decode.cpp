@@ -44,25 +44,30 @@ std::string checkMeshoptView(const MeshoptView& v) {
   return {};
 }
 
-std::string decodeMeshopt(const MeshoptView& v, const unsigned char* bytes, size_t length,
-                          std::vector<unsigned char>& out) {
+std::string decodeMeshoptInto(const MeshoptView& v, const unsigned char* bytes, size_t length, unsigned char* out) {
   if (auto e = checkMeshoptView(v); !e.empty()) return e;
-  out.assign(v.count * v.stride, 0);
   const size_t n = v.count, s = v.stride;
   int rc = 0;
   switch (v.mode) {
-    case MeshoptMode::Attributes: rc = meshopt_decodeVertexBuffer(out.data(), n, s, bytes, length); break;
-    case MeshoptMode::Triangles: rc = meshopt_decodeIndexBuffer(out.data(), n, s, bytes, length); break;
-    case MeshoptMode::Indices: rc = meshopt_decodeIndexSequence(out.data(), n, s, bytes, length); break;
+    case MeshoptMode::Attributes: rc = meshopt_decodeVertexBuffer(out, n, s, bytes, length); break;
+    case MeshoptMode::Triangles: rc = meshopt_decodeIndexBuffer(out, n, s, bytes, length); break;
+    case MeshoptMode::Indices: rc = meshopt_decodeIndexSequence(out, n, s, bytes, length); break;
   }
   if (rc != 0) return "the meshopt data cannot be decoded (malformed or truncated, code " + std::to_string(rc) + ")";
   switch (v.filter) {
     case MeshoptFilter::None: break;
-    case MeshoptFilter::Octahedral: meshopt_decodeFilterOct(out.data(), n, s); break;
-    case MeshoptFilter::Quaternion: meshopt_decodeFilterQuat(out.data(), n, s); break;
-    case MeshoptFilter::Exponential: meshopt_decodeFilterExp(out.data(), n, s); break;
+    case MeshoptFilter::Octahedral: meshopt_decodeFilterOct(out, n, s); break;
+    case MeshoptFilter::Quaternion: meshopt_decodeFilterQuat(out, n, s); break;
+    case MeshoptFilter::Exponential: meshopt_decodeFilterExp(out, n, s); break;
   }
   return {};
+}
+
+std::string decodeMeshopt(const MeshoptView& v, const unsigned char* bytes, size_t length,
+                          std::vector<unsigned char>& out) {
+  if (auto e = checkMeshoptView(v); !e.empty()) return e;
+  out.assign(v.count * v.stride, 0);
+  return decodeMeshoptInto(v, bytes, length, out.data());
 }
 
 }  // namespace skin::gltf

@@ -24,8 +24,10 @@ bool meshoptFilterOf(const std::string& name, MeshoptFilter& filter);
 // Checks the parameters against the extension's rules (stride per mode and filter); empty when fine.
 std::string checkMeshoptView(const MeshoptView& view);
 
-// Decodes into `out` (count x stride bytes). Message on failure, empty on success.
+// Decodes into `out` (resized to count x stride bytes). Message on failure, empty on success.
 std::string decodeMeshopt(const MeshoptView& view, const unsigned char* bytes, size_t length,
                           std::vector<unsigned char>& out);
+// The same into `out`, which holds count x stride bytes (where the decoded view belongs).
+std::string decodeMeshoptInto(const MeshoptView& view, const unsigned char* bytes, size_t length, unsigned char* out);
 
 }  // namespace skin::gltf
