@@ -17,7 +17,8 @@ function(skinlab_add_tests dir library timeout)
       SKINLAB_ASSETS_DIR="${CMAKE_SOURCE_DIR}/assets"
       SKINLAB_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/render/golden"
       SKINLAB_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/render-output"
-      SKINLAB_FIXTURES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fixtures")
+      SKINLAB_FIXTURES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fixtures"
+      SKINLAB_SOURCE_TESTS="${CMAKE_CURRENT_SOURCE_DIR}")
     target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
     # A hang is a failure: the timeout is ample for the slowest case under the sanitizers.
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${timeout})

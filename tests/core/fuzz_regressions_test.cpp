@@ -137,3 +137,23 @@ TEST(FuzzRegressions, SettingsWindowSizeOfAnyTypeFallsBackToDefaults) {
 
 }  // namespace
 }  // namespace skin
+
+namespace skin {
+namespace {
+
+// fuzz_importer, 2026-12-16: the candy wrapper's Draco fixture with a few bytes mutated. Debian's
+// libdraco 1.5.5 reads a huge "orientations" count for the texture coordinates and loops over
+// it for many seconds (14 s here). The decode now runs against a deadline: the import returns
+// an error naming the primitive instead of hanging.
+TEST(FuzzRegressions, DracoStreamThatKeepsLibdracoBusyIsRefused) {
+  const std::string path = std::string(SKINLAB_SOURCE_TESTS) + "/fuzz_regressions/draco_orientations_timeout.glb";
+  Warnings w;
+  auto m = importGltf(path, w);
+  ASSERT_FALSE(m.ok());
+  EXPECT_NE(m.error().message.find("draco_orientations_timeout.glb: meshes[0].primitives[0].extensions.KHR_draco_mesh_compression: "),
+            std::string::npos)
+      << m.error().message;
+}
+
+}  // namespace
+}  // namespace skin

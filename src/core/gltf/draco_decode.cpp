@@ -1,7 +1,14 @@
 #include "core/gltf/draco_decode.h"
 
+#include <atomic>
+#include <chrono>
 #include <cstring>
 #include <draco/compression/decode.h>
+#include <future>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <thread>
 #include <draco/mesh/mesh.h>
 
 namespace skin::gltf {
@@ -37,8 +44,8 @@ bool convertAs(int componentType, const draco::PointAttribute& att, uint32_t poi
 
 }  // namespace
 
-Result<DracoPrimitive> decodeDraco(const unsigned char* bytes, size_t length,
-                                   const std::vector<DracoAttributeRequest>& attributes) {
+static Result<DracoPrimitive> decodeNow(const unsigned char* bytes, size_t length,
+                                 const std::vector<DracoAttributeRequest>& attributes) {
   draco::DecoderBuffer buffer;
   buffer.Init(reinterpret_cast<const char*>(bytes), length);
   auto type = draco::Decoder::GetEncodedGeometryType(&buffer);
@@ -76,6 +83,58 @@ Result<DracoPrimitive> decodeDraco(const unsigned char* bytes, size_t length,
                    std::to_string(request.componentType)};
   }
   return out;
+}
+
+// Debian's libdraco 1.5.5 trusts counts it reads from the stream: a malformed one (found by
+// fuzz/importer_fuzzer.cpp) makes its texture-coordinate predictor loop over up to 2^31
+// "orientations" for many seconds, with no way to stop it from outside. So the decode runs on a
+// worker with a deadline; past it the import gets an error at once and the worker, which owns
+// its copy of the data, finishes on its own. While one such worker runs, further Draco data is
+// refused at once, so hostile files cannot pile them up.
+namespace {
+
+std::atomic<int> runawayDecodes{0};
+
+struct DecodeJob {
+  std::vector<unsigned char> bytes;
+  std::vector<DracoAttributeRequest> attributes;
+  std::optional<Result<DracoPrimitive>> result;
+  std::mutex mutex;
+  bool abandoned = false;
+};
+
+}  // namespace
+
+Result<DracoPrimitive> decodeDraco(const unsigned char* bytes, size_t length,
+                                   const std::vector<DracoAttributeRequest>& attributes) {
+  if (runawayDecodes.load() > 0)
+    return Error{"refused: libdraco is still busy with earlier malformed Draco data of this session (try again in a few seconds)"};
+  auto job = std::make_shared<DecodeJob>();
+  job->bytes.assign(bytes, bytes + length);
+  job->attributes = attributes;
+  std::promise<void> done;
+  std::future<void> finished = done.get_future();
+  std::thread worker([job, done = std::move(done)]() mutable {
+    auto r = decodeNow(job->bytes.data(), job->bytes.size(), job->attributes);
+    std::lock_guard<std::mutex> lock(job->mutex);
+    job->result.emplace(std::move(r));
+    if (job->abandoned) --runawayDecodes;
+    done.set_value();
+  });
+  // Real files decode at tens of MB/s; this is ample for them under the sanitizers too.
+  const auto deadline = std::chrono::milliseconds(3000 + length / 1000);
+  if (finished.wait_for(deadline) != std::future_status::ready) {
+    std::lock_guard<std::mutex> lock(job->mutex);
+    if (!job->result) {
+      job->abandoned = true;
+      ++runawayDecodes;
+      worker.detach();
+      return Error{"libdraco did not finish decoding it within " + std::to_string(deadline.count() / 1000) +
+                   " s (malformed Draco data; Debian's libdraco 1.5.5 loops over counts read from the stream)"};
+    }
+  }
+  worker.join();
+  return std::move(*job->result);
 }
 
 }  // namespace skin::gltf
