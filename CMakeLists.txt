@@ -58,8 +58,13 @@ add_library(skin_core STATIC
   src/core/gltf/safe_fs.cpp
   src/core/gltf/accessor_reader.cpp
   src/core/gltf/validate.cpp
+  src/core/gltf/validate_data.cpp
   src/core/gltf/document_check.cpp
+  src/core/gltf/glb_container.cpp
   src/core/gltf/import.cpp
+  src/core/gltf/materials_import.cpp
+  src/core/gltf/animation_import.cpp
+  src/core/gltf/loader_callbacks.cpp
   src/core/gltf/decompress.cpp
   src/core/gltf/draco_decode.cpp
   src/core/gltf/meshopt_decode.cpp

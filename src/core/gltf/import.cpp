@@ -8,7 +8,10 @@
 #include <tiny_gltf.h>
 
 #include "core/gltf/accessor_reader.h"
+#include "core/gltf/animation_import.h"
 #include "core/gltf/decompress.h"
+#include "core/gltf/loader_callbacks.h"
+#include "core/gltf/materials_import.h"
 #include "core/gltf/document_check.h"
 #include "core/gltf/safe_fs.h"
 #include "core/gltf/validate.h"
@@ -24,35 +27,6 @@ using gltf::readFloats;
 using gltf::readUints;
 
 constexpr uint16_t kUnweighted = kFollowRoot;
-
-// ---- tinygltf callbacks: confine every file access to the model's folder.
-bool fsExists(const std::string& path, void* user) {
-  const auto* root = static_cast<const ResourceRoot*>(user);
-  // Only paths tinygltf built from our (absolute) base folder; its "." fallback would look in the
-  // current directory, which is outside the model's folder. readResource checks the real target.
-  return path.rfind(root->folder + "/", 0) == 0;
-}
-std::string fsExpand(const std::string& path, void*) { return path; }  // no ~ or $VAR expansion
-bool fsRead(std::vector<unsigned char>* out, std::string* err, const std::string& path, void* user) {
-  std::string e = readResource(*static_cast<const ResourceRoot*>(user), path, *out);
-  if (!e.empty()) {
-    if (err) *err += e;
-    return false;
-  }
-  return true;
-}
-bool fsWrite(std::string* err, const std::string&, const std::vector<unsigned char>&, void*) {
-  if (err) *err += "the importer never writes files";
-  return false;
-}
-// Keep images encoded. Images in a bufferView are copied after validation (tinygltf hands this
-// callback an unchecked range for them).
-bool keepEncodedImage(tinygltf::Image* image, const int, std::string*, std::string*, int, int,
-                      const unsigned char* bytes, int size, void*) {
-  if (image->bufferView < 0 && bytes && size > 0) image->image.assign(bytes, bytes + size);
-  image->as_is = true;
-  return true;
-}
 
 std::string trimmed(std::string s) {
   while (!s.empty() && (s.back() == '\n' || s.back() == ' ')) s.pop_back();
@@ -393,162 +367,6 @@ struct Converter {
     return true;
   }
 
-  // ---- animations: a broken animation is dropped with a warning, the model still loads.
-  bool animations() {
-    for (size_t ai = 0; ai < g.animations.size(); ++ai) {
-      const auto& ga = g.animations[ai];
-      std::string w = where("animations", ai);
-      Animation a;
-      a.name = ga.name;
-      std::string problem;
-      for (size_t si = 0; si < ga.samplers.size() && problem.empty(); ++si) {
-        const auto& gs = ga.samplers[si];
-        std::string sw = w + ".samplers[" + std::to_string(si) + "]";
-        AnimSampler s;
-        s.interpolation = gs.interpolation == "STEP"          ? Interpolation::Step
-                          : gs.interpolation == "CUBICSPLINE" ? Interpolation::CubicSpline
-                                                              : Interpolation::Linear;
-        if (!floats(sw + ".input", gs.input, s.times) || !floats(sw + ".output", gs.output, s.values)) return false;
-        for (size_t k = 1; k < s.times.size(); ++k)
-          if (!(s.times[k] > s.times[k - 1])) {
-            problem = sw + ".input: key " + std::to_string(k) + " at " + formatG9(s.times[k]) +
-                      " s does not come after key " + std::to_string(k - 1) + " at " + formatG9(s.times[k - 1]) + " s";
-            break;
-          }
-        if (!s.times.empty() && s.times[0] < 0)
-          warn(sw + ".input: negative key time " + formatG9(s.times[0]) + " s");
-        const size_t keys = s.times.size() * (s.interpolation == Interpolation::CubicSpline ? 3 : 1);
-        s.width = keys ? static_cast<int>(s.values.size() / keys) : 0;
-        a.samplers.push_back(std::move(s));
-      }
-      if (problem.empty())
-        for (const auto& gc : ga.channels) {
-          if (gc.target_node < 0) continue;
-          AnimChannel c;
-          c.node = gc.target_node;
-          c.sampler = gc.sampler;
-          c.path = gc.target_path == "translation" ? AnimPath::Translation
-                   : gc.target_path == "rotation"  ? AnimPath::Rotation
-                   : gc.target_path == "scale"     ? AnimPath::Scale
-                                                   : AnimPath::Weights;
-          const auto& s = a.samplers[c.sampler];
-          int want = c.path == AnimPath::Rotation ? 4 : c.path == AnimPath::Weights ? s.width : 3;
-          if (s.width != want) {
-            problem = w + ".channels: sampler " + std::to_string(c.sampler) + " has the wrong width";
-            break;
-          }
-          if (c.path == AnimPath::Rotation) {
-            size_t off = 0;
-            for (size_t k = 0; k + 3 < s.values.size(); k += 4) {
-              float l = std::sqrt(s.values[k] * s.values[k] + s.values[k + 1] * s.values[k + 1] +
-                                  s.values[k + 2] * s.values[k + 2] + s.values[k + 3] * s.values[k + 3]);
-              if (std::abs(l - 1.0f) > 1e-3f && s.interpolation != Interpolation::CubicSpline) ++off;
-            }
-            if (off)
-              warn(w + ".samplers[" + std::to_string(c.sampler) + "].output: " + std::to_string(off) +
-                   " rotations are not unit quaternions (normalized when sampled)");
-          }
-          a.channels.push_back(c);
-        }
-      if (!problem.empty()) {
-        warn(problem + "; animation " + std::to_string(ai) + " dropped");
-        continue;
-      }
-      bool first = true;
-      for (const auto& c : a.channels) {
-        const auto& t = a.samplers[c.sampler].times;
-        if (t.empty()) continue;
-        a.start = first ? t.front() : std::min(a.start, t.front());
-        a.end = first ? t.back() : std::max(a.end, t.back());
-        first = false;
-      }
-      out.animations.push_back(std::move(a));
-    }
-    return true;
-  }
-
-  // A number of an extension object, or `fallback` when absent or not a finite number.
-  static double number(const tinygltf::Value& o, const char* key, double fallback) {
-    if (!o.IsObject() || !o.Has(key) || !o.Get(key).IsNumber()) return fallback;
-    const double d = o.Get(key).GetNumberAsDouble();
-    return std::isfinite(d) ? d : fallback;
-  }
-  static glm::vec2 pair(const tinygltf::Value& o, const char* key, glm::vec2 fallback) {
-    if (!o.IsObject() || !o.Has(key)) return fallback;
-    const auto& a = o.Get(key);
-    if (!a.IsArray() || a.ArrayLen() != 2 || !a.Get(0).IsNumber() || !a.Get(1).IsNumber()) return fallback;
-    glm::vec2 v(a.Get(0).GetNumberAsDouble(), a.Get(1).GetNumberAsDouble());
-    return std::isfinite(v.x) && std::isfinite(v.y) ? v : fallback;
-  }
-
-  // KHR_texture_transform: translation x rotation x scale, as the extension's GLSL writes it.
-  static glm::mat3 uvTransform(const tinygltf::Value& t, int& texCoord) {
-    const glm::vec2 offset = pair(t, "offset", glm::vec2(0.0f)), scale = pair(t, "scale", glm::vec2(1.0f));
-    const float r = static_cast<float>(number(t, "rotation", 0.0));
-    const double tc = number(t, "texCoord", -1.0);
-    if (tc >= 0 && tc < 8 && tc == std::floor(tc)) texCoord = static_cast<int>(tc);
-    glm::mat3 T(1.0f), R(1.0f), S(1.0f);
-    T[2] = glm::vec3(offset, 1.0f);
-    R[0] = glm::vec3(std::cos(r), std::sin(r), 0.0f);
-    R[1] = glm::vec3(-std::sin(r), std::cos(r), 0.0f);
-    S[0][0] = scale.x;
-    S[1][1] = scale.y;
-    return T * R * S;
-  }
-
-  void materials() {
-    for (const auto& gm : g.materials) {
-      Material m;
-      m.name = gm.name;
-      const auto& f = gm.pbrMetallicRoughness.baseColorFactor;
-      m.baseColorFactor = glm::vec4(f[0], f[1], f[2], f[3]);
-      const auto& base = gm.pbrMetallicRoughness.baseColorTexture;
-      m.baseColorTexture = base.index;
-      m.baseColorTexCoord = base.texCoord;
-      if (auto t = base.extensions.find("KHR_texture_transform"); t != base.extensions.end())
-        m.baseColorUv = uvTransform(t->second, m.baseColorTexCoord);
-      if (gm.emissiveFactor.size() == 3) {
-        m.emissive = glm::vec3(gm.emissiveFactor[0], gm.emissiveFactor[1], gm.emissiveFactor[2]);
-        if (auto e = gm.extensions.find("KHR_materials_emissive_strength"); e != gm.extensions.end())
-          m.emissive *= static_cast<float>(std::max(0.0, number(e->second, "emissiveStrength", 1.0)));
-        if (!(glm::all(glm::greaterThanEqual(m.emissive, glm::vec3(0.0f))))) m.emissive = glm::vec3(0.0f);
-      }
-      m.unlit = gm.extensions.count("KHR_materials_unlit") > 0;
-      m.doubleSided = gm.doubleSided;
-      m.alphaCutoff = static_cast<float>(gm.alphaCutoff);
-      m.alphaMode = gm.alphaMode == "MASK" ? 1 : gm.alphaMode == "BLEND" ? 2 : 0;
-      out.materials.push_back(m);
-    }
-    // EXT_texture_webp names a WebP image the renderer decodes with libwebp; it wins over the
-    // fallback PNG/JPEG `source` when both are there, as the extension intends.
-    for (size_t i = 0; i < g.textures.size(); ++i) {
-      const auto& t = g.textures[i];
-      int source = t.source;
-      if (auto e = t.extensions.find("EXT_texture_webp"); e != t.extensions.end()) {
-        const double s = number(e->second, "source", -1.0);
-        if (s >= 0 && s < static_cast<double>(g.images.size()) && s == std::floor(s))
-          source = static_cast<int>(s);
-        else
-          warn(where("textures", i) + ".extensions.EXT_texture_webp.source: not an image of the file (the fallback is used)");
-      }
-      out.textures.push_back(Texture{source});
-    }
-    for (size_t i = 0; i < g.images.size(); ++i) {
-      const auto& gi = g.images[i];
-      Image im;
-      im.name = gi.name;
-      im.mimeType = gi.mimeType;
-      if (gi.bufferView >= 0) {
-        const auto& bv = g.bufferViews[gi.bufferView];
-        const auto& data = g.buffers[bv.buffer].data;
-        im.encoded.assign(data.begin() + bv.byteOffset, data.begin() + bv.byteOffset + bv.byteLength);
-      } else {
-        im.encoded = gi.image;
-      }
-      out.images.push_back(std::move(im));
-    }
-  }
-
   void scenes() {
     for (const auto& s : g.scenes) out.scenes.push_back(Scene{s.name, s.nodes});
     out.defaultScene = g.defaultScene >= 0 ? g.defaultScene : (g.scenes.empty() ? -1 : 0);
@@ -573,8 +391,9 @@ struct Converter {
     for (size_t i = 0; i < g.extensionsUsed.size(); ++i)
       if (!supported.count(g.extensionsUsed[i]))
         warn("extensionsUsed[" + std::to_string(i) + "]: " + g.extensionsUsed[i] + " is not supported (ignored)");
-    if (!nodes() || !meshes() || !skins() || !animations()) return false;
-    materials();
+    if (!nodes() || !meshes() || !skins()) return false;
+    if (auto e = gltf::readAnimations(g, out, [&](const std::string& w) { warn(w); }); !e.empty()) return fail(e);
+    gltf::readMaterials(g, out, [&](const std::string& w) { warn(w); });
     scenes();
     gltf::readVrm(g, file, out, warnings);  // VRM avatars: humanoid bones, meta; never fails
     return true;
@@ -598,8 +417,7 @@ Result<Model> importBytes(std::vector<unsigned char> bytes, const std::string& p
     if (!problem.empty()) return Error{file + ": " + problem};
   }
   tinygltf::TinyGLTF loader;
-  loader.SetFsCallbacks(tinygltf::FsCallbacks{fsExists, fsExpand, fsRead, fsWrite, const_cast<ResourceRoot*>(&root)});
-  loader.SetImageLoader(keepEncodedImage, nullptr);
+  gltf::confineLoader(loader, root);
   tinygltf::Model g;
   std::string err, warn;
   bool ok;
