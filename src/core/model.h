@@ -103,6 +103,13 @@ struct Animation {
   std::vector<AnimChannel> channels;
   float start = 0.0f;
   float end = 0.0f;
+  // Where the clip came from: its index in the file's `animations` (the importer drops broken
+  // ones, so indices can differ), or -1 for a clip made in skinlab (keys, retargeted motion),
+  // which a save appends as a new animation.
+  int fileIndex = -1;
+  // Keys changed since the clip was loaded or saved: a save writes its samplers and channels
+  // anew; an unedited file clip is kept as the file has it.
+  bool edited = false;
   float duration() const { return end - start; }
 };
 

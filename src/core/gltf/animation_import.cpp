@@ -34,6 +34,7 @@ std::string readAnimations(const tinygltf::Model& g, Model& out, const std::func
     std::string w = where("animations", ai);
     Animation a;
     a.name = ga.name;
+    a.fileIndex = static_cast<int>(ai);
     std::string problem;
     for (size_t si = 0; si < ga.samplers.size() && problem.empty(); ++si) {
       const auto& gs = ga.samplers[si];
