@@ -7,15 +7,7 @@
 int main(int argc, char** argv) {
   if (argc < 2) return skin::cli::runView(argc, argv, 1);  // the viewer, with the built-in rig
   const std::string command = argv[1];
-  if (command == "info") return skin::cli::runInfo(argc, argv);
-  if (command == "bake") return skin::cli::runBake(argc, argv);
-  if (command == "make-rigs") return skin::cli::runMakeRigs(argc, argv);
-  if (command == "render") return skin::cli::runRender(argc, argv);
-  if (command == "weights") return skin::cli::runWeights(argc, argv);
-  if (command == "autoweights") return skin::cli::runAutoweights(argc, argv);
-  if (command == "bind") return skin::cli::runBind(argc, argv);
-  if (command == "sweep") return skin::cli::runSweep(argc, argv);
-  if (command == "view") return skin::cli::runView(argc, argv, 2);
+  if (const skin::cli::Command* c = skin::cli::findCommand(command)) return c->run(argc, argv);
   if (command == "--help" || command == "-h" || command == "help") {
     skin::cli::printUsage();
     return 0;

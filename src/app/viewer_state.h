@@ -66,7 +66,7 @@ struct Gesture {
 // tools, the settings) is in ViewerState itself.
 struct ModelState {
   Document doc;
-  History history;
+  History history{500};
   std::string path;         // the file, or "" for the built-in rig
   // The file as it was loaded (or last saved): saves rebuild from it, and Save compares it with
   // the disk before writing over the file. Shared, so an autosave needs no copy.

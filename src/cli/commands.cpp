@@ -74,23 +74,41 @@ int findAnimation(const Model& m, const std::string& key, std::string& error) {
 }
 
 
+const std::vector<Command>& commands() {
+  static const std::vector<Command> table = {
+      {"view", [](int argc, char** argv) { return runView(argc, argv, 2); },
+       "  view [MODEL]               the viewer (see view --help)\n"},
+      {"info", runInfo, "  info MODEL                 what the model holds, and the importer's warnings\n"},
+      {"bake", runBake,
+       "  bake MODEL -o OUT.obj      the skinned mesh at a pose, as OBJ (see bake --help)\n"
+       "                             --method " + methodIds() + "\n"},
+      {"render", runRender,
+       "  render MODEL -o OUT.png    a GPU-skinned picture, headless (see render --help)\n"
+       "                             --method one of those, or several: " + methodIds(",") + "\n"},
+      {"weights", runWeights, "  weights MODEL -o OUT.glb   smooth, normalize, prune, limit weights (see weights --help)\n"},
+      {"autoweights", runAutoweights,
+       "  autoweights MODEL -o OUT.glb  weights from the skeleton (see autoweights --help)\n"
+       "                             --method " + weights::autoWeightsMethodIds() + "\n"},
+      {"bind", runBind, "  bind MODEL --mesh NODE -o OUT.glb  give an unskinned mesh a skin (see bind --help)\n"},
+      {"sweep", runSweep,
+       "  sweep MODEL -o OUT.csv     turn a joint through a range, measure every method (see sweep --help)\n"
+       "                             [--plot OUT.png] the volume, section and bulge charts\n"},
+      {"make-rigs", runMakeRigs, "  make-rigs [--output-dir D] write the project's own test rigs\n"},
+  };
+  return table;
+}
+
+const Command* findCommand(const std::string& name) {
+  for (const Command& c : commands())
+    if (name == c.name) return &c;
+  return nullptr;
+}
+
 void printUsage() {
   std::cout << "skinlab: skinning methods side by side on rigged glTF 2.0 models\n\n"
                "usage: skinlab [MODEL] [--script FILE]   the viewer (the candy-wrapper rig without MODEL)\n"
-               "       skinlab COMMAND [ARGS]           (skinlab COMMAND --help for details)\n"
-               "  view [MODEL]               the viewer (see view --help)\n"
-               "  info MODEL                 what the model holds, and the importer's warnings\n"
-               "  bake MODEL -o OUT.obj      the skinned mesh at a pose, as OBJ (see bake --help)\n"
-               "                             --method " << methodIds() << "\n"
-               "  render MODEL -o OUT.png    a GPU-skinned picture, headless (see render --help)\n"
-               "                             --method one of those, or several: " << methodIds(",") << "\n"
-               "  weights MODEL -o OUT.glb   smooth, normalize, prune, limit weights (see weights --help)\n"
-               "  autoweights MODEL -o OUT.glb  weights from the skeleton (see autoweights --help)\n"
-               "                             --method " << weights::autoWeightsMethodIds() << "\n"
-               "  bind MODEL --mesh NODE -o OUT.glb  give an unskinned mesh a skin (see bind --help)\n"
-               "  sweep MODEL -o OUT.csv     turn a joint through a range, measure every method (see sweep --help)\n"
-               "                             [--plot OUT.png] the volume, section and bulge charts\n"
-               "  make-rigs [--output-dir D] write the project's own test rigs\n";
+               "       skinlab COMMAND [ARGS]           (skinlab COMMAND --help for details)\n";
+  for (const Command& c : commands()) std::cout << c.usage;
 }
 
 int runInfo(int argc, char** argv) {

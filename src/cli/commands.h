@@ -2,6 +2,7 @@
 // The headless commands of `skinlab`. Each returns the process exit code: 0 success,
 // 1 a file or model problem (message on stderr), 2 a usage error.
 #include <string>
+#include <vector>
 
 #include "core/model.h"
 
@@ -22,5 +23,15 @@ int runSweep(int argc, char** argv);
 // The viewer, with arguments from argv[first].
 int runView(int argc, char** argv, int first);
 void printUsage();
+
+// The table `skinlab COMMAND` dispatches through: a new command is one entry here (and its
+// run function in its own file). `usage` is its lines in `skinlab --help`, each ending in \n.
+struct Command {
+  const char* name;
+  int (*run)(int argc, char** argv);
+  std::string usage;
+};
+const std::vector<Command>& commands();
+const Command* findCommand(const std::string& name);
 
 }  // namespace skin::cli
