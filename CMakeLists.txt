@@ -93,6 +93,9 @@ add_library(skin_core STATIC
   src/core/doc/bind_edit.cpp
   src/core/anim/sample.cpp
   src/core/anim/record.cpp
+  src/core/motion/bvh.cpp
+  src/core/motion/bvh_units.cpp
+  src/core/motion/bvh_model.cpp
   src/core/skinning/reference.cpp
   src/core/skinning/fast.cpp
   src/core/skinning/palette.cpp
