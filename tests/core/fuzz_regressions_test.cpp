@@ -11,6 +11,7 @@
 #include "app/settings.h"
 #include "bundle.h"
 #include "core/gltf/import.h"
+#include "core/motion/bvh.h"
 #include "core/rig/pose.h"
 #include "test_paths.h"
 
@@ -153,6 +154,30 @@ TEST(FuzzRegressions, DracoStreamThatKeepsLibdracoBusyIsRefused) {
   EXPECT_NE(m.error().message.find("draco_orientations_timeout.glb: meshes[0].primitives[0].extensions.KHR_draco_mesh_compression: "),
             std::string::npos)
       << m.error().message;
+}
+
+}  // namespace
+}  // namespace skin
+
+namespace skin {
+namespace {
+
+// fuzz_bvh, 2026-12-16, on its first seed (tests/data/bvh/two_roots.bvh): End Sites and joints
+// without CHANNELS kept firstChannel 0 instead of the column where their channels would start,
+// so code walking the columns by joint saw them overlap the first ROOT's.
+TEST(FuzzRegressions, BvhColumnsFollowEachOtherForEveryJoint) {
+  auto m = parseBvh(
+      "HIERARCHY\nROOT Ball\n{\n OFFSET 0 1 0\n CHANNELS 3 Xposition Yposition Zposition\n End Site\n {\n  OFFSET 0 0.1 0\n }\n}\n"
+      "ROOT Stick\n{\n OFFSET 2 0 0\n CHANNELS 0\n JOINT Tip\n {\n  OFFSET 0 1 0\n  CHANNELS 1 Yrotation\n"
+      "  End Site\n  {\n   OFFSET 0 1.7 0\n  }\n }\n}\nMOTION\nFrames: 1\nFrame Time: 0.5\n0 0 0 90\n",
+      "t.bvh");
+  ASSERT_TRUE(m.ok()) << m.error().message;
+  int columns = 0;
+  for (const BvhJoint& j : m->joints) {
+    EXPECT_EQ(j.firstChannel, columns) << j.name;
+    columns += int(j.channels.size());
+  }
+  EXPECT_EQ(columns, m->channelCount);
 }
 
 }  // namespace

@@ -172,6 +172,7 @@ class Parser {
     j.parent = parent;
     j.endSite = endSite;
     j.line = line;
+    j.firstChannel = m_.channelCount;  // also for End Sites and joints without CHANNELS: where they would start
     bool braceOnLine = false;
     if (endSite) {
       std::string_view site = c_.wordOnLine();

@@ -49,7 +49,7 @@ struct BvhJoint {
   int parent = -1;   // index into BvhMotion::joints, -1 for a ROOT
   glm::dvec3 offset{0.0};
   std::vector<BvhChannel> channels;  // in file order
-  int firstChannel = 0;              // column of channels[0] in a frame line
+  int firstChannel = 0;              // column of channels[0] in a frame line (the next column when none)
   bool endSite = false;
   int line = 0;  // of the ROOT/JOINT/End Site keyword
 };

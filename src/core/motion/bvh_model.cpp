@@ -73,7 +73,9 @@ Result<BvhImport> bvhToModel(const BvhMotion& motion, const std::string& path, d
   scene.name = stem;
   for (int i = 0; i < n; ++i) {
     const BvhJoint& j = motion.joints[i];
-    if (j.parent >= i) return Error{file + ": joint " + j.name + " comes before its parent"};
+    if (j.parent >= i || j.parent < -1) return Error{file + ": joint " + j.name + " does not come after its parent"};
+    if (j.firstChannel < 0 || j.channels.size() > 6 || j.firstChannel + int(j.channels.size()) > motion.channelCount)
+      return Error{file + ": the channels of " + j.name + " lie outside the frame lines"};
     Node& node = m.nodes[i];
     node.name = j.name;
     node.parent = j.parent;
