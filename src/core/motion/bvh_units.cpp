@@ -19,7 +19,7 @@ struct Unit {
 // CMU's FAQ (mocap.cs.cmu.edu): ASF lengths are in "1/0.45 inches"; the BVH conversions keep them.
 constexpr Unit kUnits[] = {
     {"metres", 1.0},     {"centimetres", 0.01}, {"millimetres", 0.001},
-    {"inches", 0.0254},  {"feet", 0.3048},      {"CMU units (1/0.45 inch, about 5.64 cm)", 0.0254 / 0.45},
+    {"inches", 0.0254},  {"feet", 0.3048},      {"CMU units, 1/0.45 inch = 5.64 cm", 0.0254 / 0.45},
 };
 
 constexpr double kHumanMin = 1.0, kHumanMax = 2.2, kHumanTypical = 1.7;
