@@ -93,6 +93,9 @@ add_library(skin_core STATIC
   src/core/doc/bind_edit.cpp
   src/core/anim/sample.cpp
   src/core/anim/record.cpp
+  src/core/motion/humanoid.cpp
+  src/core/motion/joint_map.cpp
+  src/core/motion/retarget.cpp
   src/core/skinning/reference.cpp
   src/core/skinning/fast.cpp
   src/core/skinning/palette.cpp
