@@ -46,26 +46,16 @@ float sizeOf(const std::vector<glm::mat4>& world) {
 }
 
 // The point a joint without a mapped child points at: its child joints (else children without a
-// mesh), zero-length ones looked through; where several share a point (RobotExpressive's three
-// palms at the wrist) that point, else the farthest.
+// mesh) away from it (a child on the joint may turn by itself: CMU's lhand on the wrist); where
+// several share a point (RobotExpressive's three palms at the wrist) that point, else the farthest.
 int ownDirectionNode(const Model& m, const std::vector<glm::mat4>& world, const std::vector<char>& isJoint, int node,
                      float eps) {
   std::vector<int> pool;
-  std::vector<int> frontier = m.nodes[node].children;
   const glm::vec3 p = positionOf(world[node]);
-  for (int depth = 0; depth < 4 && pool.empty() && !frontier.empty(); ++depth) {
-    std::vector<int> next;
-    for (int pass = 0; pass < 2 && pool.empty(); ++pass)
-      for (int c : frontier) {
-        const bool wanted = pass == 0 ? isJoint[c] != 0 : m.nodes[c].mesh < 0;
-        if (!wanted) continue;
-        if (glm::length(positionOf(world[c]) - p) > eps) pool.push_back(c);
-      }
-    for (int c : frontier)
-      if (glm::length(positionOf(world[c]) - p) <= eps)
-        next.insert(next.end(), m.nodes[c].children.begin(), m.nodes[c].children.end());
-    frontier = next;
-  }
+  for (int pass = 0; pass < 2 && pool.empty(); ++pass)
+    for (int c : m.nodes[node].children)
+      if ((pass == 0 ? isJoint[c] != 0 : m.nodes[c].mesh < 0) && glm::length(positionOf(world[c]) - p) > eps)
+        pool.push_back(c);
   int best = -1, bestCount = -1;
   float bestDistance = -1;
   for (int a : pool) {
@@ -83,6 +73,8 @@ struct Driven {
   int sDir = -1, tDir = -1;  // nodes the bone points at (-1: no direction)
   glm::quat afterSource{1, 0, 0, 0};  // Rs0^-1 G^-1 A Rt0: what the source's world rotation is multiplied by
   int parentEntry = -1;      // the entry of the humanoid parent, when the target joint is not below it
+  int alignParent = -1;      // the entry whose alignment this one takes when it has no direction
+  glm::quat align{1, 0, 0, 0};  // A: the target's rest bone direction onto G x the source's
 };
 
 struct Side3 {
@@ -154,21 +146,23 @@ Result<RetargetResult> retarget(const Model& source, const Animation& motion, co
   auto sLen = [&](int a, int b) { return glm::length(positionOf(ws0[b]) - positionOf(ws0[a])); };
   auto tLen = [&](int a, int b) { return glm::length(positionOf(wt0[b]) - positionOf(wt0[a])); };
 
-  // Bone directions: down the humanoid chain to the first bone mapped on both sides at a distance;
-  // custom pairs: the nearest entry below on both sides; else each joint's own child.
+  // Bone directions, rigid with the joint on both sides: the next humanoid bone mapped on both
+  // (unmapped ones skipped), unless that one sits on the joint on either side (CMU's lowerback
+  // on the hips: no bone to compare); custom pairs: the nearest entry below on both sides; chain
+  // ends and joints whose chain continues unmapped: their own child (the hand's End Site, the
+  // palms at RobotExpressive's wrist). A joint without a direction takes its parent's alignment.
   for (size_t i = 0; i < driven.size(); ++i) {
     Driven& d = driven[i];
+    bool blocked = false;
     if (const int b = humanoidBoneIndex(d.bone); b >= 0) {
-      for (std::string next = humanoidBones()[b].next; !next.empty();) {
+      for (std::string next = humanoidBones()[b].next; !next.empty() && d.sDir < 0 && !blocked;
+           next = humanoidBones()[humanoidBoneIndex(next)].next) {
         const int c = entryOf(next);
-        if (c >= 0 && sLen(d.s, driven[c].s) > sEps && tLen(d.t, driven[c].t) > tEps) {
-          d.sDir = driven[c].s, d.tDir = driven[c].t;
-          break;
-        }
-        next = humanoidBones()[humanoidBoneIndex(next)].next;
+        if (c < 0) continue;
+        if (sLen(d.s, driven[c].s) > sEps && tLen(d.t, driven[c].t) > tEps) d.sDir = driven[c].s, d.tDir = driven[c].t;
+        else blocked = true;
       }
-    }
-    if (d.sDir < 0 && humanoidBoneIndex(d.bone) < 0) {
+    } else {
       int bestDepth = 1 << 30;
       for (const Driven& c : driven) {
         if (!isAbove(source, d.s, c.s) || !isAbove(target, d.t, c.t) || sLen(d.s, c.s) <= sEps || tLen(d.t, c.t) <= tEps)
@@ -178,11 +172,21 @@ Result<RetargetResult> retarget(const Model& source, const Animation& motion, co
         if (depth < bestDepth) bestDepth = depth, d.sDir = c.s, d.tDir = c.t;
       }
     }
-    if (d.sDir < 0) {
+    if (d.sDir < 0 && !blocked) {
       d.sDir = ownDirectionNode(source, ws0, sJoint, d.s, sEps);
       d.tDir = ownDirectionNode(target, wt0, tJoint, d.t, tEps);
       if (d.sDir < 0 || d.tDir < 0) d.sDir = d.tDir = -1;
     }
+    // The entry whose alignment a joint without a direction takes: its humanoid parent's, else
+    // the nearest entry above it in the target.
+    if (const int b = humanoidBoneIndex(d.bone); b >= 0)
+      for (std::string up = humanoidBones()[b].parent; !up.empty() && d.alignParent < 0;
+           up = humanoidBones()[humanoidBoneIndex(up)].parent)
+        d.alignParent = entryOf(up);
+    if (d.alignParent < 0)
+      for (int p = target.nodes[d.t].parent; p >= 0 && d.alignParent < 0; p = target.nodes[p].parent)
+        for (size_t c = 0; c < driven.size(); ++c)
+          if (driven[c].t == p) d.alignParent = static_cast<int>(c);
     // The humanoid parent's entry, when the target joint does not hang below it.
     if (const int b = humanoidBoneIndex(d.bone); b >= 0) {
       for (std::string up = humanoidBones()[b].parent; !up.empty(); up = humanoidBones()[humanoidBoneIndex(up)].parent) {
@@ -227,14 +231,24 @@ Result<RetargetResult> retarget(const Model& source, const Animation& motion, co
   } else {
     note("no hips, head and left/right pair mapped on both sides: the characters' frames are not aligned");
   }
-  for (Driven& d : driven) {
-    glm::quat a(1, 0, 0, 0);
+  // Alignments, parents' before their children's (a parent entry's target is higher up).
+  std::vector<int> byDepth(driven.size());
+  std::vector<int> depth(driven.size(), 0);
+  for (size_t i = 0; i < driven.size(); ++i) {
+    byDepth[i] = static_cast<int>(i);
+    for (int p = target.nodes[driven[i].t].parent; p >= 0; p = target.nodes[p].parent) ++depth[i];
+  }
+  std::stable_sort(byDepth.begin(), byDepth.end(), [&](int a, int b) { return depth[a] < depth[b]; });
+  for (int i : byDepth) {
+    Driven& d = driven[i];
     if (d.sDir >= 0) {
       const glm::vec3 ds = glm::normalize(G * (positionOf(ws0[d.sDir]) - positionOf(ws0[d.s])));
       const glm::vec3 dt = glm::normalize(positionOf(wt0[d.tDir]) - positionOf(wt0[d.t]));
-      a = glm::rotation(dt, ds);
+      d.align = glm::rotation(dt, ds);
+    } else if (d.alignParent >= 0) {
+      d.align = driven[d.alignParent].align;
     }
-    d.afterSource = safeNormalize(glm::inverse(rotationOf(ws0[d.s])) * glm::inverse(G) * a * rotationOf(wt0[d.t]));
+    d.afterSource = safeNormalize(glm::inverse(rotationOf(ws0[d.s])) * glm::inverse(G) * d.align * rotationOf(wt0[d.t]));
   }
 
   // Leg lengths: the root motion's scale and the foot skating's unit.
@@ -446,7 +460,7 @@ Result<RetargetResult> retarget(const Model& source, const Animation& motion, co
   }
   report.limbMeanDeg = limbCount ? limbSum / limbCount : kNaN;
   report.limbMaxDeg = limbCount ? limbMax : kNaN;
-  double skate = 0;
+  double skate = 0, sourceSpeed = 0;
   report.plantedFrames = 0;
   for (const char* side : {"left", "right"}) {
     int e = entryOf(side + std::string("Foot"));
@@ -460,10 +474,12 @@ Result<RetargetResult> retarget(const Model& source, const Animation& motion, co
       if (vs > RetargetReport::kPlantedSpeed * sLeg || h > RetargetReport::kPlantedHeight * sLeg) continue;
       const double vt = glm::length(positionOf(tWorld[f + 1][driven[e].t]) - positionOf(tWorld[f - 1][driven[e].t])) * fps / 2;
       skate += vt / tLeg;
+      sourceSpeed += vs / sLeg;
       ++report.plantedFrames;
     }
   }
   report.footSkating = report.plantedFrames ? skate / report.plantedFrames : kNaN;
+  report.sourceFootSpeed = report.plantedFrames ? sourceSpeed / report.plantedFrames : kNaN;
   note(std::to_string(frames) + " frames at " + formatG9(fps) + " fps, " + std::to_string(driven.size()) + " joints driven");
   return result;
 }
@@ -478,8 +494,10 @@ std::string formatReport(const RetargetReport& r) {
                   e.source.c_str(), e.target.c_str(), e.meanDeg, e.maxDeg);
     out += line;
   }
-  std::snprintf(line, sizeof line, "frames: %d at %g fps, root motion scale %g, planted foot frames %d\n", r.frames, r.fps,
-                r.scale, r.plantedFrames);
+  std::snprintf(line, sizeof line,
+                "frames: %d at %g fps, root motion scale %g; planted foot frames %d, the source's own foot speed "
+                "there %.4f leg lengths per second\n",
+                r.frames, r.fps, r.scale, r.plantedFrames, r.sourceFootSpeed);
   out += line;
   std::snprintf(line, sizeof line, "limb direction error: mean %.2f deg, max %.2f deg\n", r.limbMeanDeg, r.limbMaxDeg);
   out += line;

@@ -48,6 +48,9 @@ struct RetargetReport {
   // kPlantedHeight leg lengths of the lowest that foot gets. NaN when no foot is mapped or planted.
   double footSkating = 0;
   int plantedFrames = 0;  // foot-frames counted (both feet)
+  // The source's own foot speed over those frames, in source leg lengths per second: what a
+  // perfect retarget would show (the capture's feet are never quite still).
+  double sourceFootSpeed = 0;
   double scale = 1;       // root motion scale used
   double fps = 0;
   int frames = 0;
