@@ -96,6 +96,8 @@ add_library(skin_core STATIC
   src/core/motion/humanoid.cpp
   src/core/motion/joint_map.cpp
   src/core/motion/retarget.cpp
+  src/core/motion/retarget_pairing.cpp
+  src/core/motion/retarget_report.cpp
   src/core/skinning/reference.cpp
   src/core/skinning/fast.cpp
   src/core/skinning/palette.cpp
