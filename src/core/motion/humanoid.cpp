@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <functional>
+#include <map>
 
 #include "core/rig/pose.h"
 
@@ -234,14 +235,36 @@ std::vector<NameCandidate> boneCandidates(const std::string& name) {
 
 namespace {
 
+// The hierarchy with constant-time ancestor tests (entry and exit numbers of a depth-first walk):
+// a deep BVH chain must not make the chain search slow.
 struct Tree {
   const Model& model;
-  std::vector<int> depth;
+  std::vector<int> depth, enter, leave;
   std::vector<glm::vec3> restPosition;
   float size = 1;
+  mutable std::map<std::pair<int, int>, bool> attached;
 
-  explicit Tree(const Model& m) : model(m), depth(m.nodes.size(), 0), restPosition(m.nodes.size()) {
+  explicit Tree(const Model& m)
+      : model(m), depth(m.nodes.size(), 0), enter(m.nodes.size(), 0), leave(m.nodes.size(), 0), restPosition(m.nodes.size()) {
     for (int n : m.nodeOrder) depth[n] = m.nodes[n].parent >= 0 ? depth[m.nodes[n].parent] + 1 : 0;
+    int clock = 0;
+    std::vector<std::pair<int, size_t>> stack;
+    for (size_t r = 0; r < m.nodes.size(); ++r) {
+      if (m.nodes[r].parent >= 0) continue;
+      stack.push_back({static_cast<int>(r), 0});
+      enter[r] = clock++;
+      while (!stack.empty()) {
+        auto& [n, next] = stack.back();
+        if (next < m.nodes[n].children.size()) {
+          const int c = m.nodes[n].children[next++];
+          enter[c] = clock++;
+          stack.push_back({c, 0});
+        } else {
+          leave[n] = clock++;
+          stack.pop_back();
+        }
+      }
+    }
     const auto world = worldTransforms(m, restPose(m));
     glm::vec3 lo(1e30f), hi(-1e30f);
     for (size_t n = 0; n < world.size(); ++n) {
@@ -252,11 +275,7 @@ struct Tree {
     if (!world.empty()) size = std::max(glm::length(hi - lo), 1e-6f);
   }
   // a is a strict ancestor of b.
-  bool above(int a, int b) const {
-    for (int p = model.nodes[b].parent; p >= 0; p = model.nodes[p].parent)
-      if (p == a) return true;
-    return false;
-  }
+  bool above(int a, int b) const { return a != b && enter[a] < enter[b] && leave[b] < leave[a]; }
   int commonAncestor(int a, int b) const {
     for (int x = a; x >= 0; x = model.nodes[x].parent)
       if (x == b || above(x, b)) return x;
@@ -265,9 +284,11 @@ struct Tree {
   // Not below `a` in the hierarchy but sitting where something below it ends (RobotExpressive's
   // feet are IK targets parented to the root, placed at the lower legs' ends).
   bool attachedBelow(int a, int b) const {
-    for (size_t n = 0; n < model.nodes.size(); ++n)
-      if (above(a, static_cast<int>(n)) && glm::length(restPosition[n] - restPosition[b]) < 0.01f * size) return true;
-    return false;
+    auto [it, fresh] = attached.try_emplace({a, b}, false);
+    if (fresh)
+      for (size_t n = 0; n < model.nodes.size() && !it->second; ++n)
+        it->second = above(a, static_cast<int>(n)) && glm::length(restPosition[n] - restPosition[b]) < 0.01f * size;
+    return it->second;
   }
 };
 
