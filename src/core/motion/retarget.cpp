@@ -25,7 +25,10 @@ double frameRateOf(const Animation& motion) {
   if (dts.empty()) return 30;
   std::nth_element(dts.begin(), dts.begin() + dts.size() / 2, dts.end());
   const float dt = dts[dts.size() / 2];
-  return dt > 0 ? std::min(1.0 / dt, 1000.0) : 30.0;
+  if (!(dt > 0)) return 30;
+  const double fps = std::min(1.0 / dt, 1000.0);
+  // Float key times: 1/120 s comes back as 119.99...
+  return std::abs(fps - std::round(fps)) < 1e-3 * fps ? std::round(fps) : fps;
 }
 
 // LINEAR keys of one channel from per-frame values.
