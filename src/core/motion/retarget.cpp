@@ -139,44 +139,57 @@ Result<RetargetResult> retarget(const Model& source, const Animation& motion, co
   solved.target.resize(frames);
   const glm::vec3 tHipsRest = pairing.hips >= 0 ? positionOf(wt0[joints[pairing.hips].t]) : glm::vec3(0);
   const glm::vec3 sHipsRest = pairing.hips >= 0 ? positionOf(ws0[joints[pairing.hips].s]) : glm::vec3(0);
-  for (int f = 0; f < frames; ++f) {
-    std::vector<Trs> local = tRest.local;
-    std::vector<glm::mat4>& w = solved.target[f];
-    w.assign(target.nodes.size(), glm::mat4(1));
-    auto solve = [&](int n) {
-      const int p = target.nodes[n].parent;
-      const glm::mat4 parent = p >= 0 ? w[p] : glm::mat4(1);
-      const int i = jointAt[n];
-      if (i < 0) {  // unmapped: its rest transform (the file's exact matrix where it had one)
-        w[n] = parent * (target.nodes[n].hadMatrix ? target.nodes[n].restMatrix : toMatrix(local[n]));
-        return;
-      }
-      const DrivenJoint& d = joints[i];
-      local[n].rotation = safeNormalize(glm::inverse(rotationOf(parent)) * G * rotationOf(solved.sourceAt(f, d.s)) * d.afterSource);
-      bool placed = false;
-      glm::vec3 at(0);
-      if (i == pairing.hips) {
-        // Horizontally the source's displacement from its rest place; vertically its height over
-        // its ground; both scaled, in the target's frame.
-        const glm::vec3 ps = positionOf(solved.sourceAt(f, d.s));
-        glm::vec3 moved = ps - sHipsRest;
-        moved -= glm::dot(moved, sf.up) * sf.up;
-        const float height = static_cast<float>(tGround + scale * (glm::dot(ps, sf.up) - sGround));
-        at = tHipsRest - glm::dot(tHipsRest, tf.up) * tf.up + static_cast<float>(scale) * (G * moved) + height * tf.up;
-        placed = true;
-      } else if (d.attachedTo >= 0) {
-        const int pt = joints[d.attachedTo].t;
-        at = glm::vec3(w[pt] * glm::inverse(wt0[pt]) * glm::vec4(positionOf(wt0[n]), 1));
-        placed = true;
-      }
-      if (placed) local[n].translation = glm::vec3(glm::inverse(parent) * glm::vec4(at, 1));
-      w[n] = parent * toMatrix(local[n]);
-    };
-    for (int n : target.nodeOrder)
-      if (!late[n]) solve(n);
-    for (int n : target.nodeOrder)
-      if (late[n]) solve(n);
-    keys[f] = std::move(local);
+  auto solveFrames = [&](double lift) {
+    for (int f = 0; f < frames; ++f) {
+      std::vector<Trs> local = tRest.local;
+      std::vector<glm::mat4>& w = solved.target[f];
+      w.assign(target.nodes.size(), glm::mat4(1));
+      auto solve = [&](int n) {
+        const int p = target.nodes[n].parent;
+        const glm::mat4 parent = p >= 0 ? w[p] : glm::mat4(1);
+        const int i = jointAt[n];
+        if (i < 0) {  // unmapped: its rest transform (the file's exact matrix where it had one)
+          w[n] = parent * (target.nodes[n].hadMatrix ? target.nodes[n].restMatrix : toMatrix(local[n]));
+          return;
+        }
+        const DrivenJoint& d = joints[i];
+        local[n].rotation = safeNormalize(glm::inverse(rotationOf(parent)) * G * rotationOf(solved.sourceAt(f, d.s)) * d.afterSource);
+        bool placed = false;
+        glm::vec3 at(0);
+        if (i == pairing.hips) {
+          // Horizontally the source's displacement from its rest place; vertically its height over
+          // its ground; both scaled, in the target's frame.
+          const glm::vec3 ps = positionOf(solved.sourceAt(f, d.s));
+          glm::vec3 moved = ps - sHipsRest;
+          moved -= glm::dot(moved, sf.up) * sf.up;
+          const float height = static_cast<float>(tGround + lift + scale * (glm::dot(ps, sf.up) - sGround));
+          at = tHipsRest - glm::dot(tHipsRest, tf.up) * tf.up + static_cast<float>(scale) * (G * moved) + height * tf.up;
+          placed = true;
+        } else if (d.attachedTo >= 0) {
+          const int pt = joints[d.attachedTo].t;
+          at = glm::vec3(w[pt] * glm::inverse(wt0[pt]) * glm::vec4(positionOf(wt0[n]), 1));
+          placed = true;
+        }
+        if (placed) local[n].translation = glm::vec3(glm::inverse(parent) * glm::vec4(at, 1));
+        w[n] = parent * toMatrix(local[n]);
+      };
+      for (int n : target.nodeOrder)
+        if (!late[n]) solve(n);
+      for (int n : target.nodeOrder)
+        if (late[n]) solve(n);
+      keys[f] = std::move(local);
+    }
+  };
+  // The hips' height follows the source's over its ground, scaled; then the whole clip is lifted
+  // so that the lowest the target's feet get is where they stand at rest, as the source's lowest
+  // is its ground (proportions differ: Godette's thighs start lower under her hips than CMU's).
+  solveFrames(0);
+  if (!pairing.feet.empty() && pairing.hips >= 0) {
+    double low = 1e30;
+    for (int f = 0; f < frames; ++f)
+      for (int e : pairing.feet) low = std::min(low, double(glm::dot(positionOf(solved.target[f][joints[e].t]), tf.up)));
+    if (std::abs(tGround - low) > 0) solveFrames(tGround - low);
+    note("feet on the ground: the hips lifted by " + formatG9(tGround - low) + " beyond the scaled source height");
   }
 
   // The clip: a rotation channel per driven joint, translations for the hips and moved joints.

@@ -3,9 +3,9 @@
 // another): a new clip of the target whose limbs point where the source's do.
 //
 // Everything happens in world space at each model's rest pose (the file's node transforms):
-// - Global alignment G: each character's frame from its rest pose, up = hips -> head, side =
-//   right -> left upper leg (else upper arm, shoulder), front = side x up (rigs whose nodes turn
-//   Z-up into Y-up, or that face -Z, are handled alike).
+// - Global alignment G: each character's frame from its rest pose, up = the world axis nearest
+//   hips -> head, side = right -> left upper leg (else upper arm, shoulder), front = side x up
+//   (rigs whose nodes turn Z-up into Y-up, or that face -Z, are handled alike).
 // - Per mapped joint, the bone direction is the joint -> the next mapped joint down its chain
 //   (the same humanoid bone on both sides; zero-length bones skipped), else the joint's own
 //   child. A_j turns the target's rest direction onto G x the source's rest direction, and the
@@ -15,7 +15,8 @@
 //   first; unmapped target joints keep their rest pose.
 // - Root motion: the target hips follow the source hips' displacement times the scale (target
 //   leg length / source leg length unless given), horizontally from the target's rest place,
-//   vertically so that the lowest the source's feet get maps to the target's feet at rest.
+//   vertically their height over the source's ground (the lowest its feet get); then the clip
+//   is lifted so that the lowest the target's feet get is where they stand at rest.
 // - A mapped joint that is not below its humanoid parent in the target's hierarchy (feet that are
 //   IK targets under the root, as in RobotExpressive) is moved with that parent: translation keys
 //   keep it where it sits relative to the parent at rest.

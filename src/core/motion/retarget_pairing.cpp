@@ -194,7 +194,13 @@ Pairing pairSkeletons(const Model& source, const Model& target, const JointMap& 
     const glm::vec3 up = positionOf(w[top]) - positionOf(w[hips]);
     glm::vec3 side = positionOf(w[left]) - positionOf(w[right]);
     if (!(glm::length(up) > 0)) return false;
-    f.up = glm::normalize(up);
+    // Up is the world axis nearest hips -> head: a figure's spine leans a little (RobotExpressive's
+    // by 4 degrees), and heights measured along it would climb as the figure walks away.
+    int axis = 0;
+    for (int a = 1; a < 3; ++a)
+      if (std::abs(up[a]) > std::abs(up[axis])) axis = a;
+    f.up = glm::vec3(0);
+    f.up[axis] = up[axis] > 0 ? 1.0f : -1.0f;
     side -= glm::dot(side, f.up) * f.up;
     if (!(glm::length(side) > 1e-6f * glm::length(up))) return false;
     f.side = glm::normalize(side);

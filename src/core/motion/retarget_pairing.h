@@ -25,7 +25,8 @@ struct DrivenJoint {
   glm::quat afterSource{1, 0, 0, 0};  // Rs0^-1 G^-1 A Rt0: the target's world rotation is G Rs(t) afterSource
 };
 
-// A character's frame at rest in world space: up = hips -> head, side = right -> left.
+// A character's frame at rest in world space: up = the world axis nearest hips -> head, side =
+// right -> left upper leg (else upper arm, shoulder) square to it, front = side x up.
 struct CharacterFrame {
   glm::vec3 up{0, 1, 0}, side{1, 0, 0}, front{0, 0, 1};
 };
