@@ -156,6 +156,37 @@ TEST(HumanoidMatch, StructureOverridesAMisplacedName) {
   EXPECT_EQ(matched(m, h, "leftLowerLeg"), "LowerLeg.L");
 }
 
+TEST(HumanoidMatch, BipedLegsHangFromTheSpine) {
+  // 3ds Max Biped: "Bip01" above the pelvis, thighs under "Bip01 Spine", clavicles under the neck.
+  std::vector<test::BoneSpec> spec = {{"Bip01", "", {0, 1, 0}, ""},
+                                      {"Bip01 Pelvis", "Bip01", {0, 0, 0}, ""},
+                                      {"Bip01 Spine", "Bip01 Pelvis", {0, 0.1f, 0}, ""},
+                                      {"Bip01 Spine1", "Bip01 Spine", {0, 0.15f, 0}, ""},
+                                      {"Bip01 Neck", "Bip01 Spine1", {0, 0.3f, 0}, ""},
+                                      {"Bip01 Head", "Bip01 Neck", {0, 0.1f, 0}, ""}};
+  for (const char* s : {"L", "R"}) {
+    const float x = s[0] == 'L' ? 1.0f : -1.0f;
+    const std::string p = std::string("Bip01 ") + s + " ";
+    spec.push_back({p + "Thigh", "Bip01 Spine", {x * 0.1f, -0.15f, 0}, ""});
+    spec.push_back({p + "Calf", p + "Thigh", {0, -0.45f, 0}, ""});
+    spec.push_back({p + "Foot", p + "Calf", {0, -0.42f, 0}, ""});
+    spec.push_back({p + "Toe0", p + "Foot", {0, -0.05f, 0.1f}, ""});
+    spec.push_back({p + "Clavicle", "Bip01 Neck", {x * 0.05f, 0, 0}, ""});
+    spec.push_back({p + "UpperArm", p + "Clavicle", {x * 0.15f, 0, 0}, ""});
+    spec.push_back({p + "Forearm", p + "UpperArm", {x * 0.3f, 0, 0}, ""});
+    spec.push_back({p + "Hand", p + "Forearm", {x * 0.25f, 0, 0}, ""});
+  }
+  const Model m = test::buildSkeleton(spec);
+  const HumanoidMatch h = matchHumanoid(m);
+  EXPECT_EQ(matched(m, h, "hips"), "Bip01 Pelvis");
+  EXPECT_EQ(matched(m, h, "spine"), "Bip01 Spine");
+  EXPECT_EQ(matched(m, h, "chest"), "Bip01 Spine1");
+  EXPECT_EQ(matched(m, h, "leftUpperLeg"), "Bip01 L Thigh");
+  EXPECT_EQ(matched(m, h, "rightToes"), "Bip01 R Toe0");
+  EXPECT_EQ(matched(m, h, "leftShoulder"), "Bip01 L Clavicle");
+  EXPECT_EQ(matched(m, h, "rightLowerArm"), "Bip01 R Forearm");
+}
+
 TEST(AutoMap, MixamoOntoCmuCoversEveryBone) {
   const Model src = test::humanoid(Convention::Cmu), dst = test::humanoid(Convention::Mixamo, 45);
   const JointMap map = autoMap(src, dst);
