@@ -91,7 +91,9 @@ add_library(skin_core STATIC
   src/core/weights/methods.cpp
   src/core/weights/bind_mesh.cpp
   src/core/doc/bind_edit.cpp
+  src/core/doc/clip_edit.cpp
   src/core/anim/sample.cpp
+  src/core/anim/keys.cpp
   src/core/anim/record.cpp
   src/core/motion/bvh.cpp
   src/core/motion/bvh_units.cpp

@@ -75,7 +75,7 @@ add_test(NAME cli_errors COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/errors.sh $<TAR
 set_tests_properties(cli_errors PROPERTIES TIMEOUT 120)
 
 # The real window under Xvfb, driven by scripts of input events (tests/ui).
-foreach(ui candy_wrapper shared_model ik_and_files paint autoweights grid_views bind methods sweep)
+foreach(ui candy_wrapper shared_model ik_and_files paint autoweights grid_views bind methods sweep keyframes)
   set(dir ${CMAKE_CURRENT_BINARY_DIR}/ui/${ui})
   file(MAKE_DIRECTORY ${dir})
   set(model "")

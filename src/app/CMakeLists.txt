@@ -41,6 +41,10 @@ add_library(skin_app STATIC
   sweep_job.cpp
   sweeping.cpp
   sweep_actions.cpp
+  keying.cpp
+  keying_actions.cpp
+  motion_import.cpp
+  motion_actions.cpp
   bind_job.cpp
   binding.cpp
   binding_actions.cpp
@@ -53,6 +57,8 @@ add_library(skin_app STATIC
   panels/joint_tree.cpp
   panels/avatar_section.cpp
   panels/inspector.cpp
+  panels/animation_panel.cpp
+  panels/motion_panel.cpp
   panels/sweep_panel.cpp
   panels/paint_panel.cpp
   panels/bind_panel.cpp

@@ -72,4 +72,10 @@ std::vector<Action> bindingActions();
 // Sweeps (sweep_actions.cpp): the actions and the queries.
 std::vector<Action> sweepActions();
 std::vector<Query> sweepQueries();
+// Keyframing (keying_actions.cpp): the actions and the queries.
+std::vector<Action> keyingActions();
+std::vector<Query> keyingQueries();
+// Motion import and retargeting (motion_actions.cpp): the actions and the queries.
+std::vector<Action> motionActions();
+std::vector<Query> motionQueries();
 }  // namespace skin::app

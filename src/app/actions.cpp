@@ -144,7 +144,7 @@ std::vector<Action> makeActions() {
          return Ok{};
        }},
       // Animation.
-      {"animation", "NAME|INDEX|none|recorded", "the clip to play", false,
+      {"animation", "NAME|INDEX|none", "the clip to play", false,
        [](C& c, A a) -> Status {
          if (a == "none") {
            setAnimation(c.s, -1);
@@ -156,10 +156,6 @@ std::vector<Action> makeActions() {
              setAnimation(c.s, static_cast<int>(i));
              return Ok{};
            }
-         if (a == "recorded") {
-           setAnimation(c.s, static_cast<int>(anims.size()));
-           return Ok{};
-         }
          return Error{"no animation '" + a + "'"};
        }},
       {"time", "T", "the time on the clip's timeline", true,
@@ -196,19 +192,6 @@ std::vector<Action> makeActions() {
          c.s.player.setSpeed(f);
          return Ok{};
        }},
-      {"key", "", "record every joint at the current time", false,
-       [](C& c, A) -> Status {
-         setKeyNow(c.s);
-         return Ok{};
-       }},
-      {"keytime", "T", "where keys go without a clip", false,
-       [](C& c, A a) -> Status {
-         float f = 0;
-         if (!number(a, f) || f < 0) return Error{"keytime needs seconds"};
-         c.s.keyTime = f;
-         return Ok{};
-       }},
-      {"exportkeys", "PATH", "write the recorded keys", false, [](C& c, A a) { return exportKeys(c.s, a); }},
       // Edits and history.
       {"undo", "", "undo the last edit", false,
        [](C& c, A) -> Status {
@@ -262,13 +245,14 @@ std::vector<Action> makeActions() {
          c.host->dropFile(a);
          return Ok{};
        }},
-      {"browse", "open|load-pose|save-pose|export-keys", "the file browser for a purpose", false,
+      {"browse", "open|load-pose|save-pose|export-keys|import-motion", "the file browser for a purpose", false,
        [](C& c, A a) -> Status {
          BrowseFor purpose = BrowseFor::None;
          if (Status st = choose<BrowseFor>({{"open", BrowseFor::OpenModel},
                                             {"load-pose", BrowseFor::LoadPose},
                                             {"save-pose", BrowseFor::SavePose},
-                                            {"export-keys", BrowseFor::ExportKeys}},
+                                            {"export-keys", BrowseFor::ExportKeys},
+                                            {"import-motion", BrowseFor::ImportMotion}},
                                            a, "browse", purpose);
              !st)
            return st;
@@ -371,6 +355,8 @@ const std::vector<Action>& actions() {
     for (auto& a : paintingActions()) all.push_back(std::move(a));
     for (auto& a : bindingActions()) all.push_back(std::move(a));
     for (auto& a : sweepActions()) all.push_back(std::move(a));
+    for (auto& a : keyingActions()) all.push_back(std::move(a));
+    for (auto& a : motionActions()) all.push_back(std::move(a));
     return all;
   }();
   return table;

@@ -19,7 +19,8 @@ const std::vector<KeyBinding>& keyBindings() {
       {letter('i'), false, false, "tool", "ik", "I", "the IK tool"},
       {letter('s'), false, false, "split", "", "S", "split view (two methods side by side)"},
       {letter('d'), false, false, "difference", "", "D", "difference view between two methods"},
-      {letter('k'), false, false, "key", "", "K", "set a key at the current time"},
+      {letter('k'), false, false, "key", "", "K", "key the selected joint's ticked channels at the key time"},
+      {letter('k'), false, true, "key", "all", "Shift+K", "key every joint at the key time"},
       {letter('w'), false, false, "paint", "", "W", "weight paint mode: left drag paints, right drag orbits"},
       {keys::kSpace, false, false, "toggle-play", "", "Space", "play / pause"},
   };

@@ -165,8 +165,6 @@ std::vector<Query> makeQueries() {
       {"error", "the error shown, or none", [](C& c, A) { return c.s.error.empty() ? std::string("none") : c.s.error; }},
       {"has_error", "an error is shown", [](C& c, A) { return yesNo(!c.s.error.empty()); }},
       {"tool", "the drag tool", [](C& c, A) { return std::string(c.s.tool == DragTool::Rotate ? "rotate" : "ik"); }},
-      {"keys", "recorded keys",
-       [](C& c, A) { return std::to_string(c.s.recorded.samplers.empty() ? 0 : c.s.recorded.samplers[0].times.size()); }},
       {"joints", "nodes used as joints", [](C& c, A) { return std::to_string(c.s.joints.size()); }},
       {"closed", "the skinned meshes are closed surfaces", [](C& c, A) { return yesNo(c.s.comparison.closed); }},
       {"differs", "the difference pair differs at this pose",
@@ -256,6 +254,8 @@ const std::vector<Query>& queries() {
   static const std::vector<Query> table = [] {
     std::vector<Query> all = makeQueries();
     for (auto& q : sweepQueries()) all.push_back(std::move(q));
+    for (auto& q : keyingQueries()) all.push_back(std::move(q));
+    for (auto& q : motionQueries()) all.push_back(std::move(q));
     return all;
   }();
   return table;

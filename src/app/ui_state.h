@@ -15,7 +15,10 @@
 
 namespace skin::app {
 
-enum class BrowseFor { None, OpenModel, LoadPose, SavePose, ExportKeys, SaveModel, SaveSweepCsv, SaveSweepPlot };
+enum class BrowseFor {
+  None, OpenModel, LoadPose, SavePose, ExportKeys, SaveModel, SaveSweepCsv, SaveSweepPlot,
+  ImportMotion, LoadJointMap, SaveJointMap
+};
 
 struct FileBrowserState {
   BrowseFor purpose = BrowseFor::None;

@@ -6,9 +6,12 @@
 #include <set>
 
 #include "app/binding.h"
+#include "app/keying.h"
 #include "core/anim/record.h"
 #include "core/anim/sample.h"
 #include "core/gltf/export.h"
+#include "core/gltf/file_types.h"
+#include "core/motion/bvh_model.h"
 #include "core/gltf/import.h"
 #include "core/gltf/save_edited.h"
 #include "core/mesh/obj_writer.h"
@@ -17,8 +20,29 @@
 
 namespace skin::app {
 
+bool isMotionFile(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return ext == ".bvh";
+}
+
+std::vector<std::string> openableExtensions() {
+  std::vector<std::string> out = modelFileExtensions();
+  out.emplace_back(".bvh");
+  return out;
+}
+
 Result<LoadedModel> loadModelFile(const std::string& path) {
   LoadedModel l;
+  if (isMotionFile(path)) {
+    // Motion capture alone: its skeleton as a stick figure playing its motion. No glTF source:
+    // Save As writes it as a glTF skeleton with the clip.
+    auto bvh = importBvh(path, 0.0, l.warnings);
+    if (!bvh) return bvh.error();
+    l.model = std::move(bvh->model);
+    l.displayName = std::filesystem::path(path).filename().string();
+    return l;
+  }
   // Imported from the bytes kept for saving, so the model and what a save rebuilds agree.
   auto source = readSourceFile(path);
   if (!source) return source.error();
@@ -52,12 +76,17 @@ void adoptModel(ViewerState& s, LoadedModel loaded, const std::string& path) {
   s.joints.assign(joints.begin(), joints.end());
   s.posable = posableNodes(s.doc.model);
   s.restBounds = posedBounds(s.doc.model, s.doc.pose, Method::Lbs);
+  if (s.restBounds.empty()) {
+    // Nothing drawn but a skeleton (a BVH stick figure): its joints frame the view.
+    const auto world = worldTransforms(s.doc.model, s.doc.pose);
+    for (int j : s.joints) s.restBounds.add(glm::vec3(world[j][3]));
+    s.view.skeleton = true;
+  }
   s.modelSize = std::max(s.restBounds.diagonal(), 1e-6f);
   s.facing = facingOf(facingInputOf(s.doc.model));
   for (int n : s.doc.model.sceneNodes())
     if (int mesh = s.doc.model.nodes[n].mesh; mesh >= 0)
       for (const auto& p : s.doc.model.meshes[mesh].primitives) s.vertexCount += p.positions.size();
-  s.recorded.name = "Recorded keys";
   // A file with animations opens on its first one, paused at the start, as the sample viewer does.
   if (!s.doc.model.animations.empty()) setAnimation(s, 0);
   s.view.differenceScale = 0.01f * s.modelSize;
@@ -149,11 +178,13 @@ bool stepHistory(ViewerState& s, bool forward) {
   const uint64_t before = s.doc.changes.latest();
   if (!kind || !(forward ? s.history.redo(s.doc) : s.history.undo(s.doc))) return false;
   if (*kind == EditKind::Weights) weightsChanged(s);
+  if (*kind == EditKind::Animations) clipsChanged(s);
   // An edit of the model's structure (binding a mesh) says so in the change log.
   if (s.doc.changes.since(Change::Model, before)) modelChanged(s);
   // Back at the saved state (or away from it), the unsaved flags say so.
   s.weightsModified = s.history.modified(EditKind::Weights);
   s.poseEditsUnsaved = s.history.modified(EditKind::Pose);
+  s.animationsModified = s.history.modified(EditKind::Animations);
   poseChanged(s);
   return true;
 }
@@ -163,12 +194,13 @@ bool stepHistory(ViewerState& s, bool forward) {
 bool undo(ViewerState& s) { return stepHistory(s, false); }
 bool redo(ViewerState& s) { return stepHistory(s, true); }
 
-bool unsavedEdits(const ViewerState& s) { return s.weightsModified || s.poseEditsUnsaved; }
+bool unsavedEdits(const ViewerState& s) { return s.weightsModified || s.poseEditsUnsaved || s.animationsModified; }
 
 Status saveModel(ViewerState& s, const std::string& path) {
   if (path.empty()) return Error{"the built-in rig has no file yet: use File > Save As"};
+  if (isMotionFile(path)) return Error{path + ": skinlab saves glTF (.glb, .gltf), not BVH: use File > Save As"};
   SaveReport report;
-  if (s.path.empty()) {
+  if (s.path.empty() || isMotionFile(s.path)) {
     if (Status st = exportGltf(s.doc.model, path); !st) return st;
     if (auto written = readSourceFile(path)) s.source = std::make_shared<const SourceFile>(std::move(*written));
   } else {
@@ -183,6 +215,8 @@ Status saveModel(ViewerState& s, const std::string& path) {
   }
   s.history.markSaved(EditKind::Weights);
   s.weightsModified = false;
+  s.history.markSaved(EditKind::Animations);
+  s.animationsModified = false;
   if (path != s.path) {
     s.path = path;
     s.displayName = std::filesystem::path(path).filename().string();
@@ -249,7 +283,6 @@ int activeSkin(const ViewerState& s) {
 const Animation* currentAnimation(const ViewerState& s) {
   const int n = static_cast<int>(s.doc.model.animations.size());
   if (s.animation >= 0 && s.animation < n) return &s.doc.model.animations[s.animation];
-  if (s.animation == n && !s.recorded.channels.empty()) return &s.recorded;
   return nullptr;
 }
 
@@ -279,6 +312,7 @@ void evaluateAnimation(ViewerState& s) {
   Pose sampled = s.doc.pose;
   applyAnimation(s.doc.model, *a, s.player.time(), sampled);
   s.sampledTime = s.player.time();
+  s.keyTime = s.player.time();  // K keys where the playhead is
   // An edit made over the clip is about to be replaced: keep it reachable by undo.
   if (s.editedSinceSample) {
     recordPose(s, "Animation time (drops unkeyed edits)", sampled);
@@ -287,23 +321,6 @@ void evaluateAnimation(ViewerState& s) {
     poseChanged(s);
   }
   s.editedSinceSample = false;
-}
-
-void setKeyNow(ViewerState& s) {
-  // On a clip's timeline the key goes at the current time; without a clip, at the key time the
-  // animation panel offers (so a pose sequence can be built on a model without animations).
-  const float t = currentAnimation(s) && s.animation != static_cast<int>(s.doc.model.animations.size())
-                      ? s.player.time()
-                      : s.keyTime;
-  setKey(s.doc.model, s.doc.pose, t, s.recorded);
-  if (t == s.keyTime) s.keyTime += 0.5f;  // the next key half a second later, as a start
-  s.info = "Key set at " + std::to_string(t).substr(0, std::to_string(t).find('.') + 3) + " s (" +
-           std::to_string(s.recorded.samplers.empty() ? 0 : s.recorded.samplers[0].times.size()) + " keys)";
-}
-
-Status exportKeys(const ViewerState& s, const std::string& path) {
-  if (s.recorded.channels.empty()) return Error{"no keys recorded yet: pose the rig and press K (Set key)"};
-  return writeFileAtomic(path, keysToJson(s.doc.model, s.recorded));
 }
 
 Status savePoseFile(ViewerState& s, const std::string& path, bool overwrite) {

@@ -13,11 +13,13 @@
 #include "app/bind_job.h"
 #include "app/joint_drag.h"
 #include "app/method_data_job.h"
+#include "app/motion_import.h"
 #include "app/orbit_controller.h"
 #include "app/paint_session.h"
 #include "app/settings.h"
 #include "app/sweep_job.h"
 #include "app/view_options.h"
+#include "core/anim/keys.h"
 #include "core/doc/document.h"
 #include "core/gltf/source_file.h"
 #include "core/mesh/bounds.h"
@@ -44,6 +46,10 @@ struct LoadedModel {
   std::shared_ptr<const SourceFile> source;  // the file as loaded; none for the built-in rig
 };
 Result<LoadedModel> loadModelFile(const std::string& path);
+// A BVH motion capture (opened as a stick figure) rather than a glTF model.
+bool isMotionFile(const std::string& path);
+// What File > Open accepts: the model files and BVH.
+std::vector<std::string> openableExtensions();
 LoadedModel builtInCandyWrapper();
 
 // The drag in progress in the viewport, from press to release.
@@ -86,11 +92,14 @@ struct ModelState {
   Pose gestureStart;  // pose before a panel widget's drag, for its single undo step
   bool panelGesture = false;
 
-  // Animation: -1 none; 0..n-1 the file's; n the keys the user recorded.
+  // Animation: the open clip, an index into doc.model.animations (the file's, then the ones
+  // made here: keys, retargeted motion), or -1 for none.
   int animation = -1;
   AnimationPlayer player;
-  Animation recorded;
-  float keyTime = 0;  // where Set key puts a key when no clip is playing (the recorded keys' own time)
+  // Where K puts a key: the playhead, which it follows, or a time typed past the clip's end.
+  float keyTime = 0;
+  bool animationsModified = false;  // clip edits since the model was opened or saved
+  std::optional<MotionImport> motion;  // the motion imported onto this rig (app/motion_import.h)
   float sampledTime = -1e30f;  // the time the pose last came from the animation
   bool scrubbing = false;      // the timeline is held: playback waits
   bool editedSinceSample = false;  // a pose edit since then, which a time change would replace
@@ -165,6 +174,10 @@ struct ViewerState : ModelState {
   // index, so adoptModel clears them with the model).
   bool paintMode = false;
   PaintSettings paint;
+
+  // Keying: the channels K sets (and Delete key removes), the interpolation of new channels.
+  ChannelMask keyChannels;
+  Interpolation keyInterpolation = Interpolation::Linear;
 };
 
 // Weights changed (a dab, an operation, undo): skinned draws and the methods' precomputations
@@ -220,8 +233,6 @@ void setTime(ViewerState& s, float t);
 // animated joints follow the clip, edits made while paused show until the time changes; an
 // unkeyed edit dropped that way is one undo step back).
 void evaluateAnimation(ViewerState& s);
-void setKeyNow(ViewerState& s);
-Status exportKeys(const ViewerState& s, const std::string& path);
 
 // Poses as JSON files; saving refuses to replace a file unless `overwrite`.
 Status savePoseFile(ViewerState& s, const std::string& path, bool overwrite);

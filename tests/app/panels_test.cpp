@@ -9,6 +9,7 @@
 
 #include "../core/test_paths.h"
 #include "app/actions.h"
+#include "app/keying.h"
 #include "app/key_codes.h"
 #include "app/panels/panels.h"
 #include "app/viewport_input.h"
@@ -126,8 +127,7 @@ void exerciseEveryPanel(app::ViewerState& s) {
     }
     s.player.pause();
   }
-  app::setKeyNow(s);
-  app::setAnimation(s, static_cast<int>(s.doc.model.animations.size()));
+  app::setKeyNow(s, true);
   imgui.frame(s, ui);
   for (auto purpose : {app::BrowseFor::OpenModel, app::BrowseFor::LoadPose, app::BrowseFor::SavePose,
                        app::BrowseFor::ExportKeys}) {
@@ -334,9 +334,18 @@ TEST_F(ViewportMouse, ShortcutsToggleViews) {
   imgui.key('i');
   imgui.frame(s, ui);
   EXPECT_EQ(s.tool, app::DragTool::Ik);
+  app::setAnimation(s, -1);
+  const size_t clips = s.doc.model.animations.size();
+  imgui.key('k');  // no joint selected: nothing keyed
+  imgui.frame(s, ui);
+  EXPECT_EQ(s.doc.model.animations.size(), clips);
+  ImGui::GetIO().KeysDown[app::keys::letter('k')] = false;  // released, so the next press counts
+  imgui.frame(s, ui);
+  app::select(s, app::findNode(s, "Tip"));
   imgui.key('k');
   imgui.frame(s, ui);
-  EXPECT_EQ(s.recorded.samplers.empty() ? 0u : s.recorded.samplers[0].times.size(), 1u);
+  ASSERT_EQ(s.doc.model.animations.size(), clips + 1);
+  EXPECT_EQ(s.doc.model.animations.back().channels.size(), 3u);  // Tip alone
 }
 
 }  // namespace

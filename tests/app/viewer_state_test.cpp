@@ -6,6 +6,7 @@
 #include <fstream>
 #include <unistd.h>
 
+#include "app/keying.h"
 #include "app/viewer_state.h"
 #include "core/rig/generate.h"
 
@@ -152,21 +153,73 @@ TEST(ViewerState, UndoWaitsForTheGestureToEnd) {
   EXPECT_FALSE(app::poseModified(s));
 }
 
-TEST(ViewerState, KeysWithoutAClipGoAtTheKeyTime) {
+TEST(ViewerState, KeysWithoutAClipStartANewClipThatPlaysBack) {
   app::ViewerState s = candy();
   app::setAnimation(s, -1);
+  const size_t clips = s.doc.model.animations.size();
   const int tip = app::findNode(s, "Tip");
-  app::setKeyNow(s);  // at 0, and the key time moves on by half a second
+  EXPECT_FALSE(app::setKeyNow(s, false));  // no joint selected: says so
+  app::select(s, tip);
+  ASSERT_TRUE(app::setKeyNow(s, false));  // at 0: a new clip, and the key time moves on by half a second
+  ASSERT_EQ(s.doc.model.animations.size(), clips + 1);
+  EXPECT_EQ(s.animation, static_cast<int>(clips));
+  EXPECT_EQ(s.doc.model.animations.back().fileIndex, -1);
   EXPECT_FLOAT_EQ(s.keyTime, 0.5f);
   Trs t = s.doc.pose.local[tip];
   t.rotation = turn(90);
   app::setJointTrs(s, tip, t, "Rotate Tip");
-  app::setKeyNow(s);
-  ASSERT_FALSE(s.recorded.samplers.empty());
-  EXPECT_EQ(s.recorded.samplers[0].times, (std::vector<float>{0.0f, 0.5f}));
-  app::setAnimation(s, static_cast<int>(s.doc.model.animations.size()));
-  app::setTime(s, 0.25f);  // the recorded keys play back: halfway, 45 degrees
+  ASSERT_TRUE(app::setKeyNow(s, false));
+  const Animation& clip = s.doc.model.animations.back();
+  EXPECT_EQ(keyTimes(clip), (std::vector<float>{0.0f, 0.5f}));
+  EXPECT_EQ(clip.channels.size(), 3u);  // only Tip's translation, rotation and scale
+  app::setTime(s, 0.25f);  // the keys play back: halfway, 45 degrees
   EXPECT_NEAR(glm::degrees(glm::angle(s.doc.pose.local[tip].rotation)), 45.0f, 0.1f);
+  EXPECT_TRUE(app::unsavedEdits(s));
+  // Each key operation is one undo step: the second key, then the clip itself.
+  app::undo(s);
+  EXPECT_EQ(keyTimes(s.doc.model.animations.back()), (std::vector<float>{0.0f}));
+  app::undo(s);  // the rotation
+  app::undo(s);  // the new clip
+  EXPECT_EQ(s.doc.model.animations.size(), clips);
+  EXPECT_EQ(s.animation, -1);
+  app::redo(s);
+  EXPECT_EQ(s.doc.model.animations.size(), clips + 1);
+}
+
+TEST(ViewerState, KeysEditAnImportedClipOneChannelAtATime) {
+  app::ViewerState s = candy();
+  app::setAnimation(s, 0);  // twist: Tip's rotation only
+  const int tip = app::findNode(s, "Tip"), base = app::findNode(s, "Base");
+  const Animation before = s.doc.model.animations[0];
+  app::select(s, tip);
+  s.keyChannels = ChannelMask{false, true, false};
+  app::setTime(s, 1.1f);  // between two of the clip's keys
+  Trs t = s.doc.pose.local[tip];
+  t.rotation = turn(10);
+  app::setJointTrs(s, tip, t, "Rotate Tip");
+  ASSERT_TRUE(app::setKeyNow(s, false));
+  const Animation& after = s.doc.model.animations[0];
+  EXPECT_TRUE(after.edited);
+  EXPECT_EQ(after.channels.size(), before.channels.size());  // the key went into the clip's own channel
+  const int c = findChannel(after, tip, AnimPath::Rotation);
+  ASSERT_GE(c, 0);
+  EXPECT_EQ(after.samplers[after.channels[c].sampler].times.size(),
+            before.samplers[before.channels[findChannel(before, tip, AnimPath::Rotation)].sampler].times.size() + 1);
+  EXPECT_EQ(findChannel(after, base, AnimPath::Rotation), findChannel(before, base, AnimPath::Rotation));
+  // Moving and deleting the key: one undo step each; the channel's interpolation likewise.
+  ASSERT_TRUE(app::moveKeysAt(s, tip, 1.1f, 1.2f));
+  EXPECT_NE(jointKeys(s.doc.model.animations[0], tip).size(), 0u);
+  ASSERT_TRUE(app::setChannelInterpolation(s, tip, AnimPath::Rotation, Interpolation::Step));
+  ASSERT_TRUE(app::deleteKeysAt(s, tip, 1.2f));
+  EXPECT_FALSE(app::deleteKeysAt(s, tip, 1.2f));  // nothing there any more
+  app::undo(s);
+  app::undo(s);
+  app::undo(s);
+  app::undo(s);
+  const Animation& back = s.doc.model.animations[0];
+  const int cb = findChannel(back, tip, AnimPath::Rotation);
+  EXPECT_EQ(back.samplers[back.channels[cb].sampler].times,
+            before.samplers[before.channels[findChannel(before, tip, AnimPath::Rotation)].sampler].times);
 }
 
 TEST(ViewerState, PlayingAdvancesAndLoops) {
@@ -180,26 +233,23 @@ TEST(ViewerState, PlayingAdvancesAndLoops) {
   EXPECT_FALSE(s.history.canUndo());
 }
 
-TEST(ViewerState, KeysRecordAndExport) {
+TEST(ViewerState, KeysExportAsAPoseSequence) {
   app::ViewerState s = candy();
   app::setAnimation(s, -1);  // posing without a clip
   const int tip = app::findNode(s, "Tip");
-  app::setKeyNow(s);
-  s.player.setRange(0, 2);
+  const fs::path out = fs::temp_directory_path() / ("skinlab-keys-" + std::to_string(::getpid()) + ".json");
+  EXPECT_FALSE(app::exportKeys(s, out.string()));  // no clip open: says so
+  ASSERT_TRUE(app::setKeyNow(s, true));
   Trs t = s.doc.pose.local[tip];
   t.rotation = turn(60);
   app::setJointTrs(s, tip, t, "Rotate Tip");
-  app::setAnimation(s, static_cast<int>(s.doc.model.animations.size()));  // the recorded keys
-  EXPECT_EQ(app::currentAnimation(s), &s.recorded);
-  const fs::path out = fs::temp_directory_path() / ("skinlab-keys-" + std::to_string(::getpid()) + ".json");
+  ASSERT_TRUE(app::setKeyNow(s, true));
   ASSERT_TRUE(app::exportKeys(s, out.string()));
   std::ifstream in(out);
   std::string text((std::istreambuf_iterator<char>(in)), {});
   EXPECT_NE(text.find("\"keys\""), std::string::npos);
   EXPECT_NE(text.find("\"Tip\""), std::string::npos);
   fs::remove(out);
-  app::ViewerState empty = candy();
-  EXPECT_FALSE(app::exportKeys(empty, out.string()));  // nothing recorded: says so
 }
 
 TEST(ViewerState, PoseFilesRoundTripAndNeverOverwriteUnasked) {

@@ -8,6 +8,8 @@
 
 #include "app/actions.h"
 #include "app/file_requests.h"
+#include "app/keying.h"
+#include "app/motion_import.h"
 #include "app/panels/panels.h"
 #include "app/sweeping.h"
 #include "core/gltf/file_types.h"
@@ -24,6 +26,9 @@ const char* titleOf(BrowseFor p) {
     case BrowseFor::SaveModel: return "Save Model As";
     case BrowseFor::SaveSweepCsv: return "Save Sweep Table";
     case BrowseFor::SaveSweepPlot: return "Save Sweep Plot";
+    case BrowseFor::ImportMotion: return "Import Motion (BVH)";
+    case BrowseFor::LoadJointMap: return "Load Joint Map";
+    case BrowseFor::SaveJointMap: return "Save Joint Map";
     case BrowseFor::None: break;
   }
   return "";
@@ -31,12 +36,14 @@ const char* titleOf(BrowseFor p) {
 
 bool isSave(BrowseFor p) {
   return p == BrowseFor::SavePose || p == BrowseFor::ExportKeys || p == BrowseFor::SaveModel || p == BrowseFor::SaveSweepCsv ||
-         p == BrowseFor::SaveSweepPlot;
+         p == BrowseFor::SaveSweepPlot || p == BrowseFor::SaveJointMap;
 }
 
 std::vector<std::string> extensionsOf(BrowseFor p) {
-  if (p == BrowseFor::OpenModel || p == BrowseFor::SaveModel) return modelFileExtensions();
+  if (p == BrowseFor::OpenModel) return openableExtensions();
+  if (p == BrowseFor::SaveModel) return modelFileExtensions();
   if (p == BrowseFor::SaveSweepCsv) return {".csv"};
+  if (p == BrowseFor::ImportMotion) return {".bvh"};
   if (p == BrowseFor::SaveSweepPlot) return {".png"};
   return {".json"};
 }
@@ -58,6 +65,24 @@ bool accept(ViewerState& s, UiState& ui, FileBrowserState& b, const std::string&
     case BrowseFor::LoadPose:
       if (Status st = loadPoseFile(s, path); !st) s.error = st.error().message;
       return true;
+    case BrowseFor::ImportMotion:
+      if (Status st = importMotion(s, path); !st) s.error = st.error().message;
+      return true;
+    case BrowseFor::LoadJointMap:
+      if (Status st = loadMotionMap(s, path); !st) s.error = st.error().message;
+      return true;
+    case BrowseFor::SaveJointMap: {
+      if (std::filesystem::path(path).extension() != ".json") return accept(s, ui, b, path + ".json", confirmed);
+      std::error_code ec;
+      if (!confirmed && std::filesystem::exists(path, ec)) {
+        b.confirmOverwrite = path;
+        b.askReplace = true;
+        return false;
+      }
+      if (Status st = saveMotionMap(s, path); !st) s.error = st.error().message;
+      else s.info = "Saved the joint map to " + path;
+      return true;
+    }
     case BrowseFor::SaveModel: {
       const ModelFileType* type = modelFileTypeOf(path);
       if (!type || !type->writable) return accept(s, ui, b, path + ".glb", confirmed);
@@ -134,6 +159,7 @@ void openBrowser(UiState& ui, BrowseFor purpose, const std::string& startFolder)
       std::snprintf(b.fileName, sizeof b.fileName, "%s",
                     purpose == BrowseFor::SavePose        ? "pose.json"
                     : purpose == BrowseFor::SaveModel     ? "painted.glb"
+                    : purpose == BrowseFor::SaveJointMap  ? "joint_map.json"
                     : purpose == BrowseFor::SaveSweepCsv  ? "sweep.csv"
                     : purpose == BrowseFor::SaveSweepPlot ? "sweep.png"
                                                           : "keys.json");

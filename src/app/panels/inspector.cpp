@@ -119,70 +119,6 @@ void toolSection(ViewerState& s, UiState& ui) {
   }
 }
 
-void animationSection(ViewerState& s, UiState& ui) {
-  const auto& anims = s.doc.model.animations;
-  const int n = static_cast<int>(anims.size());
-  auto nameOf = [&](int i) -> std::string {
-    if (i < 0) return "None (pose only)";
-    if (i == n) return s.recorded.name;
-    return anims[i].name.empty() ? "animation " + std::to_string(i) : anims[i].name;
-  };
-  if (ImGui::BeginCombo("Clip", nameOf(s.animation).c_str())) {
-    if (ImGui::Selectable(nameOf(-1).c_str(), s.animation < 0)) setAnimation(s, -1);
-    for (int i = 0; i < n; ++i) {
-      ImGui::PushID(i);
-      char label[64];
-      std::snprintf(label, sizeof label, " (%.2f s)", anims[i].duration());
-      if (ImGui::Selectable((nameOf(i) + label).c_str(), s.animation == i)) setAnimation(s, i);
-      ImGui::PopID();
-    }
-    if (!s.recorded.channels.empty() && ImGui::Selectable(nameOf(n).c_str(), s.animation == n)) setAnimation(s, n);
-    ImGui::EndCombo();
-  }
-  const Animation* a = currentAnimation(s);
-  ImGui::BeginDisabled(a == nullptr);
-  if (ImGui::Button("|<")) setTime(s, s.player.start());
-  ImGui::SameLine();
-  if (ImGui::Button(s.player.playing() ? "Pause" : "Play", ImVec2(60 * (ImGui::GetFontSize() / 13.0f), 0)))
-    s.player.toggle();
-  rememberWidget(ui, "play");
-  ImGui::SameLine();
-  if (ImGui::Button(">|")) setTime(s, s.player.end());
-  ImGui::SameLine();
-  bool loop = s.player.loop();
-  if (ImGui::Checkbox("Loop", &loop)) s.player.setLoop(loop);
-  float speed = s.player.speed();
-  if (ImGui::SliderFloat("Speed", &speed, -2.0f, 2.0f, "%.2fx")) s.player.setSpeed(speed);
-  float t = s.player.time();
-  ImGui::SetNextItemWidth(-1);
-  if (ImGui::SliderFloat("##timeline", &t, s.player.start(), std::max(s.player.end(), s.player.start() + 1e-3f),
-                         "%.3f s"))
-    setTime(s, t);
-  s.scrubbing = ImGui::IsItemActive();
-  rememberWidget(ui, "timeline");
-  ImGui::EndDisabled();
-  ImGui::Separator();
-  const size_t keys = s.recorded.samplers.empty() ? 0 : s.recorded.samplers[0].times.size();
-  if (!a || s.animation == n) {
-    // No clip to take the time from: keys go where this says.
-    ImGui::SetNextItemWidth(100 * (ImGui::GetFontSize() / 13.0f));
-    ImGui::DragFloat("Key time", &s.keyTime, 0.02f, 0.0f, 3600.0f, "%.2f s");
-  }
-  if (ImGui::Button("Set key (K)")) setKeyNow(s);
-  ImGui::SameLine();
-  ImGui::Text("%zu key%s recorded", keys, keys == 1 ? "" : "s");
-  if (ImGui::IsItemHovered())
-    ImGui::SetTooltip("Records every joint at the current time into \"Recorded keys\"; File > Export Keys saves them.");
-  ImGui::BeginDisabled(keys == 0);
-  if (ImGui::Button("Clear keys")) {
-    if (s.animation == n) setAnimation(s, -1);
-    s.recorded.channels.clear();
-    s.recorded.samplers.clear();
-    s.recorded.start = s.recorded.end = 0;
-  }
-  ImGui::EndDisabled();
-}
-
 namespace {
 
 // A combo over the registered skinning methods, remembered as `widget` (and each entry, while
@@ -331,6 +267,7 @@ void inspectorPanel(ViewerState& s, UiState& ui, glm::vec2 pos, glm::vec2 size) 
     }
     if (ImGui::CollapsingHeader("Weight paint", ImGuiTreeNodeFlags_DefaultOpen)) paintSection(s, ui);
     if (ImGui::CollapsingHeader("Animation", ImGuiTreeNodeFlags_DefaultOpen)) animationSection(s, ui);
+    if (ImGui::CollapsingHeader("Motion", s.motion ? ImGuiTreeNodeFlags_DefaultOpen : 0)) motionSection(s, ui);
     s.comparisonWanted = s.view.difference;
     if (ImGui::CollapsingHeader("Compare methods", ImGuiTreeNodeFlags_DefaultOpen)) {
       s.comparisonWanted = true;

@@ -78,8 +78,11 @@ void menuBar(ViewerState& s, UiState& ui) {
       ImGui::Separator();
       if (ImGui::MenuItem("Load Pose...")) openBrowser(ui, BrowseFor::LoadPose, ".");
       if (ImGui::MenuItem("Save Pose...")) openBrowser(ui, BrowseFor::SavePose, ".");
-      if (ImGui::MenuItem("Export Keys...", nullptr, false, !s.recorded.channels.empty()))
+      if (ImGui::MenuItem("Export Keys...", nullptr, false, currentAnimation(s) != nullptr))
         openBrowser(ui, BrowseFor::ExportKeys, ".");
+      if (ImGui::MenuItem("Import Motion...", nullptr, false, !s.doc.model.skins.empty()))
+        openBrowser(ui, BrowseFor::ImportMotion, ".");
+      if (ImGui::IsItemHovered()) ImGui::SetTooltip("A BVH motion capture retargeted onto this rig as a new clip");
       ImGui::Separator();
       if (ImGui::MenuItem("Quit", "Ctrl+Q")) run("quit");
       ImGui::EndMenu();

@@ -29,6 +29,8 @@ void inspectorPanel(ViewerState& s, UiState& ui, glm::vec2 pos, glm::vec2 size);
 void jointSection(ViewerState& s, UiState& ui);
 void toolSection(ViewerState& s, UiState& ui);
 void animationSection(ViewerState& s, UiState& ui);
+// Import a BVH capture onto the rig: the joint map and the retarget's report (motion_panel.cpp).
+void motionSection(ViewerState& s, UiState& ui);
 void compareSection(ViewerState& s, UiState& ui);
 // Sliders for the parameters of the methods shown (method_parameters.cpp), in the compare panel.
 void methodParametersSection(ViewerState& s, UiState& ui);

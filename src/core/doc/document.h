@@ -25,8 +25,8 @@ struct WeightTouch {
 // has the serial of its latest occurrence, and a mirror keeps the serial it last synced at and
 // asks what changed since. Serials come from one process-wide counter, so a mirror that saw one
 // document sees a new document as changed in every way.
-enum class Change : uint8_t { Model, Pose, Weights };
-constexpr size_t kChangeKinds = 3;
+enum class Change : uint8_t { Model, Pose, Weights, Animations };
+constexpr size_t kChangeKinds = 4;
 
 class ChangeLog {
  public:
@@ -52,8 +52,8 @@ struct Document {
 
 // What an edit changes: the mirrors of the document (the GPU, the comparison, the unsaved
 // flags) react by kind.
-enum class EditKind { Pose, Weights };
-constexpr size_t kEditKinds = 2;
+enum class EditKind { Pose, Weights, Animations };
+constexpr size_t kEditKinds = 3;
 
 // One undoable change. Edits keep what they need to go both ways (before and after values),
 // so undo and redo never recompute anything.

@@ -1,0 +1,136 @@
+// The keyframing entries of the viewer's action table and its queries (app/keying.h): `key`
+// (the selected joint; `key all`: every joint), `keytime`, `key-channels`, `key-interpolation`,
+// `key-delete`, `key-move`, `channel-interpolation`, `exportkeys`; `keys`, `joint_keys`,
+// `channel_interpolation:JOINT:PATH` and `clips` read what the clips hold.
+#include <cstdio>
+
+#include "app/action_arguments.h"
+#include "app/keying.h"
+
+namespace skin::app {
+
+using namespace args;
+
+namespace {
+
+std::optional<AnimPath> parsePath(const std::string& a) {
+  if (a == "translation" || a == "t") return AnimPath::Translation;
+  if (a == "rotation" || a == "r") return AnimPath::Rotation;
+  if (a == "scale" || a == "s") return AnimPath::Scale;
+  return std::nullopt;
+}
+
+std::string twoDecimals(float t) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.2f", t);
+  return b;
+}
+
+Status selectedJoint(const ViewerState& s) {
+  if (std::binary_search(s.joints.begin(), s.joints.end(), s.selected)) return Ok{};
+  return Error{"select a joint first"};
+}
+
+}  // namespace
+
+std::vector<Action> keyingActions() {
+  using C = ActionContext;
+  using A = const std::string&;
+  return {
+      {"key", "[all]", "set a key at the key time: the selected joint's ticked channels, or every joint's", true,
+       [](C& c, A a) -> Status {
+         if (!a.empty() && a != "all") return Error{"key takes nothing (the selected joint) or all"};
+         return setKeyNow(c.s, a == "all");
+       }},
+      {"keytime", "T", "where the next key goes (the playhead follows the timeline)", false,
+       [](C& c, A a) -> Status {
+         float f = 0;
+         if (!number(a, f) || f < 0) return Error{"keytime needs seconds"};
+         c.s.keyTime = f;
+         return Ok{};
+       }},
+      {"key-channels", "[t][r][s]", "the channels K keys and Delete key removes, e.g. rs", false,
+       [](C& c, A a) -> Status {
+         ChannelMask m{false, false, false};
+         for (char ch : a) {
+           if (ch == 't') m.translation = true;
+           else if (ch == 'r') m.rotation = true;
+           else if (ch == 's') m.scale = true;
+           else return Error{"key-channels takes letters t, r and s"};
+         }
+         if (!m.translation && !m.rotation && !m.scale) return Error{"key-channels needs at least one of t, r, s"};
+         c.s.keyChannels = m;
+         return Ok{};
+       }},
+      {"key-interpolation", "step|linear|cubicspline", "the interpolation of channels new keys create", false,
+       [](C& c, A a) -> Status {
+         auto i = parseInterpolation(a);
+         if (!i) return Error{"key-interpolation needs step, linear or cubicspline"};
+         c.s.keyInterpolation = *i;
+         return Ok{};
+       }},
+      {"key-delete", "[T]", "delete the selected joint's keys (ticked channels) at T, or at the key time", true,
+       [](C& c, A a) -> Status {
+         if (Status st = selectedJoint(c.s); !st) return st;
+         float t = c.s.keyTime;
+         if (!a.empty() && !number(a, t)) return Error{"key-delete takes seconds"};
+         return deleteKeysAt(c.s, c.s.selected, t);
+       }},
+      {"key-move", "FROM TO", "move the selected joint's keys at FROM to TO", true,
+       [](C& c, A a) -> Status {
+         if (Status st = selectedJoint(c.s); !st) return st;
+         const auto space = a.find(' ');
+         float from = 0, to = 0;
+         if (space == std::string::npos || !number(a.substr(0, space), from) || !number(a.substr(space + 1), to))
+           return Error{"key-move needs FROM TO (seconds)"};
+         return moveKeysAt(c.s, c.s.selected, from, to);
+       }},
+      {"channel-interpolation", "translation|rotation|scale STEP|LINEAR|CUBICSPLINE",
+       "the interpolation of one of the selected joint's channels in the open clip", true,
+       [](C& c, A a) -> Status {
+         if (Status st = selectedJoint(c.s); !st) return st;
+         const auto space = a.find(' ');
+         const auto path = parsePath(a.substr(0, space));
+         const auto interpolation = space == std::string::npos ? std::nullopt : parseInterpolation(a.substr(space + 1));
+         if (!path || !interpolation) return Error{"channel-interpolation needs translation|rotation|scale STEP|LINEAR|CUBICSPLINE"};
+         return setChannelInterpolation(c.s, c.s.selected, *path, *interpolation);
+       }},
+      {"exportkeys", "PATH", "write the open clip's keys as a JSON pose sequence", false,
+       [](C& c, A a) { return exportKeys(c.s, a); }},
+  };
+}
+
+std::vector<Query> keyingQueries() {
+  using C = ActionContext;
+  using A = const std::string&;
+  return {
+      {"keys", "the open clip's distinct key times, or 0",
+       [](C& c, A) {
+         const Animation* a = currentAnimation(c.s);
+         return std::to_string(a ? keyTimes(*a).size() : 0);
+       }},
+      {"joint_keys", "the selected joint's key times in the open clip (2 decimals, comma-separated), or none",
+       [](C& c, A) -> std::string {
+         const Animation* a = currentAnimation(c.s);
+         if (!a || c.s.selected < 0) return "none";
+         std::string out;
+         for (const auto& k : jointKeys(*a, c.s.selected)) out += (out.empty() ? "" : ",") + twoDecimals(k.time);
+         return out.empty() ? "none" : out;
+       }},
+      {"channel_interpolation", "channel_interpolation:JOINT:PATH in the open clip, or none",
+       [](C& c, A a) -> std::string {
+         const Animation* clip = currentAnimation(c.s);
+         const auto colon = a.rfind(':');
+         if (!clip || colon == std::string::npos) return "none";
+         const int node = findNode(c.s, a.substr(0, colon));
+         const auto path = parsePath(a.substr(colon + 1));
+         const int ch = node < 0 || !path ? -1 : findChannel(*clip, node, *path);
+         return ch < 0 ? "none" : interpolationName(clip->samplers[clip->channels[ch].sampler].interpolation);
+       }},
+      {"clips", "how many clips the model has", [](C& c, A) { return std::to_string(c.s.doc.model.animations.size()); }},
+      {"keytime", "where the next key goes (2 decimals)", [](C& c, A) { return twoDecimals(c.s.keyTime); }},
+      {"unsaved", "edits a save or Save Pose would keep: yes or no", [](C& c, A) { return std::string(unsavedEdits(c.s) ? "yes" : "no"); }},
+  };
+}
+
+}  // namespace skin::app
