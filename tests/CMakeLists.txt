@@ -108,6 +108,16 @@ add_test(NAME ui_file_browser
   WORKING_DIRECTORY ${UI_DIR})
 set_tests_properties(ui_file_browser PROPERTIES TIMEOUT 300)
 
+# BVH motion capture retargeted onto RobotExpressive, and shown alone as a stick figure.
+set(UI_DIR ${CMAKE_CURRENT_BINARY_DIR}/ui/motion)
+file(MAKE_DIRECTORY ${UI_DIR})
+configure_file(${CMAKE_CURRENT_SOURCE_DIR}/ui/motion.txt.in ${UI_DIR}/motion.txt @ONLY)
+add_test(NAME ui_motion
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/ui/run_script.sh $<TARGET_FILE:skinlab> ${UI_DIR}/motion.txt
+          ${SKINLAB_SHARED}/assets/RobotExpressive/RobotExpressive.glb
+  WORKING_DIRECTORY ${UI_DIR})
+set_tests_properties(ui_motion PROPERTIES TIMEOUT 300)
+
 # Real X input: xdotool drives the pointer over the window.
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/ui/real_input)
 add_test(NAME ui_real_input COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/ui/real_input.sh $<TARGET_FILE:skinlab>

@@ -77,9 +77,19 @@ void adoptModel(ViewerState& s, LoadedModel loaded, const std::string& path) {
   s.posable = posableNodes(s.doc.model);
   s.restBounds = posedBounds(s.doc.model, s.doc.pose, Method::Lbs);
   if (s.restBounds.empty()) {
-    // Nothing drawn but a skeleton (a BVH stick figure): its joints frame the view.
-    const auto world = worldTransforms(s.doc.model, s.doc.pose);
-    for (int j : s.joints) s.restBounds.add(glm::vec3(world[j][3]));
+    // Nothing drawn but a skeleton (a BVH stick figure): its joints frame the view, wherever its
+    // motion takes them (a capture's hips are where the studio had them, not at the origin).
+    auto addJoints = [&](const Pose& pose) {
+      const auto world = worldTransforms(s.doc.model, pose);
+      for (int j : s.joints) s.restBounds.add(glm::vec3(world[j][3]));
+    };
+    addJoints(s.doc.pose);
+    for (const Animation& a : s.doc.model.animations)
+      for (int k = 0; k <= 16; ++k) {
+        Pose p = s.doc.pose;
+        applyAnimation(s.doc.model, a, a.start + a.duration() * static_cast<float>(k) / 16.0f, p);
+        addJoints(p);
+      }
     s.view.skeleton = true;
   }
   s.modelSize = std::max(s.restBounds.diagonal(), 1e-6f);

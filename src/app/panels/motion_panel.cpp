@@ -114,7 +114,7 @@ void motionSection(ViewerState& s, UiState& ui) {
                      b.frameTime > 0 ? 1.0 / b.frameTime : 0.0, b.units.assumed.c_str());
   float fps = static_cast<float>(m.options.fps);
   ImGui::SetNextItemWidth(ImGui::GetFontSize() * 6);
-  ImGui::DragFloat("Key rate", &fps, 1.0f, 0.0f, 240.0f, fps <= 0 ? "the motion's" : "%.0f fps");
+  ImGui::DragFloat("Key rate", &fps, 1.0f, 0.0f, 240.0f, fps <= 0 ? "source" : "%.0f fps");
   m.options.fps = std::max(0.0f, fps);
   ImGui::SameLine();
   if (ImGui::Button("Retarget")) report(s, retargetAgain(s));
