@@ -45,6 +45,18 @@ std::string unusedClipName(const Model& model, const std::string& base) {
     if (!taken(base + " " + std::to_string(k))) return base + " " + std::to_string(k);
 }
 
+Status renameClip(ViewerState& s, const std::string& name) {
+  const Animation* clip = currentAnimation(s);
+  if (!clip) return Error{"no clip is open"};
+  if (name.empty()) return Error{"a clip needs a name"};
+  if (name == clip->name) return Ok{};
+  for (const auto& a : s.doc.model.animations)
+    if (a.name == name) return Error{"another clip is called \"" + name + "\""};
+  s.history.perform(s.doc, std::make_unique<RenameClipEdit>(s.animation, clip->name, name));
+  s.animationsModified = true;
+  return Ok{};
+}
+
 void addClip(ViewerState& s, Animation clip, const std::string& label) {
   clip.edited = true;
   s.history.perform(s.doc, std::make_unique<AddClipEdit>(label, std::move(clip)));

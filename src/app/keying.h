@@ -18,6 +18,8 @@ Status deleteKeysAt(ViewerState& s, int node, float time);
 Status moveKeysAt(ViewerState& s, int node, float from, float to);
 // The interpolation of one of a joint's channels in the current clip.
 Status setChannelInterpolation(ViewerState& s, int node, AnimPath path, Interpolation interpolation);
+// Renames the open clip (one undo step); names must be unique and not empty.
+Status renameClip(ViewerState& s, const std::string& name);
 // Adds `clip` to the document as one undo step and opens it.
 void addClip(ViewerState& s, Animation clip, const std::string& label);
 // A name no clip of the model has yet: `base`, else "base 2", "base 3", ...

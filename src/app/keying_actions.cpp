@@ -95,6 +95,8 @@ std::vector<Action> keyingActions() {
          if (!path || !interpolation) return Error{"channel-interpolation needs translation|rotation|scale STEP|LINEAR|CUBICSPLINE"};
          return setChannelInterpolation(c.s, c.s.selected, *path, *interpolation);
        }},
+      {"clip-rename", "NAME", "rename the open clip (the name its glTF animation is saved with)", true,
+       [](C& c, A a) { return renameClip(c.s, a); }},
       {"exportkeys", "PATH", "write the open clip's keys as a JSON pose sequence", false,
        [](C& c, A a) { return exportKeys(c.s, a); }},
   };

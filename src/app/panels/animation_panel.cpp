@@ -40,6 +40,24 @@ void clipCombo(ViewerState& s) {
   ImGui::EndCombo();
 }
 
+// The open clip's name, applied when the field is left or Enter pressed (one undo step).
+void clipName(ViewerState& s, const Animation& clip) {
+  static char text[128] = "";
+  static const Animation* shownFor = nullptr;
+  static std::string shownName;
+  if (!ImGui::IsItemActive() && (shownFor != &clip || shownName != clip.name)) {
+    std::snprintf(text, sizeof text, "%s", clip.name.c_str());
+    shownFor = &clip;
+    shownName = clip.name;
+  }
+  ImGui::SetNextItemWidth(ImGui::GetFontSize() * 12);
+  ImGui::InputText("Name", text, sizeof text);
+  if (ImGui::IsItemDeactivatedAfterEdit()) {
+    report(s, renameClip(s, text));
+    shownFor = nullptr;
+  }
+}
+
 void transport(ViewerState& s, UiState& ui) {
   if (ImGui::Button("|<")) setTime(s, s.player.start());
   ImGui::SameLine();
@@ -209,6 +227,7 @@ void keyList(ViewerState& s, UiState& ui, const Animation& clip) {
 void animationSection(ViewerState& s, UiState& ui) {
   clipCombo(s);
   const Animation* clip = currentAnimation(s);
+  if (clip) clipName(s, *clip);
   ImGui::BeginDisabled(clip == nullptr);
   transport(s, ui);
   ImGui::EndDisabled();

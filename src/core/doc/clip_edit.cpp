@@ -87,4 +87,11 @@ void AddClipEdit::undo(Document& doc) const {
   doc.changes.mark(Change::Animations);
 }
 
+void RenameClipEdit::apply(Document& doc, const std::string& name) const {
+  if (clip_ < 0 || clip_ >= static_cast<int>(doc.model.animations.size())) return;
+  doc.model.animations[clip_].name = name;
+  doc.model.animations[clip_].edited = true;
+  doc.changes.mark(Change::Animations);
+}
+
 }  // namespace skin

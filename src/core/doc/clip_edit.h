@@ -51,4 +51,21 @@ class AddClipEdit final : public Edit {
   Animation clip_;
 };
 
+// A clip's name, before and after (the name a save gives its glTF animation).
+class RenameClipEdit final : public Edit {
+ public:
+  RenameClipEdit(int clip, std::string before, std::string after)
+      : label_("Rename clip to \"" + after + "\""), clip_(clip), before_(std::move(before)), after_(std::move(after)) {}
+  EditKind kind() const override { return EditKind::Animations; }
+  const std::string& label() const override { return label_; }
+  void redo(Document& doc) const override { apply(doc, after_); }
+  void undo(Document& doc) const override { apply(doc, before_); }
+
+ private:
+  void apply(Document& doc, const std::string& name) const;
+  std::string label_;
+  int clip_;
+  std::string before_, after_;
+};
+
 }  // namespace skin
