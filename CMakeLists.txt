@@ -73,6 +73,8 @@ add_library(skin_core STATIC
   src/core/gltf/file_types.cpp
   src/core/gltf/export.cpp
   src/core/gltf/save_edited.cpp
+  src/core/gltf/new_data.cpp
+  src/core/gltf/animation_export.cpp
   src/core/gltf/compact.cpp
   src/core/gltf/source_file.cpp
   src/core/rig/pose.cpp

@@ -6,6 +6,7 @@
 #include <sstream>
 #include <tiny_gltf.h>
 
+#include "core/gltf/animation_export.h"
 #include "core/mesh/obj_writer.h"
 
 namespace skin {
@@ -59,7 +60,7 @@ std::vector<double> vec(const float* f, int n) { return std::vector<double>(f, f
 
 }  // namespace
 
-Status exportGltf(const Model& model, const std::string& path) {
+Status exportGltf(const Model& model, const std::string& path, std::vector<int>* animationFileIndex) {
   Writer w;
   w.g.asset.version = "2.0";
   w.g.asset.generator = "skinlab";
@@ -132,29 +133,34 @@ Status exportGltf(const Model& model, const std::string& path) {
                                        TINYGLTF_COMPONENT_TYPE_FLOAT, 16);
     w.g.skins.push_back(t);
   }
-  for (const auto& a : model.animations) {
+  // The clips as animation_export.h lays them out (checked, rotations normalised, weights as
+  // SCALAR); one without keys is not written.
+  std::vector<int> written(model.animations.size(), -1);
+  for (size_t i = 0; i < model.animations.size(); ++i) {
+    auto a = toGltfAnimation(model, model.animations[i]);
+    if (!a) return Error{path + ": " + a.error().message};
+    if (a->channels.empty()) continue;
     tinygltf::Animation t;
-    t.name = a.name;
-    for (const auto& s : a.samplers) {
+    t.name = a->name;
+    for (const auto& s : a->samplers) {
       tinygltf::AnimationSampler q;
-      q.input = w.accessor(s.times.data(), s.times.size(), TINYGLTF_TYPE_SCALAR, TINYGLTF_COMPONENT_TYPE_FLOAT, 1, 0,
+      q.input = w.accessor(s.input.data(), s.input.size(), TINYGLTF_TYPE_SCALAR, TINYGLTF_COMPONENT_TYPE_FLOAT, 1, 0,
                            true);
-      int type = s.width == 3 ? TINYGLTF_TYPE_VEC3 : s.width == 4 ? TINYGLTF_TYPE_VEC4 : TINYGLTF_TYPE_SCALAR;
-      int comps = type == TINYGLTF_TYPE_SCALAR ? 1 : s.width;
-      q.output = w.accessor(s.values.data(), s.values.size() / comps, type, TINYGLTF_COMPONENT_TYPE_FLOAT, comps);
-      q.interpolation = s.interpolation == Interpolation::Step ? "STEP"
-                        : s.interpolation == Interpolation::CubicSpline ? "CUBICSPLINE" : "LINEAR";
+      const int type = s.outputType == "VEC3" ? TINYGLTF_TYPE_VEC3 : s.outputType == "VEC4" ? TINYGLTF_TYPE_VEC4
+                                                                                             : TINYGLTF_TYPE_SCALAR;
+      q.output = w.accessor(s.output.data(), s.output.size() / static_cast<size_t>(s.components), type,
+                            TINYGLTF_COMPONENT_TYPE_FLOAT, s.components);
+      q.interpolation = s.interpolation;
       t.samplers.push_back(q);
     }
-    for (const auto& c : a.channels) {
+    for (const auto& c : a->channels) {
       tinygltf::AnimationChannel q;
       q.sampler = c.sampler;
       q.target_node = c.node;
-      q.target_path = c.path == AnimPath::Translation ? "translation"
-                      : c.path == AnimPath::Rotation  ? "rotation"
-                      : c.path == AnimPath::Scale     ? "scale" : "weights";
+      q.target_path = c.path;
       t.channels.push_back(q);
     }
+    written[i] = static_cast<int>(w.g.animations.size());
     w.g.animations.push_back(t);
   }
   for (const auto& m : model.materials) {
@@ -182,7 +188,9 @@ Status exportGltf(const Model& model, const std::string& path) {
   std::ostringstream out;
   tinygltf::TinyGLTF writer;
   if (!writer.WriteGltfSceneToStream(&w.g, out, !binary, binary)) return Error{path + ": tinygltf could not serialize the model"};
-  return writeFileAtomic(path, out.str());
+  if (Status st = writeFileAtomic(path, out.str()); !st) return st;
+  if (animationFileIndex) *animationFileIndex = std::move(written);
+  return Ok{};
 }
 
 }  // namespace skin

@@ -6,8 +6,10 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
+#include "core/gltf/animation_export.h"
 #include "core/gltf/compact.h"
 #include "core/gltf/file_types.h"
+#include "core/gltf/new_data.h"
 #include "core/gltf/uncompress_document.h"
 #include "core/gltf/safe_fs.h"
 #include "core/mesh/obj_writer.h"
@@ -199,45 +201,10 @@ Status saveEdited(const SourceFile& source, const Model& model, const std::strin
   }
 
   // The new skin data, in one blob that becomes its own buffer (or the tail of the BIN chunk).
-  Bytes blob;
-  struct View {
-    size_t offset, length;
-    int target = 34962;  // ARRAY_BUFFER; indices: ELEMENT_ARRAY_BUFFER
+  NewData added;
+  auto at = [](const std::string& where, size_t m, size_t p) {
+    return "/meshes/" + std::to_string(m) + "/primitives/" + std::to_string(p) + "/" + where;
   };
-  std::vector<View> views;
-  auto addView = [&](const void* data, size_t length, int target = 34962) {
-    const auto* p = static_cast<const unsigned char*>(data);
-    // Primitives that share their vertices (Godette's) share one copy of identical skin data.
-    for (size_t v = 0; v < views.size(); ++v)
-      if (views[v].length == length && views[v].target == target &&
-          std::equal(p, p + length, blob.begin() + static_cast<long>(views[v].offset)))
-        return v;
-    pad4(blob);
-    views.push_back({blob.size(), length, target});
-    blob.insert(blob.end(), p, p + length);
-    return views.size() - 1;
-  };
-  // Accessors are added after we know which buffer the blob lands in; remember them.
-  struct NewAccessor {
-    size_t view;
-    int componentType;
-    size_t count;
-    std::string type = "VEC4";
-    Json min = nullptr, max = nullptr;  // POSITION (and its morph deltas) must have them
-  };
-  std::vector<NewAccessor> accessors;
-  auto addAccessor = [&](size_t view, int componentType, size_t count) {
-    for (size_t a = 0; a < accessors.size(); ++a)
-      if (accessors[a].view == view && accessors[a].componentType == componentType && accessors[a].count == count) return a;
-    accessors.push_back({view, componentType, count});
-    return accessors.size() - 1;
-  };
-  struct Attribute {
-    size_t mesh, primitive;
-    std::string name;
-    size_t accessor;  // index into `accessors`
-  };
-  std::vector<Attribute> attributes;
 
   // Meshes the file does not have: copies of its meshes made for one node (binding a shared mesh).
   if (j.contains("meshes") && j["meshes"].is_array())
@@ -249,27 +216,8 @@ Status saveEdited(const SourceFile& source, const Model& model, const std::strin
     }
   // A Vec3 attribute (positions, normals, deltas) as a new accessor.
   auto addVec3 = [&](const std::vector<glm::vec3>& values, bool bounds) {
-    NewAccessor a{addView(values.data(), values.size() * sizeof(glm::vec3)), 5126, values.size(), "VEC3"};
-    if (bounds && !values.empty()) {
-      glm::vec3 lo = values[0], hi = values[0];
-      for (const auto& v : values) lo = glm::min(lo, v), hi = glm::max(hi, v);
-      a.min = Json::array({lo.x, lo.y, lo.z});
-      a.max = Json::array({hi.x, hi.y, hi.z});
-    }
-    accessors.push_back(a);
-    return accessors.size() - 1;
+    return added.addFloats(&values.data()->x, values.size(), 3, "VEC3", 34962, bounds);
   };
-  // Targets' attributes are written after the primitive's (they live in another JSON object).
-  struct TargetAttribute {
-    size_t mesh, primitive, target;
-    std::string name;
-    size_t accessor;
-  };
-  std::vector<TargetAttribute> targetAttributes;
-  struct IndexAccessor {
-    size_t mesh, primitive, accessor;
-  };
-  std::vector<IndexAccessor> indexAccessors;
 
   if (j.contains("meshes") && j["meshes"].is_array()) {
     for (size_t m = 0; m < model.meshes.size() && m < j["meshes"].size(); ++m) {
@@ -282,18 +230,15 @@ Status saveEdited(const SourceFile& source, const Model& model, const std::strin
         if (prim.geometryEdited) {
           // Bound to a skin: the baked geometry replaces the file's (morph deltas and indices too).
           Json& jp = jm["primitives"][p];
-          attributes.push_back({m, p, "POSITION", addVec3(prim.positions, true)});
-          if (!prim.normals.empty()) attributes.push_back({m, p, "NORMAL", addVec3(prim.normals, false)});
-          if (!prim.tangents.empty()) {
-            accessors.push_back({addView(prim.tangents.data(), prim.tangents.size() * sizeof(glm::vec4)), 5126,
-                                 prim.tangents.size(), "VEC4"});
-            attributes.push_back({m, p, "TANGENT", accessors.size() - 1});
-          }
-          if (!prim.indices.empty()) {
-            accessors.push_back({addView(prim.indices.data(), prim.indices.size() * 4, 34963), 5125,
-                                 prim.indices.size(), "SCALAR"});
-            indexAccessors.push_back({m, p, accessors.size() - 1});
-          }
+          added.refer(at("attributes/POSITION", m, p), addVec3(prim.positions, true));
+          if (!prim.normals.empty()) added.refer(at("attributes/NORMAL", m, p), addVec3(prim.normals, false));
+          if (!prim.tangents.empty())
+            added.refer(at("attributes/TANGENT", m, p),
+                        added.addFloats(&prim.tangents.data()->x, prim.tangents.size(), 4, "VEC4", 34962, false));
+          if (!prim.indices.empty())
+            added.refer(at("indices", m, p),
+                        added.addAccessor(added.addView(prim.indices.data(), prim.indices.size() * 4, 34963), 5125,
+                                          prim.indices.size(), "SCALAR"));
           jp["mode"] = static_cast<int>(prim.mode);
           if (jp.contains("targets") && jp["targets"].is_array())
             for (size_t t = 0; t < prim.targets.size() && t < jp["targets"].size(); ++t) {
@@ -302,7 +247,8 @@ Status saveEdited(const SourceFile& source, const Model& model, const std::strin
                   {"POSITION", &mt.positions}, {"NORMAL", &mt.normals}, {"TANGENT", &mt.tangents}};
               for (const auto& [name, values] : parts) {
                 if (values->empty() || !jp["targets"][t].contains(name)) continue;
-                targetAttributes.push_back({m, p, t, name, addVec3(*values, std::string(name) == "POSITION")});
+                added.refer(at("targets/" + std::to_string(t) + "/" + name, m, p),
+                            addVec3(*values, std::string(name) == "POSITION"));
               }
             }
         }
@@ -324,8 +270,10 @@ Status saveEdited(const SourceFile& source, const Model& model, const std::strin
           attrs.erase("WEIGHTS_" + std::to_string(k));
         }
         for (size_t k = 0; k < sets; ++k) {
-          attributes.push_back({m, p, "JOINTS_" + std::to_string(k), addAccessor(addView(js[k].data(), js[k].size() * 2), 5123, n)});
-          attributes.push_back({m, p, "WEIGHTS_" + std::to_string(k), addAccessor(addView(ws[k].data(), ws[k].size() * 4), 5126, n)});
+          added.refer(at("attributes/JOINTS_" + std::to_string(k), m, p),
+                      added.addAccessor(added.addView(js[k].data(), js[k].size() * 2, 34962), 5123, n, "VEC4"));
+          added.refer(at("attributes/WEIGHTS_" + std::to_string(k), m, p),
+                      added.addAccessor(added.addView(ws[k].data(), ws[k].size() * 4, 34962), 5126, n, "VEC4"));
         }
       }
     }
@@ -344,6 +292,12 @@ Status saveEdited(const SourceFile& source, const Model& model, const std::strin
       if (!hadSkin && node.rest == Trs{} && node.restMatrix == glm::mat4(1.0f))
         for (const char* key : {"matrix", "translation", "rotation", "scale"}) jn.erase(key);
     }
+
+  // New clips appended, edited ones rewritten, the file's others kept (animation_export.h).
+  auto animations = writeAnimations(j, model, added);
+  if (!animations) return Error{outName + ": " + animations.error().message};
+  said.animationFileIndex = animations->fileIndex;
+  said.notes.insert(said.notes.end(), animations->notes.begin(), animations->notes.end());
 
   Bytes bin;  // the output's BIN chunk (.glb)
   std::vector<CompactBuffer> data;  // .gltf: each buffer's bytes, embedded after compaction
@@ -381,7 +335,7 @@ Status saveEdited(const SourceFile& source, const Model& model, const std::strin
       }
     pad4(bin);
     blobBase = bin.size();
-    bin.insert(bin.end(), blob.begin(), blob.end());
+    bin.insert(bin.end(), added.blob().begin(), added.blob().end());
     pad4(bin);
     buffers = Json::array({Json{{"byteLength", bin.size()}}});
     blobBuffer = 0;
@@ -412,28 +366,14 @@ Status saveEdited(const SourceFile& source, const Model& model, const std::strin
         if (!bytes) return bytes.error();
         im["uri"] = "data:" + mimeOf(im["uri"]) + ";base64," + base64(*bytes);
       }
-    if (!blob.empty()) {
+    if (!added.empty()) {
       blobBuffer = buffers.size();
-      buffers.push_back(Json{{"byteLength", blob.size()}});
-      data.push_back({std::move(blob), true});
+      buffers.push_back(Json{{"byteLength", added.blob().size()}});
+      data.push_back({added.blob(), true});
     }
   }
-  // The new bufferViews and accessors, then the attributes that name them.
-  const size_t firstView = j["bufferViews"].size();
-  for (const auto& v : views)
-    j["bufferViews"].push_back(Json{{"buffer", blobBuffer}, {"byteOffset", blobBase + v.offset}, {"byteLength", v.length},
-                                    {"target", v.target}});
-  const size_t firstAccessor = j["accessors"].size();
-  for (const auto& a : accessors) {
-    Json acc{{"bufferView", firstView + a.view}, {"componentType", a.componentType}, {"count", a.count}, {"type", a.type}};
-    if (!a.min.is_null()) acc["min"] = a.min, acc["max"] = a.max;
-    j["accessors"].push_back(std::move(acc));
-  }
-  for (const auto& at : attributes)
-    j["meshes"][at.mesh]["primitives"][at.primitive]["attributes"][at.name] = firstAccessor + at.accessor;
-  for (const auto& at : targetAttributes)
-    j["meshes"][at.mesh]["primitives"][at.primitive]["targets"][at.target][at.name] = firstAccessor + at.accessor;
-  for (const auto& at : indexAccessors) j["meshes"][at.mesh]["primitives"][at.primitive]["indices"] = firstAccessor + at.accessor;
+  // The new bufferViews and accessors, and everything that names them.
+  added.writeInto(j, blobBuffer, blobBase);
 
   // Only what something references is written (the replaced skin data goes).
   if (toGlb) data = {{std::move(bin), true}};

@@ -19,7 +19,9 @@
 //   data, and every buffer that was a data URI, is written compacted as data URIs (base64: 4/3
 //   of the bytes). Elsewhere: external buffers and images are embedded as data URIs too, so the
 //   file does not depend on where it was copied from.
-// Weights are written as float, joints as unsigned short, summing to 1. The write is atomic.
+// Weights are written as float, joints as unsigned short, summing to 1. Animations: the clips
+// made in skinlab are appended and the edited ones rewritten, the others kept as the file has
+// them (animation_export.h). The write is atomic.
 #include <string>
 #include <vector>
 
@@ -34,6 +36,9 @@ struct SaveReport {
   std::vector<unsigned char> written;  // the file's bytes as written (the next save's source)
   CompactReport compaction;
   std::vector<std::string> notes;      // what the user may want to know (data kept, a .bin embedded)
+  // One per model.animations: its index in the written file's animations (-1: not written).
+  // Give it to markAnimationsSaved (animation_export.h) when the model lives on after the save.
+  std::vector<int> animationFileIndex;
 };
 
 Status saveEdited(const SourceFile& source, const Model& model, const std::string& out, SaveReport* report = nullptr);
