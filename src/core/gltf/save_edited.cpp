@@ -366,10 +366,26 @@ Status saveEdited(const SourceFile& source, const Model& model, const std::strin
         if (!bytes) return bytes.error();
         im["uri"] = "data:" + mimeOf(im["uri"]) + ";base64," + base64(*bytes);
       }
+    // The new data joins the last buffer that is embedded anyway, else gets one of its own: a
+    // buffer per save would stay behind, named by the data an earlier save added and this one
+    // keeps (the animations), and every save would add one more.
     if (!added.empty()) {
-      blobBuffer = buffers.size();
-      buffers.push_back(Json{{"byteLength", added.blob().size()}});
-      data.push_back({added.blob(), true});
+      size_t into = data.size();
+      for (size_t b = data.size(); b-- > 0;)
+        if (data[b].movable) {
+          into = b;
+          break;
+        }
+      if (into == data.size()) {
+        buffers.push_back(Json::object());
+        data.push_back({{}, true});
+      }
+      Bytes& bytes = data[into].bytes;
+      pad4(bytes);
+      blobBuffer = into;
+      blobBase = bytes.size();
+      bytes.insert(bytes.end(), added.blob().begin(), added.blob().end());
+      buffers[into]["byteLength"] = bytes.size();
     }
   }
   // The new bufferViews and accessors, and everything that names them.
