@@ -280,7 +280,7 @@ TEST_P(AnimationSave, NewAndEditedClipsLoadBackSamplingTheSame) {
                 static_cast<unsigned long long>(first), static_cast<unsigned long long>(fs::file_size(out2)),
                 static_cast<unsigned long long>(fs::file_size(out3)));
   }
-  if (!getenv("KEEP")) fs::remove_all(dir);
+  fs::remove_all(dir);
 }
 
 INSTANTIATE_TEST_SUITE_P(
@@ -490,6 +490,75 @@ TEST(AnimationSave, ExportWritesEveryClipAsTheModelHasIt) {
                         ext + " clip " + std::to_string(i));
   }
   fs::remove_all(dir);
+}
+
+
+// ---- for the three.js check (tests/core/animation_save_three_check.sh), not a check itself:
+// with SKINLAB_THREE_CHECK_DIR set, writes saved files with new and edited clips there and
+// cases.txt, one "FILE ANIMATION TIME" line per pose to bake, at key times and between keys.
+
+std::vector<float> bakeTimes(const Animation& a) {
+  std::set<float> t;
+  for (const auto& s : a.samplers)
+    for (size_t k = 0; k < s.times.size() && k < 4; ++k) {
+      t.insert(s.times[k]);
+      if (k + 1 < s.times.size()) t.insert(s.times[k] + 0.4f * (s.times[k + 1] - s.times[k]));
+    }
+  return {t.begin(), t.end()};
+}
+
+TEST(AnimationSaveThreeJs, WritesFilesToCompare) {
+  const char* to = std::getenv("SKINLAB_THREE_CHECK_DIR");
+  if (!to) GTEST_SKIP() << "SKINLAB_THREE_CHECK_DIR is not set (tests/core/animation_save_three_check.sh sets it)";
+  const fs::path dir = fs::path(to);
+  fs::create_directories(dir);
+  std::ofstream cases(dir / "cases.txt");
+  struct Job {
+    std::string name;
+    std::vector<std::string> files;
+    int edit, cubic;  // clip edited, clip made CUBICSPLINE (-1: none)
+    bool matrixNode;   // the new clip animates a matrix node
+    std::string ext;
+  };
+  const Job jobs[] = {
+      {"RobotExpressive", {"assets/RobotExpressive/RobotExpressive.glb"}, 0, -1, false, ".glb"},
+      {"CesiumMan", {"assets/CesiumMan/CesiumMan.glb"}, 0, -1, true, ".glb"},
+      {"CesiumMan_gltf",
+       {"assets/CesiumMan/glTF/CesiumMan.gltf", "assets/CesiumMan/glTF/CesiumMan_data.bin",
+        "assets/CesiumMan/glTF/CesiumMan_img0.jpg"},
+       0, -1, true, ".gltf"},
+      {"Fox", {"assets/Fox/Fox.glb"}, 1, 2, false, ".glb"},
+      {"RiggedSimple", {"assets/RiggedSimple/RiggedSimple.glb"}, 0, -1, true, ".glb"},
+      {"SimpleSkin", {"assets/SimpleSkin/SimpleSkin.gltf"}, 0, -1, false, ".gltf"},
+  };
+  for (const Job& job : jobs) {
+    const fs::path src = dir / job.name;
+    fs::create_directories(src);
+    for (const auto& f : job.files) fs::copy_file(shared(f), src / fs::path(f).filename(), fs::copy_options::overwrite_existing);
+    Loaded in = load((src / fs::path(job.files[0]).filename()).string());
+    Model& m = in.model;
+    ASSERT_NO_FATAL_FAILURE(editClip(m, m.animations.at(job.edit)));
+    if (job.cubic >= 0) {
+      for (auto& s : m.animations.at(job.cubic).samplers) makeCubic(s);
+      m.animations[job.cubic].edited = true;
+    }
+    int matrixNode = -1;
+    for (size_t n = 0; job.matrixNode && n < m.nodes.size(); ++n)
+      if (m.nodes[n].hadMatrix && (matrixNode < 0 || m.nodes[n].rest.rotation != glm::quat(1, 0, 0, 0)))
+        matrixNode = static_cast<int>(n);
+    m.animations.push_back(newClip(m, "Walk retargeted", matrixNode));
+    const std::string out = (src / ("saved" + job.ext)).string();
+    SaveReport report;
+    ASSERT_TRUE(saveEdited(in.source, m, out, &report));
+    std::vector<int> clips = {job.edit, static_cast<int>(m.animations.size()) - 1};
+    if (job.cubic >= 0) clips.push_back(job.cubic);
+    for (int c : clips)
+      for (float t : bakeTimes(m.animations[c])) {
+        char line[64];
+        std::snprintf(line, sizeof line, " %d %.17g\n", report.animationFileIndex[c], static_cast<double>(t));
+        cases << out << line;
+      }
+  }
 }
 
 }  // namespace
