@@ -237,6 +237,13 @@ TEST_P(AnimationSave, NewAndEditedClipsLoadBackSamplingTheSame) {
       EXPECT_EQ(b->name, m.animations[i].name);
       if (m.animations[i].edited) {
         expectSamplesSame(m, normalised(m.animations[i]), back.model, *b, "clip " + std::to_string(i));
+        // Written normalised (SimpleSkin's are stored rounded to 3 decimals).
+        for (const auto& ch : b->channels) {
+          const AnimSampler& s = b->samplers[ch.sampler];
+          if (ch.path != AnimPath::Rotation || s.interpolation == Interpolation::CubicSpline) continue;
+          for (size_t k = 0; k + 3 < s.values.size(); k += 4)
+            EXPECT_NEAR(glm::length(glm::vec4(s.values[k], s.values[k + 1], s.values[k + 2], s.values[k + 3])), 1.0f, 1e-6f);
+        }
         // At key times the stored values come back as the model had them (rotations normalised).
         expectSamplesSame(m, m.animations[i], back.model, *b, "clip " + std::to_string(i) + " as edited, at keys");
       } else {

@@ -142,6 +142,10 @@ Result<GltfAnimation> toGltfAnimation(const Model& model, const Animation& clip)
       g.output = s.values;
       if (normalise)
         for (size_t k = 0; k + 3 < g.output.size(); k += 4) {
+          // One that is unit to float precision stays as it is (bit for bit: saving again changes nothing).
+          const double l = std::sqrt(double(g.output[k]) * g.output[k] + double(g.output[k + 1]) * g.output[k + 1] +
+                                     double(g.output[k + 2]) * g.output[k + 2] + double(g.output[k + 3]) * g.output[k + 3]);
+          if (std::abs(l - 1.0) <= 1e-6) continue;
           const glm::quat q = safeNormalize(glm::quat(g.output[k + 3], g.output[k], g.output[k + 1], g.output[k + 2]));
           g.output[k] = q.x, g.output[k + 1] = q.y, g.output[k + 2] = q.z, g.output[k + 3] = q.w;
         }

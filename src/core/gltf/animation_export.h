@@ -9,7 +9,8 @@
 //   two channels on one node and path (glTF forbids it) keep the last, as sampling applies it;
 // - key times finite and strictly increasing, values finite and as many as the keys need
 //   (x3 with the in/out tangents of CUBICSPLINE): otherwise the save is refused, naming the clip;
-// - rotations of STEP and LINEAR samplers normalised (CUBICSPLINE keys and tangents as they are:
+// - rotations of STEP and LINEAR samplers normalised, those not unit within 1e-6 (the others stay
+//   bit for bit, so a clip saved again is the same; CUBICSPLINE keys and tangents as they are:
 //   normalising a value would bend the curve its tangents describe; samplers normalise after);
 // - outputs float VEC3 (translation, scale), VEC4 (rotation), SCALAR (weights, one per target
 //   and key), inputs float SCALAR with min and max.
