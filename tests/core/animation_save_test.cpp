@@ -39,6 +39,7 @@ std::string shared(const std::string& rel) { return (fs::path(SKINLAB_SHARED_DIR
 struct Loaded {
   SourceFile source;
   Model model;
+  std::vector<std::string> warnings;  // the importer's (its validation included)
 };
 
 Loaded load(const std::string& path) {
@@ -48,7 +49,7 @@ Loaded load(const std::string& path) {
   Warnings w;
   auto m = importSource(*src, w);
   EXPECT_TRUE(m) << (m ? "" : m.error().message);
-  return {std::move(*src), m ? std::move(*m) : Model{}};
+  return {std::move(*src), m ? std::move(*m) : Model{}, w.items};
 }
 
 // The JSON of a .glb or .gltf file.
@@ -231,6 +232,9 @@ TEST_P(AnimationSave, NewAndEditedClipsLoadBackSamplingTheSame) {
 
     Loaded back = load(out);
     ASSERT_EQ(back.model.animations.size(), m.animations.size());
+    // The importer's validation finds nothing the source did not have.
+    for (const auto& w : back.warnings)
+      EXPECT_NE(std::find(in.warnings.begin(), in.warnings.end(), w), in.warnings.end()) << w;
     for (size_t i = 0; i < m.animations.size(); ++i) {
       const Animation* b = byFileIndex(back.model, report.animationFileIndex[i]);
       ASSERT_NE(b, nullptr) << "clip " << i;
@@ -374,6 +378,8 @@ TEST(AnimationSave, AMatrixNodeAnimatedByANewClipIsWrittenAsTrs) {
 
     Loaded back = load(out);
     EXPECT_FALSE(back.model.nodes[matrixNode].hadMatrix);
+    for (const auto& w : back.warnings)
+      EXPECT_NE(std::find(in.warnings.begin(), in.warnings.end(), w), in.warnings.end()) << w;
     const auto worldA = worldTransforms(in.model, restPose(in.model));
     const auto worldB = worldTransforms(back.model, restPose(back.model));
     for (size_t n = 0; n < in.model.nodes.size(); ++n) {
@@ -492,6 +498,9 @@ TEST(AnimationSave, ExportWritesEveryClipAsTheModelHasIt) {
         }
     Loaded back = load(out);
     ASSERT_EQ(back.model.animations.size(), m.animations.size());
+    // The importer's validation finds nothing the source did not have.
+    for (const auto& w : back.warnings)
+      EXPECT_NE(std::find(in.warnings.begin(), in.warnings.end(), w), in.warnings.end()) << w;
     for (size_t i = 0; i < m.animations.size(); ++i)
       expectSamplesSame(m, normalised(m.animations[i]), back.model, back.model.animations[index[i]],
                         ext + " clip " + std::to_string(i));
