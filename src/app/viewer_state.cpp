@@ -9,6 +9,7 @@
 #include "app/keying.h"
 #include "core/anim/record.h"
 #include "core/anim/sample.h"
+#include "core/gltf/animation_export.h"
 #include "core/gltf/export.h"
 #include "core/gltf/file_types.h"
 #include "core/motion/bvh_model.h"
@@ -211,7 +212,9 @@ Status saveModel(ViewerState& s, const std::string& path) {
   if (isMotionFile(path)) return Error{path + ": skinlab saves glTF (.glb, .gltf), not BVH: use File > Save As"};
   SaveReport report;
   if (s.path.empty() || isMotionFile(s.path)) {
-    if (Status st = exportGltf(s.doc.model, path); !st) return st;
+    std::vector<int> clipIndices;
+    if (Status st = exportGltf(s.doc.model, path, &clipIndices); !st) return st;
+    markAnimationsSaved(s.doc.model, clipIndices);
     if (auto written = readSourceFile(path)) s.source = std::make_shared<const SourceFile>(std::move(*written));
   } else {
     // A document adopted without its source (tests) reads it now, as saves used to.
@@ -221,6 +224,8 @@ Status saveModel(ViewerState& s, const std::string& path) {
       s.source = std::make_shared<const SourceFile>(std::move(*read));
     }
     if (Status st = saveEdited(*s.source, s.doc.model, path, &report); !st) return st;
+    // The clips now are the file's: the next save rewrites only what is edited after this one.
+    markAnimationsSaved(s.doc.model, report.animationFileIndex);
     s.source = std::make_shared<const SourceFile>(savedSource(*s.source, path, std::move(report.written)));
   }
   s.history.markSaved(EditKind::Weights);

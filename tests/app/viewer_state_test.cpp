@@ -396,3 +396,40 @@ TEST(ViewerState, OpeningAModelStartsFromNothingOfThePreviousOne) {
 
 }  // namespace
 }  // namespace skin
+
+namespace skin {
+namespace {
+
+TEST(ViewerStateSaves, KeyedClipsAreWrittenOnceAndLoadBack) {
+  app::ViewerState s;
+  app::adoptModel(s, app::builtInCandyWrapper(), "");
+  const fs::path dir = fs::temp_directory_path() / ("skinlab-clips-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const std::string first = (dir / "keyed.glb").string();
+  app::setAnimation(s, -1);
+  app::select(s, app::findNode(s, "Tip"));
+  ASSERT_TRUE(app::setKeyNow(s, false));
+  ASSERT_TRUE(app::saveModel(s, first));  // the built-in rig: exportGltf
+  EXPECT_FALSE(app::unsavedEdits(s) && s.animationsModified);
+  EXPECT_GE(s.doc.model.animations.back().fileIndex, 0);
+  // Opened again, a key more on the new clip, saved twice: still three clips, the key there.
+  auto loaded = app::loadModelFile(first);
+  ASSERT_TRUE(loaded);
+  app::adoptModel(s, std::move(*loaded), first);
+  ASSERT_EQ(s.doc.model.animations.size(), 3u);
+  app::setAnimation(s, 2);
+  app::select(s, app::findNode(s, "Tip"));
+  s.keyTime = 1.0f;
+  ASSERT_TRUE(app::setKeyNow(s, false));
+  ASSERT_TRUE(app::saveModel(s, first));
+  ASSERT_TRUE(app::saveModel(s, first));
+  auto again = app::loadModelFile(first);
+  ASSERT_TRUE(again);
+  ASSERT_EQ(again->model.animations.size(), 3u);
+  const int tip = app::findNode(s, "Tip");
+  EXPECT_EQ(jointKeys(again->model.animations[2], tip).size(), 2u);
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace skin

@@ -83,7 +83,9 @@ void AddClipEdit::redo(Document& doc) const {
 }
 
 void AddClipEdit::undo(Document& doc) const {
-  if (!doc.model.animations.empty()) doc.model.animations.pop_back();
+  if (doc.model.animations.empty()) return;
+  clip_ = std::move(doc.model.animations.back());
+  doc.model.animations.pop_back();
   doc.changes.mark(Change::Animations);
 }
 

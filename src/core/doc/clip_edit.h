@@ -48,7 +48,9 @@ class AddClipEdit final : public Edit {
 
  private:
   std::string label_;
-  Animation clip_;
+  // As it was when last undone: a save in between gave it its place in the file, which a redo
+  // must keep (else the next save would append it again).
+  mutable Animation clip_;
 };
 
 // A clip's name, before and after (the name a save gives its glTF animation).
