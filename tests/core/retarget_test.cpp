@@ -6,12 +6,18 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iostream>
 #include <sstream>
+#include <tuple>
 
 #include <glm/gtc/quaternion.hpp>
 
 #include "common/skeletons.h"
 #include "core/anim/sample.h"
+#include "core/gltf/import.h"
+#include "core/motion/bvh_model.h"
+#include "core/util/text.h"
+#include "test_paths.h"
 #include "core/motion/humanoid.h"
 #include "core/motion/joint_map.h"
 #include "core/motion/retarget.h"
@@ -285,6 +291,113 @@ TEST(Retarget, Errors) {
   o.fps = 1e9;
   EXPECT_FALSE(retarget(src, motion, dst, autoMap(src, dst), o));
 }
+
+
+// The shared CMU captures (131_01 walk, 131_03 hop) onto the shared humanoids: RobotExpressive
+// and Godette through the automatic map, CesiumMan and RiggedFigure through the committed map
+// files. The bounds (limb direction error mean <= 5 deg, largest <= 15 deg) as measured,
+// every limb mapped, the feet on the ground, and the knee and elbow bends of the played clip
+// those of the capture (angles between bones do not depend on how the characters face).
+struct RealCase {
+  const char* motion;
+  const char* rig;
+  const char* map;  // under tests/data/maps, or ""
+};
+
+class RetargetReal : public ::testing::TestWithParam<RealCase> {};
+
+double bend(const std::vector<glm::mat4>& w, int a, int b, int c) {
+  return angleDeg(at(w, b) - at(w, a), at(w, c) - at(w, b));
+}
+
+TEST_P(RetargetReal, LimbsFollowTheCapture) {
+  const RealCase& c = GetParam();
+  Warnings warnings;
+  auto bvh = importBvh(test::sharedDir() + "/motion/" + c.motion, 0, warnings);
+  ASSERT_TRUE(bvh) << bvh.error().message;
+  ASSERT_EQ(bvh->model.animations.size(), 1u);
+  auto rig = importGltf(test::sharedDir() + "/" + c.rig, warnings);
+  ASSERT_TRUE(rig) << rig.error().message;
+  JointMap map = autoMap(bvh->model, *rig);
+  if (*c.map) {
+    auto file = readJointMap(std::string(SKINLAB_SOURCE_TESTS) + "/data/maps/" + c.map);
+    ASSERT_TRUE(file) << file.error().message;
+    map = overrideJointMap(map, *file);
+  }
+  RetargetOptions o;
+  o.fps = 30;  // the capture's 120 fps is slow under the sanitizers; the bound is per frame anyway
+  const Animation& motion = bvh->model.animations[0];
+  auto r = retarget(bvh->model, motion, *rig, map, o);
+  ASSERT_TRUE(r) << r.error().message;
+  const RetargetReport& rep = r->report;
+  int limbs = 0;
+  for (const auto& j : rep.joints) limbs += isLimbBone(j.bone);
+  EXPECT_EQ(limbs, 8) << formatReport(rep);
+  EXPECT_LE(rep.limbMeanDeg, 5.0) << formatReport(rep);
+  EXPECT_LE(rep.limbMaxDeg, 15.0) << formatReport(rep);
+  EXPECT_TRUE(std::isfinite(rep.footSkating)) << formatReport(rep);
+  std::cout << c.motion << " onto " << c.rig << ":\n" << formatReport(rep);
+
+  // Played back through the sampler: knee and elbow bends as the capture's.
+  auto targetOf = [&](const std::string& bone) {
+    for (const auto& e : map.entries)
+      if (e.bone == bone) return findJointNode(*rig, e.target);
+    return -1;
+  };
+  auto sourceOf = [&](const std::string& bone) {
+    for (const auto& e : map.entries)
+      if (e.bone == bone) return findJointNode(bvh->model, e.source);
+    return -1;
+  };
+  double worstBend = 0;
+  int bends = 0;
+  for (float t = 0; t < r->clip.end; t += 0.5f) {
+    const auto ws = worldAt(bvh->model, motion, t), wt = worldAt(*rig, r->clip, t);
+    for (const char* side : {"left", "right"})
+      for (auto [a, b, cc] : {std::tuple{"UpperLeg", "LowerLeg", "Foot"}, std::tuple{"UpperArm", "LowerArm", "Hand"}}) {
+        const std::string s = side;
+        const int ta = targetOf(s + a), tb = targetOf(s + b), tc = targetOf(s + cc);
+        if (ta < 0 || tb < 0 || tc < 0) continue;
+        const double want = bend(ws, sourceOf(s + a), sourceOf(s + b), sourceOf(s + cc));
+        worstBend = std::max(worstBend, std::abs(bend(wt, ta, tb, tc) - want));
+        ++bends;
+      }
+  }
+  EXPECT_GT(bends, 20);
+  EXPECT_LT(worstBend, 1.0);
+
+  // The feet: the lowest a foot or toe joint gets over the clip is the lowest they are at rest
+  // (the capture's lowest is its ground). The solver keys the same times, so this is close.
+  const auto rest = worldTransforms(*rig, restPose(*rig));
+  std::vector<int> feet;
+  for (const char* b : {"leftFoot", "rightFoot", "leftToes", "rightToes"})
+    if (targetOf(b) >= 0) feet.push_back(targetOf(b));
+  ASSERT_GE(feet.size(), 2u);
+  float restLow = 1e30f, low = 1e30f;
+  for (int f : feet) restLow = std::min(restLow, at(rest, f).y);
+  for (float t : r->clip.samplers[0].times) {
+    const auto w = worldAt(*rig, r->clip, t);
+    for (int f : feet) low = std::min(low, at(w, f).y);
+  }
+  const float height = at(rest, targetOf("hips")).y - restLow;
+  EXPECT_NEAR(low, restLow, 0.01f * height) << "lowest foot " << low << ", at rest " << restLow;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Shared, RetargetReal,
+    ::testing::Values(RealCase{"131_01.bvh", "assets/RobotExpressive/RobotExpressive.glb", ""},
+                      RealCase{"131_03.bvh", "assets/RobotExpressive/RobotExpressive.glb", ""},
+                      RealCase{"131_01.bvh", "real-world/Godette/Godette_vrm_v4.vrm", ""},
+                      RealCase{"131_03.bvh", "real-world/Godette/Godette_vrm_v4.vrm", ""},
+                      RealCase{"131_01.bvh", "assets/CesiumMan/CesiumMan.glb", "cesiumman_cmu.json"},
+                      RealCase{"131_03.bvh", "assets/CesiumMan/CesiumMan.glb", "cesiumman_cmu.json"},
+                      RealCase{"131_01.bvh", "assets/RiggedFigure/RiggedFigure.glb", "riggedfigure_cmu.json"}),
+    [](const auto& info) {
+      std::string name = std::string(info.param.motion).substr(0, 6) + "_" + fileNameOf(info.param.rig);
+      for (char& ch : name)
+        if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+      return name;
+    });
 
 }  // namespace
 }  // namespace skin
