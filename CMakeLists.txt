@@ -163,7 +163,7 @@ add_subdirectory(src/app)
 
 # The headless commands, a library so that tests can run them in-process.
 add_library(skin_cli STATIC src/cli/commands.cpp src/cli/render_command.cpp src/cli/view_command.cpp
-  src/cli/weights_command.cpp src/cli/autoweights_command.cpp src/cli/bind_command.cpp src/cli/sweep_command.cpp src/cli/args.cpp
+  src/cli/weights_command.cpp src/cli/autoweights_command.cpp src/cli/bind_command.cpp src/cli/sweep_command.cpp src/cli/retarget_command.cpp src/cli/args.cpp
   src/cli/method_options.cpp)
 target_link_libraries(skin_cli PUBLIC skin_core skin_render skin_viewer)
 add_executable(skinlab src/main.cpp)

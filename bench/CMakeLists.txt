@@ -36,6 +36,11 @@ add_executable(skinlab_bvh_bench bvh_bench.cpp)
 target_link_libraries(skinlab_bvh_bench PRIVATE skin_core benchmark::benchmark)
 target_compile_definitions(skinlab_bvh_bench PRIVATE SKINLAB_SHARED_DIR="${SKINLAB_SHARED}")
 
+add_executable(skinlab_retarget_bench retarget_bench.cpp)
+target_link_libraries(skinlab_retarget_bench PRIVATE skin_core benchmark::benchmark)
+target_compile_definitions(skinlab_retarget_bench PRIVATE SKINLAB_SHARED_DIR="${SKINLAB_SHARED}"
+                                                          SKINLAB_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
 # Each benchmark runs once, briefly, as a test (scripts/test: a Debug build under the
 # sanitizers), so that none can rot: the figures come from a Release build. Filters keep the
 # heaviest rows out (the million-vertex meshes, the reference kernels at a million vertices
@@ -51,8 +56,9 @@ if(SKINLAB_TESTS)
   set(smoke_skinlab_method_data_bench --benchmark_filter=candy_wrapper)
   set(smoke_skinlab_ddm_bench --benchmark_filter=BM_Kernel/CesiumMan)
   set(smoke_skinlab_bvh_bench "")
+  set(smoke_skinlab_retarget_bench --benchmark_filter=CesiumMan)
   foreach(bench skinlab_bench skinlab_render_bench skinlab_viewer_bench skinlab_paint_bench skinlab_autoweights_bench
-          skinlab_cor_bench skinlab_method_data_bench skinlab_ddm_bench skinlab_bvh_bench)
+          skinlab_cor_bench skinlab_method_data_bench skinlab_ddm_bench skinlab_bvh_bench skinlab_retarget_bench)
     add_test(NAME bench_smoke_${bench} COMMAND $<TARGET_FILE:${bench}> --benchmark_min_time=0.01 ${smoke_${bench}})
     set_tests_properties(bench_smoke_${bench} PROPERTIES TIMEOUT 180 FAIL_REGULAR_EXPRESSION "ERROR OCCURRED"
                          ENVIRONMENT SKINLAB_BENCH_BACKEND=osmesa)

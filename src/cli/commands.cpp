@@ -93,6 +93,8 @@ const std::vector<Command>& commands() {
       {"sweep", runSweep,
        "  sweep MODEL -o OUT.csv     turn a joint through a range, measure every method (see sweep --help)\n"
        "                             [--plot OUT.png] the volume, section and bulge charts\n"},
+      {"retarget", runRetarget,
+       "  retarget RIG MOTION.bvh -o OUT.glb  motion capture onto a rig, as a new clip (see retarget --help)\n"},
       {"make-rigs", runMakeRigs, "  make-rigs [--output-dir D] write the project's own test rigs\n"},
   };
   return table;

@@ -20,6 +20,7 @@ int runWeights(int argc, char** argv);
 int runAutoweights(int argc, char** argv);
 int runBind(int argc, char** argv);
 int runSweep(int argc, char** argv);
+int runRetarget(int argc, char** argv);
 // The viewer, with arguments from argv[first].
 int runView(int argc, char** argv, int first);
 void printUsage();
