@@ -90,6 +90,28 @@ TEST(Retarget, OntoACopyOfItself) {
   }
 }
 
+TEST(Retarget, EveryCaptureFrameAtItsOwnRate) {
+  // A BVH's frame time as CMU writes it (.0083333 for 1/120 s): 994 frames stay 994 keys.
+  const auto spec = test::humanoidSpec(Convention::Cmu);
+  const Model src = test::buildSkeleton(spec);
+  Animation a = test::walk(src, spec);
+  for (AnimSampler& s : a.samplers) {
+    const size_t width = s.width;
+    s.times.clear();
+    std::vector<float> values;
+    for (int f = 0; f < 994; ++f) {
+      s.times.push_back(static_cast<float>(f * 0.0083333));
+      values.insert(values.end(), s.values.begin(), s.values.begin() + width);
+    }
+    s.values = values;
+  }
+  a.end = a.samplers[0].times.back();
+  auto r = retarget(src, a, src, autoMap(src, src));
+  ASSERT_TRUE(r) << r.error().message;
+  EXPECT_EQ(r->report.frames, 994);
+  EXPECT_EQ(r->report.fps, 120);
+}
+
 TEST(Retarget, ClipShape) {
   const auto spec = test::humanoidSpec(Convention::Cmu);
   const Model src = test::buildSkeleton(spec);
@@ -336,6 +358,8 @@ TEST_P(RetargetReal, LimbsFollowTheCapture) {
   EXPECT_LE(rep.limbMeanDeg, 5.0) << formatReport(rep);
   EXPECT_LE(rep.limbMaxDeg, 15.0) << formatReport(rep);
   EXPECT_TRUE(std::isfinite(rep.footSkating)) << formatReport(rep);
+  // Every capture frame has its key at 30 fps: 994 frames at 120 fps span 8.275 s.
+  EXPECT_EQ(rep.frames, static_cast<int>(std::floor((bvh->frames - 1) * bvh->frameTime * 30 + 0.01)) + 1);
   std::cout << c.motion << " onto " << c.rig << ":\n" << formatReport(rep);
 
   // Played back through the sampler: knee and elbow bends as the capture's.

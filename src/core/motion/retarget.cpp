@@ -78,7 +78,8 @@ Result<RetargetResult> retarget(const Model& source, const Animation& motion, co
   // The output timeline: keys at 0, 1/fps, ... over the motion's duration.
   const double fps = options.fps > 0 ? options.fps : frameRateOf(motion);
   const double duration = std::max(0.0, double(motion.end) - double(motion.start));
-  const double frameCount = std::floor(duration * fps + 1e-3) + 1;
+  // A hundredth of a frame of slack: CMU writes 1/120 s as .0083333.
+  const double frameCount = std::floor(duration * fps + 1e-2) + 1;
   if (frameCount * double(joints.size() + 1) > kMaxKeys)
     return Error{where + ": " + formatG9(frameCount) + " frames at " + formatG9(fps) +
                  " fps is more than a clip can hold; lower the fps"};
