@@ -190,7 +190,8 @@ Result<RetargetResult> retarget(const Model& source, const Animation& motion, co
     for (int f = 0; f < frames; ++f)
       for (int e : pairing.feet) low = std::min(low, double(glm::dot(positionOf(solved.target[f][joints[e].t]), tf.up)));
     if (std::abs(tGround - low) > 0) solveFrames(tGround - low);
-    note("feet on the ground: the hips lifted by " + formatG9(tGround - low) + " beyond the scaled source height");
+    note("feet on the ground: the hips " + std::string(tGround > low ? "raised" : "lowered") + " by " +
+         formatG9(std::abs(tGround - low)) + " from the scaled source height");
   }
 
   // The clip: a rotation channel per driven joint, translations for the hips and moved joints.
