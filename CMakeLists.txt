@@ -73,6 +73,8 @@ add_library(skin_core STATIC
   src/core/gltf/file_types.cpp
   src/core/gltf/export.cpp
   src/core/gltf/save_edited.cpp
+  src/core/gltf/new_data.cpp
+  src/core/gltf/animation_export.cpp
   src/core/gltf/compact.cpp
   src/core/gltf/source_file.cpp
   src/core/rig/pose.cpp
@@ -91,7 +93,9 @@ add_library(skin_core STATIC
   src/core/weights/methods.cpp
   src/core/weights/bind_mesh.cpp
   src/core/doc/bind_edit.cpp
+  src/core/doc/clip_edit.cpp
   src/core/anim/sample.cpp
+  src/core/anim/keys.cpp
   src/core/anim/record.cpp
   src/core/motion/bvh.cpp
   src/core/motion/bvh_units.cpp

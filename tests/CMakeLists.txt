@@ -75,7 +75,7 @@ add_test(NAME cli_errors COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/errors.sh $<TAR
 set_tests_properties(cli_errors PROPERTIES TIMEOUT 120)
 
 # The real window under Xvfb, driven by scripts of input events (tests/ui).
-foreach(ui candy_wrapper shared_model ik_and_files paint autoweights grid_views bind methods sweep)
+foreach(ui candy_wrapper shared_model ik_and_files paint autoweights grid_views bind methods sweep keyframes)
   set(dir ${CMAKE_CURRENT_BINARY_DIR}/ui/${ui})
   file(MAKE_DIRECTORY ${dir})
   set(model "")
@@ -107,6 +107,16 @@ add_test(NAME ui_file_browser
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/ui/run_script.sh $<TARGET_FILE:skinlab> ${UI_DIR}/file_browser.txt
   WORKING_DIRECTORY ${UI_DIR})
 set_tests_properties(ui_file_browser PROPERTIES TIMEOUT 300)
+
+# BVH motion capture retargeted onto RobotExpressive, and shown alone as a stick figure.
+set(UI_DIR ${CMAKE_CURRENT_BINARY_DIR}/ui/motion)
+file(MAKE_DIRECTORY ${UI_DIR})
+configure_file(${CMAKE_CURRENT_SOURCE_DIR}/ui/motion.txt.in ${UI_DIR}/motion.txt @ONLY)
+add_test(NAME ui_motion
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/ui/run_script.sh $<TARGET_FILE:skinlab> ${UI_DIR}/motion.txt
+          ${SKINLAB_SHARED}/assets/RobotExpressive/RobotExpressive.glb
+  WORKING_DIRECTORY ${UI_DIR})
+set_tests_properties(ui_motion PROPERTIES TIMEOUT 300)
 
 # Real X input: xdotool drives the pointer over the window.
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/ui/real_input)
