@@ -1,6 +1,7 @@
 // `skinlab retarget` in-process: the CMU walk onto RobotExpressive (automatic map) and CesiumMan
-// (the committed map file) writes the rig again; the report ends with the two summary lines;
-// the map used saves and loads back; existing outputs need --force; errors name the file.
+// (the committed map file) writes the rig again with the new clip appended, which loads back
+// with its keys; the report ends with the two summary lines; existing outputs need --force;
+// errors name the file.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -64,6 +65,19 @@ TEST(RetargetCommand, WalkOntoRobotExpressiveSavesTheClip) {
   ASSERT_GE(text.size(), 3u) << r.out;
   EXPECT_EQ(text[text.size() - 2].rfind("limb direction error: mean ", 0), 0u) << r.out;
   EXPECT_EQ(text.back().rfind("foot skating: ", 0), 0u) << r.out;
+  Warnings w;
+  auto original = importGltf(kRobot, w);
+  auto saved = importGltf(out, w);
+  ASSERT_TRUE(original && saved) << (saved ? "" : saved.error().message);
+  ASSERT_EQ(saved->animations.size(), original->animations.size() + 1);
+  const Animation& clip = saved->animations.back();
+  EXPECT_EQ(clip.name, "131_01");
+  EXPECT_GE(clip.channels.size(), 16u);
+  EXPECT_NEAR(clip.duration(), 993 / 120.0, 1.0 / 15);
+  for (const AnimChannel& c : clip.channels) EXPECT_EQ(clip.samplers[c.sampler].times.size(), clip.samplers[0].times.size());
+  // The file's own clips are still there, unchanged in count of channels.
+  for (size_t i = 0; i < original->animations.size(); ++i)
+    EXPECT_EQ(saved->animations[i].channels.size(), original->animations[i].channels.size()) << i;
   // The map as used loads back.
   auto m = readJointMap(map);
   ASSERT_TRUE(m) << m.error().message;
@@ -81,8 +95,12 @@ TEST(RetargetCommand, CesiumManThroughItsMapFile) {
   const std::string out = dir / "cesium_walk.glb";
   auto r = run({"skinlab", "retarget", kCesium, kWalk, "--map", kCesiumMap, "--fps", "15", "--report", "-o", out});
   ASSERT_EQ(r.code, 0) << r.err;
-  EXPECT_TRUE(fs::exists(out));
-  EXPECT_NE(r.out.find("limb direction error: mean "), std::string::npos) << r.out;
+  Warnings w;
+  auto saved = importGltf(out, w);
+  ASSERT_TRUE(saved) << saved.error().message;
+  ASSERT_EQ(saved->animations.size(), 2u);
+  EXPECT_EQ(saved->animations[1].name, "131_01");
+  EXPECT_GE(saved->animations[1].channels.size(), 19u);
 }
 
 TEST(RetargetCommand, Errors) {
