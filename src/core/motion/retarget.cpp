@@ -78,7 +78,8 @@ Result<RetargetResult> retarget(const Model& source, const Animation& motion, co
   // The output timeline: keys at 0, 1/fps, ... over the motion's duration.
   const double fps = options.fps > 0 ? options.fps : frameRateOf(motion);
   const double duration = std::max(0.0, double(motion.end) - double(motion.start));
-  const double frameCount = std::floor(duration * fps + 1e-3) + 1;
+  // A hundredth of a frame of slack: CMU writes 1/120 s as .0083333.
+  const double frameCount = std::floor(duration * fps + 1e-2) + 1;
   if (frameCount * double(joints.size() + 1) > kMaxKeys)
     return Error{where + ": " + formatG9(frameCount) + " frames at " + formatG9(fps) +
                  " fps is more than a clip can hold; lower the fps"};
@@ -189,7 +190,8 @@ Result<RetargetResult> retarget(const Model& source, const Animation& motion, co
     for (int f = 0; f < frames; ++f)
       for (int e : pairing.feet) low = std::min(low, double(glm::dot(positionOf(solved.target[f][joints[e].t]), tf.up)));
     if (std::abs(tGround - low) > 0) solveFrames(tGround - low);
-    note("feet on the ground: the hips lifted by " + formatG9(tGround - low) + " beyond the scaled source height");
+    note("feet on the ground: the hips " + std::string(tGround > low ? "raised" : "lowered") + " by " +
+         formatG9(std::abs(tGround - low)) + " from the scaled source height");
   }
 
   // The clip: a rotation channel per driven joint, translations for the hips and moved joints.
