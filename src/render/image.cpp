@@ -65,7 +65,13 @@ RgbaImage grid(const std::vector<RgbaImage>& tiles, int columns) {
   if (tiles.empty()) return {};
   const int tw = tiles[0].width, th = tiles[0].height;
   const int rows = (static_cast<int>(tiles.size()) + columns - 1) / columns;
-  RgbaImage out(tw * columns, th * rows, {0, 0, 0, 255});
+  // Cells past the last tile take the first tile's top-right pixel (its background), not black.
+  const size_t corner = (static_cast<size_t>(tw) - 1) * 4;
+  const glm::u8vec4 background = tiles[0].pixels.size() >= corner + 4
+                                     ? glm::u8vec4(tiles[0].pixels[corner], tiles[0].pixels[corner + 1],
+                                                   tiles[0].pixels[corner + 2], 255)
+                                     : glm::u8vec4(0, 0, 0, 255);
+  RgbaImage out(tw * columns, th * rows, background);
   for (size_t i = 0; i < tiles.size(); ++i) {
     int ox = static_cast<int>(i % columns) * tw, oy = static_cast<int>(i / columns) * th;
     for (int y = 0; y < th; ++y)

@@ -227,15 +227,19 @@ void keyList(ViewerState& s, UiState& ui, const Animation& clip) {
 void animationSection(ViewerState& s, UiState& ui) {
   clipCombo(s);
   const Animation* clip = currentAnimation(s);
-  if (clip) clipName(s, *clip);
   ImGui::BeginDisabled(clip == nullptr);
   transport(s, ui);
   ImGui::EndDisabled();
   timeline(s, ui, clip);
-  ImGui::Separator();
+  // Keying folds away (K and Shift+K work either way), so the panels below stay in reach.
+  const bool open = ImGui::TreeNode("Keys");
+  rememberWidget(ui, "keys-section");
+  if (!open) return;
+  if (clip) clipName(s, *clip);
   keyControls(s, ui);
   if (clip) keyList(s, ui, *clip);
   else ImGui::TextDisabled("No clip open: the first key starts a new one.");
+  ImGui::TreePop();
 }
 
 }  // namespace skin::app::ui
