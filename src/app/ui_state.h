@@ -49,6 +49,13 @@ struct ScriptMarks {
 
 struct UiState {
   std::vector<ui::ViewportRect> viewports;  // as laid out this frame
+  // The Animation section's fields being typed: the open clip's name (for the clip and name it
+  // was filled from) and the time a key moves to; the Motion section's "show unmapped" choice.
+  char clipName[128] = {};
+  int clipNameFor = -1;
+  std::string clipNameShown;
+  char keyMoveTo[32] = {};
+  bool showUnmappedJoints = false;
   ScriptMarks marks;
   char jointFilter[128] = {};
   FileBrowserState browser;

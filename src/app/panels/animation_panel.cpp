@@ -41,20 +41,17 @@ void clipCombo(ViewerState& s) {
 }
 
 // The open clip's name, applied when the field is left or Enter pressed (one undo step).
-void clipName(ViewerState& s, const Animation& clip) {
-  static char text[128] = "";
-  static const Animation* shownFor = nullptr;
-  static std::string shownName;
-  if (!ImGui::IsItemActive() && (shownFor != &clip || shownName != clip.name)) {
-    std::snprintf(text, sizeof text, "%s", clip.name.c_str());
-    shownFor = &clip;
-    shownName = clip.name;
+void clipName(ViewerState& s, UiState& ui, const Animation& clip) {
+  if (ui.clipNameFor != s.animation || ui.clipNameShown != clip.name) {
+    std::snprintf(ui.clipName, sizeof ui.clipName, "%s", clip.name.c_str());
+    ui.clipNameFor = s.animation;
+    ui.clipNameShown = clip.name;
   }
   ImGui::SetNextItemWidth(ImGui::GetFontSize() * 12);
-  ImGui::InputText("Name", text, sizeof text);
+  ImGui::InputText("Name", ui.clipName, sizeof ui.clipName);
   if (ImGui::IsItemDeactivatedAfterEdit()) {
-    report(s, renameClip(s, text));
-    shownFor = nullptr;
+    report(s, renameClip(s, ui.clipName));
+    ui.clipNameFor = -1;  // filled again from the clip, renamed or not
   }
 }
 
@@ -169,7 +166,8 @@ void keyList(ViewerState& s, UiState& ui, const Animation& clip) {
   const auto keys = jointKeys(clip, s.selected);
   ImGui::Text("%s: %zu key%s", nodeName(s.doc.model, s.selected).c_str(), keys.size(), keys.size() == 1 ? "" : "s");
   if (keys.empty()) return;
-  static char moveTo[32] = "";
+  char* moveTo = ui.keyMoveTo;
+  const size_t moveToSize = sizeof ui.keyMoveTo;
   int chosen = -1;
   if (ImGui::BeginTable("keys", 2, ImGuiTableFlags_BordersInnerH | ImGuiTableFlags_ScrollY,
                         ImVec2(0, std::min(6.5f, static_cast<float>(keys.size()) + 1.5f) * ImGui::GetTextLineHeightWithSpacing()))) {
@@ -187,7 +185,7 @@ void keyList(ViewerState& s, UiState& ui, const Animation& clip) {
       if (ImGui::Selectable(label, selected, ImGuiSelectableFlags_SpanAllColumns)) {
         s.keyTime = keys[k].time;
         setTime(s, keys[k].time);
-        std::snprintf(moveTo, sizeof moveTo, "%.3f", keys[k].time);
+        std::snprintf(moveTo, moveToSize, "%.3f", keys[k].time);
       }
       ImGui::TableNextColumn();
       ImGui::Text("%s %s %s", keys[k].channel[0] >= 0 ? "T" : "-", keys[k].channel[1] >= 0 ? "R" : "-",
@@ -200,7 +198,7 @@ void keyList(ViewerState& s, UiState& ui, const Animation& clip) {
   rememberWidget(ui, "key-delete");
   ImGui::SameLine();
   ImGui::SetNextItemWidth(scaled(70));
-  const bool typed = ImGui::InputText("##moveto", moveTo, sizeof moveTo, ImGuiInputTextFlags_EnterReturnsTrue);
+  const bool typed = ImGui::InputText("##moveto", moveTo, moveToSize, ImGuiInputTextFlags_EnterReturnsTrue);
   ImGui::SameLine();
   if ((ImGui::Button("Move to") || typed) && chosen >= 0) {
     char* endp = nullptr;
@@ -235,7 +233,7 @@ void animationSection(ViewerState& s, UiState& ui) {
   const bool open = ImGui::TreeNode("Keys");
   rememberWidget(ui, "keys-section");
   if (!open) return;
-  if (clip) clipName(s, *clip);
+  if (clip) clipName(s, ui, *clip);
   keyControls(s, ui);
   if (clip) keyList(s, ui, *clip);
   else ImGui::TextDisabled("No clip open: the first key starts a new one.");

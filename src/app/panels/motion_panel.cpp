@@ -24,7 +24,7 @@ const JointMapEntry* entryFor(const JointMap& map, const std::string& target) {
 }
 
 void mapTable(ViewerState& s, UiState& ui, MotionImport& m) {
-  static bool showUnmapped = false;
+  bool& showUnmapped = ui.showUnmappedJoints;
   ImGui::Checkbox("Show unmapped rig joints", &showUnmapped);
   const Model& source = m.source->model;
   const float rows = std::min(12.0f, static_cast<float>(showUnmapped ? s.joints.size() : m.map.entries.size()) + 1.5f);
