@@ -5,6 +5,7 @@
 #include <map>
 #include <set>
 
+#include "core/anim/keys.h"
 #include "core/util/text.h"
 
 namespace skin {
@@ -12,24 +13,7 @@ namespace {
 
 using Json = nlohmann::ordered_json;
 
-const char* pathName(AnimPath p) {
-  switch (p) {
-    case AnimPath::Translation: return "translation";
-    case AnimPath::Rotation: return "rotation";
-    case AnimPath::Scale: return "scale";
-    case AnimPath::Weights: return "weights";
-  }
-  return "translation";
-}
-
-const char* interpolationName(Interpolation i) {
-  switch (i) {
-    case Interpolation::Step: return "STEP";
-    case Interpolation::Linear: return "LINEAR";
-    case Interpolation::CubicSpline: return "CUBICSPLINE";
-  }
-  return "LINEAR";
-}
+// pathName and interpolationName are the keys' (core/anim/keys.h): one spelling of glTF's words.
 
 std::string clipLabel(const Model& model, const Animation& clip) {
   std::string label = clip.name.empty() ? "an unnamed animation" : "animation \"" + clip.name + "\"";
