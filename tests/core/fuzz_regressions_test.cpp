@@ -182,3 +182,22 @@ TEST(FuzzRegressions, BvhColumnsFollowEachOtherForEveryJoint) {
 
 }  // namespace
 }  // namespace skin
+
+namespace skin {
+namespace {
+
+// Found by the importer fuzzer: a morph target naming an accessor the file does not have made
+// the check for views shared by vertex and index data read past the accessors.
+TEST(FuzzRegressions, MorphTargetWithAnAccessorOutOfRange) {
+  const std::string text = R"({"asset": {"version": "2.0"},
+    "accessors": [{"componentType": 5126, "type": "VEC3", "count": 3, "min": [0, 0, 0], "max": [1, 1, 1]}],
+    "meshes": [{"primitives": [{"attributes": {}, "targets": [{"POSITION": 2}]}]}]})";
+  Warnings w;
+  auto m = importGltfFromMemory("t.gltf", {text.begin(), text.end()}, {}, w);
+  if (!m) {
+    EXPECT_NE(m.error().message.find("t.gltf"), std::string::npos) << m.error().message;
+  }
+}
+
+}  // namespace
+}  // namespace skin

@@ -173,7 +173,10 @@ struct DataChecker {
       }
     // tinygltf marks index views itself, so a view used both ways shows only here.
     auto shared = [&](const std::string& where, int acc) {
-      if (int v = m.accessors[acc].bufferView; v >= 0 && viewUse[v] == 3)
+      // Out-of-range accessors were reported above; a fuzzed file has them.
+      if (acc < 0 || acc >= static_cast<int>(m.accessors.size())) return;
+      const auto use = viewUse.find(m.accessors[acc].bufferView);
+      if (const int v = m.accessors[acc].bufferView; use != viewUse.end() && use->second == 3)
         warn(where + ": bufferViews[" + std::to_string(v) + "] holds both vertex and index data");
     };
     for (size_t mi = 0; mi < m.meshes.size(); ++mi)
