@@ -186,24 +186,27 @@ void updateRange(Animation& clip) {
 }
 
 std::vector<JointKey> jointKeys(const Animation& clip, int node) {
-  std::vector<JointKey> rows;
+  // Every key of the joint's three channels, sorted by time, then merged where times meet: the
+  // panel asks each frame, and a mocap clip has a key per frame on each channel.
+  struct Entry {
+    float time;
+    int path, channel, key;
+  };
+  std::vector<Entry> all;
   const AnimPath paths[3] = {AnimPath::Translation, AnimPath::Rotation, AnimPath::Scale};
   for (int p = 0; p < 3; ++p) {
     const int c = findChannel(clip, node, paths[p]);
     if (c < 0) continue;
     const auto& times = clip.samplers[clip.channels[c].sampler].times;
-    for (size_t k = 0; k < times.size(); ++k) {
-      auto row = std::find_if(rows.begin(), rows.end(),
-                              [&](const JointKey& r) { return std::abs(r.time - times[k]) <= kKeyTimeTolerance; });
-      if (row == rows.end()) {
-        rows.push_back(JointKey{times[k]});
-        row = rows.end() - 1;
-      }
-      row->channel[p] = c;
-      row->key[p] = static_cast<int>(k);
-    }
+    for (size_t k = 0; k < times.size(); ++k) all.push_back({times[k], p, c, static_cast<int>(k)});
   }
-  std::sort(rows.begin(), rows.end(), [](const JointKey& a, const JointKey& b) { return a.time < b.time; });
+  std::stable_sort(all.begin(), all.end(), [](const Entry& a, const Entry& b) { return a.time < b.time; });
+  std::vector<JointKey> rows;
+  for (const Entry& e : all) {
+    if (rows.empty() || e.time - rows.back().time > kKeyTimeTolerance) rows.push_back(JointKey{e.time});
+    rows.back().channel[e.path] = e.channel;
+    rows.back().key[e.path] = e.key;
+  }
   return rows;
 }
 
