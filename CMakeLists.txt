@@ -86,6 +86,7 @@ add_library(skin_core STATIC
   src/core/paint/brush.cpp
   src/core/paint/mesh_ops.cpp
   src/core/paint/mirror.cpp
+  src/core/paint/point_locator.cpp
   src/core/weights/bones.cpp
   src/core/weights/envelope.cpp
   src/core/weights/heat.cpp
@@ -105,6 +106,7 @@ add_library(skin_core STATIC
   src/core/motion/retarget.cpp
   src/core/motion/retarget_pairing.cpp
   src/core/motion/retarget_report.cpp
+  src/core/skinning/redeform.cpp
   src/core/skinning/reference.cpp
   src/core/skinning/fast.cpp
   src/core/skinning/palette.cpp
@@ -133,6 +135,7 @@ add_library(skin_core STATIC
   src/core/mesh/laplacian.cpp
   src/core/mesh/implicit_smoothing.cpp
   src/core/mesh/raycast.cpp
+  src/core/mesh/triangle_bvh.cpp
   src/core/rig/generate.cpp
   src/core/model_info.cpp
 )

@@ -7,6 +7,7 @@
 #include "app/viewer_state.h"
 #include "core/mesh/bounds.h"
 #include "core/mesh/topology.h"
+#include "core/skinning/redeform.h"
 #include "core/weights/bones.h"
 
 namespace skin::app {
@@ -27,11 +28,47 @@ void PaintSession::refresh(const ViewerState& s) {
   posed_ = deformDraws(s.doc.model, s.draws, s.doc.pose, {method, Kernel::Fast, 0});
   if (triangles_.size() != s.draws.size()) {
     triangles_.clear();
+    trees_.clear();
+    loose_.clear();
     for (const auto& d : s.draws)
       triangles_.push_back(s.doc.model.meshes[s.doc.model.nodes[d.node].mesh].primitives[d.primitive].triangles());
   }
+  treesFitted_ = false;  // refitted when next picked or painted, not on every pose change
   posedSeen_ = s.doc.changes.latest();
   posedMethod_ = method;
+}
+
+void PaintSession::fitTrees(const ViewerState& s) {
+  refresh(s);
+  if (treesFitted_) return;
+  if (trees_.size() != posed_.size()) {
+    trees_.clear();
+    for (size_t d = 0; d < posed_.size(); ++d)
+      trees_.push_back(TriangleBvh::fromIndexList(posed_[d].positions, triangles_[d]));
+  } else {
+    for (size_t d = 0; d < posed_.size(); ++d) trees_[d].refit(posed_[d].positions, 0);
+  }
+  treesFitted_ = true;
+}
+
+paint::PointLocator PaintSession::locator(const ViewerState& s, size_t draw) {
+  const Key key = keyOf(s.doc.model, s.draws[draw]);
+  auto it = loose_.find(key);
+  if (it == loose_.end())
+    it = loose_.emplace(key, paint::loosePoints(topology(s.doc.model, key.first, key.second), triangles_[draw])).first;
+  return {&trees_[draw], &it->second, &marks_};
+}
+
+bool PaintSession::followDab(const ViewerState& s, const std::map<Key, std::vector<uint32_t>>& vertices) {
+  const DeformOptions options{*posedMethod_, Kernel::Fast, 1};
+  for (size_t d = 0; d < s.draws.size() && d < posed_.size(); ++d) {
+    auto it = vertices.find(keyOf(s.doc.model, s.draws[d]));
+    if (it == vertices.end()) continue;
+    if (!redeformVertices(s.doc.model, s.draws, d, s.doc.pose, options, it->second, posed_[d])) return false;
+    if (treesFitted_ && d < trees_.size()) trees_[d].refitVertices(posed_[d].positions, it->second);
+  }
+  posedSeen_ = s.doc.changes.latest();  // up to date with this dab's weights
+  return true;
 }
 
 const paint::Topology& PaintSession::topology(const Model& model, int mesh, int primitive) {
@@ -43,7 +80,7 @@ const paint::Topology& PaintSession::topology(const Model& model, int mesh, int 
   return it->second;
 }
 
-const std::vector<uint32_t>& PaintSession::mirrorOf(const Model& model, int mesh, int primitive, int axis, float tolerance) {
+const std::vector<uint32_t>& PaintSession::mirrorOf(const Model& model, int mesh, int primitive, int axis) {
   if (axis != mirrorAxis_) {
     mirror_.clear();
     mirrorAxis_ = axis;
@@ -51,8 +88,10 @@ const std::vector<uint32_t>& PaintSession::mirrorOf(const Model& model, int mesh
   auto it = mirror_.find({mesh, primitive});
   if (it == mirror_.end()) {
     const auto& t = topology(model, mesh, primitive);
-    it = mirror_.emplace(Key{mesh, primitive}, paint::mirrorPoints(model.meshes[mesh].primitives[primitive], t, axis, tolerance))
-             .first;
+    const Primitive& prim = model.meshes[mesh].primitives[primitive];
+    // Tolerance from the primitive's own (mesh-space) size.
+    const float tolerance = std::max(1e-3f * boundsOf(prim.positions).diagonal(), 1e-9f);
+    it = mirror_.emplace(Key{mesh, primitive}, paint::mirrorPoints(prim, t, axis, tolerance)).first;
   }
   return it->second;
 }
@@ -94,8 +133,10 @@ int PaintSession::jointSlot(const ViewerState& s, size_t draw) {
 
 RayHit PaintSession::pick(const ViewerState& s, const render::Camera& camera, glm::vec2 size, glm::vec2 cursor) {
   refresh(s);
+  if (!s.paint.referencePaths) fitTrees(s);
   std::vector<RayPart> parts;
-  for (size_t d = 0; d < posed_.size(); ++d) parts.push_back({&posed_[d].positions, &triangles_[d]});
+  for (size_t d = 0; d < posed_.size(); ++d)
+    parts.push_back({&posed_[d].positions, &triangles_[d], s.paint.referencePaths ? nullptr : &trees_[d]});
   const Ray r = cursorRay(camera, size, cursor);
   return raycast(parts, r.origin, r.direction);
 }
@@ -126,6 +167,8 @@ VertexProbe PaintSession::probe(const ViewerState& s, const RayHit& hit) const {
 
 size_t PaintSession::dab(ViewerState& s, const RayHit& hit, float radius, const glm::vec3& eye) {
   refresh(s);
+  const bool reference = s.paint.referencePaths;
+  if (!reference) fitTrees(s);
   if (!hit.hit || s.selected < 0) return 0;
   if (!stroking_) {
     syncMirrorAxis(s);
@@ -138,6 +181,7 @@ size_t PaintSession::dab(ViewerState& s, const RayHit& hit, float radius, const 
   pathRadius_ = radius;
   size_t changed = 0;
   std::map<Key, bool> done;  // a primitive drawn by several nodes is painted once
+  std::map<Key, std::vector<uint32_t>> moved;  // the vertices whose weights this dab changed
   for (size_t d = 0; d < s.draws.size(); ++d) {
     const int slot = jointSlot(s, d);
     if (slot < 0) continue;
@@ -146,10 +190,11 @@ size_t PaintSession::dab(ViewerState& s, const RayHit& hit, float radius, const 
     Primitive& prim = s.doc.model.meshes[key.first].primitives[key.second];
     const auto& topo = topology(s.doc.model, key.first, key.second);
     // On the primitive under the cursor, the connected surface there; on others, the sphere.
+    const paint::PointLocator near = reference ? paint::PointLocator{} : locator(s, d);
     paint::Footprint fp = static_cast<int>(d) == hit.part
                               ? paint::connectedFootprint(topo, posed_[d].positions, topo.weld[hit.nearestVertex],
-                                                          hit.point, radius, s.paint.brush)
-                              : paint::footprint(topo, posed_[d].positions, hit.point, radius, s.paint.brush);
+                                                          hit.point, radius, s.paint.brush, reference ? nullptr : &marks_)
+                              : paint::footprint(topo, posed_[d].positions, hit.point, radius, s.paint.brush, &near);
     if (fp.points.empty()) continue;
     done[key] = true;
     if (s.paint.frontFacesOnly && !posed_[d].normals.empty()) {
@@ -172,9 +217,7 @@ size_t PaintSession::dab(ViewerState& s, const RayHit& hit, float radius, const 
     if (partner >= 0) {
       // The same dab on the other side, for the mirrored joint (a centre joint: itself), at the mirrored points.
       const uint16_t other = static_cast<uint16_t>(partner);
-      // Tolerance from the primitive's own (mesh-space) size.
-      const auto& mirror = mirrorOf(s.doc.model, key.first, key.second, s.paint.mirrorAxis,
-                                    std::max(1e-3f * boundsOf(prim.positions).diagonal(), 1e-9f));
+      const auto& mirror = mirrorOf(s.doc.model, key.first, key.second, s.paint.mirrorAxis);
       paint::Footprint mfp;
       for (size_t i = 0; i < fp.points.size(); ++i) {
         const uint32_t m = mirror[fp.points[i]];
@@ -188,9 +231,19 @@ size_t PaintSession::dab(ViewerState& s, const RayHit& hit, float radius, const 
     }
     touch(s.doc, key.first, key.second, changes, slotsBefore);
     changed += changes.size();
+    auto& list = moved[key];
+    for (const auto& c : changes) list.push_back(c.vertex);
+    std::sort(list.begin(), list.end());
+    list.erase(std::unique(list.begin(), list.end()), list.end());
     paint::mergeChanges(stroke_[key], changes);
   }
-  if (changed) weightsChanged(s);
+  if (!changed) return 0;
+  if (reference) {
+    weightsChanged(s);  // every draw resolved again; the next refresh skins the whole mesh
+  } else {
+    weightsChanged(s, moved);
+    followDab(s, moved);  // false: the method needs the whole mesh, and the next refresh makes it
+  }
   return changed;
 }
 

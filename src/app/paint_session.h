@@ -42,6 +42,10 @@ struct PaintSettings {
   std::map<int, weights::Envelope> envelopes;
   int smoothIterations = 3;
   int limitTo = 4;
+  // Picking and footprints test every triangle and point, and every dab skins the whole mesh
+  // again: the reference the triangle tree and the per-dab re-skinning are checked against
+  // (the results are the same; only the cost grows with the mesh).
+  bool referencePaths = false;
 };
 
 // A vertex under the cursor and what influences it.
@@ -60,6 +64,8 @@ class PaintSession {
   void forgetGeometry() {
     posedSeen_ = 0;
     triangles_.clear();
+    trees_.clear();
+    loose_.clear();
     topology_.clear();
     mirror_.clear();
   }
@@ -113,13 +119,24 @@ class PaintSession {
  private:
   // The skin-joint index of the selected node in a draw's skin (-1: not a joint of that skin).
   static int jointSlot(const ViewerState& s, size_t draw);
-  const std::vector<uint32_t>& mirrorOf(const Model& model, int mesh, int primitive, int axis, float tolerance);
+  const std::vector<uint32_t>& mirrorOf(const Model& model, int mesh, int primitive, int axis);
+  // The triangle trees over the posed surface, per draw: built once for the draws' triangles,
+  // refitted to each new pose, updated where a dab moved vertices.
+  void fitTrees(const ViewerState& s);
+  paint::PointLocator locator(const ViewerState& s, size_t draw);
+  // After a dab changed `vertices` of some primitives: the posed surface and the trees follow
+  // at those vertices alone (false: the method needs the whole mesh; refresh() redoes it).
+  bool followDab(const ViewerState& s, const std::map<std::pair<int, int>, std::vector<uint32_t>>& vertices);
   void record(ViewerState& s, const std::string& label, std::map<std::pair<int, int>, std::vector<paint::VertexChange>> parts);
 
   uint64_t posedSeen_ = 0;  // the document's change serial the posed surface was made at
   std::optional<Method> posedMethod_;
   std::vector<DeformedPrimitive> posed_;
   std::vector<std::vector<uint32_t>> triangles_;  // per draw
+  std::vector<TriangleBvh> trees_;                // per draw, fitted to posed_ (empty: not built yet)
+  bool treesFitted_ = false;
+  std::map<std::pair<int, int>, std::vector<uint32_t>> loose_;  // points on no triangle, per primitive
+  paint::VisitMarks marks_;
   std::map<std::pair<int, int>, paint::Topology> topology_;
   std::map<std::pair<int, int>, std::vector<uint32_t>> mirror_;
   int mirrorAxis_ = -1;

@@ -16,6 +16,7 @@
 #include "core/gltf/import.h"
 #include "core/gltf/save_edited.h"
 #include "core/mesh/obj_writer.h"
+#include "core/skinning/redeform.h"
 #include "core/rig/generate.h"
 #include "core/rig/pose_file.h"
 
@@ -117,6 +118,13 @@ void weightsChanged(ViewerState& s) {
   s.doc.changes.mark(Change::Weights);
   s.comparer.reset();
   s.methodData.markStale();  // the stale data draws until the new is made (app/method_data.h)
+}
+
+void weightsChanged(ViewerState& s, const std::map<std::pair<int, int>, std::vector<uint32_t>>& vertices) {
+  for (const auto& [key, list] : vertices) updateDrawJoints(s.doc.model, s.draws, key.first, key.second, list);
+  s.doc.changes.mark(Change::Weights);
+  s.comparer.reset();
+  s.methodData.markStale();
 }
 
 namespace {

@@ -183,6 +183,9 @@ struct ViewerState : ModelState {
 // Weights changed (a dab, an operation, undo): skinned draws and the methods' precomputations
 // follow; the mirrors see it in doc.changes.
 void weightsChanged(ViewerState& s);
+// The same after a brush changed only these vertices of these (mesh, primitive) pairs: the
+// draws' joints are brought up to date at them, not resolved again over every vertex.
+void weightsChanged(ViewerState& s, const std::map<std::pair<int, int>, std::vector<uint32_t>>& vertices);
 // Edits that quitting or opening another model would lose (asked about first).
 bool unsavedEdits(const ViewerState& s);
 // Writes the model with its painted weights: over its own file (Save) or to `path` (Save As,

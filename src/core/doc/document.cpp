@@ -68,15 +68,26 @@ void WeightEdit::apply(Document& doc, bool undo) const {
 
 void touch(Document& doc, int mesh, int primitive, const std::vector<paint::VertexChange>& changes, int slotsBefore) {
   if (changes.empty()) return;
+  // One range per cluster of changed vertices, split where a gap is wider than kGap: a mirrored
+  // dab (two sides far apart in the vertex order) uploads its two patches, not what lies between.
+  constexpr uint32_t kGap = 256;
+  std::vector<uint32_t> vertices;
+  vertices.reserve(changes.size());
+  for (const auto& c : changes) vertices.push_back(c.vertex);
+  std::sort(vertices.begin(), vertices.end());
+  const bool layoutChanged = doc.model.meshes[mesh].primitives[primitive].influences != slotsBefore;
   WeightTouch t;
   t.mesh = mesh;
   t.primitive = primitive;
-  t.first = UINT32_MAX;
-  for (const auto& c : changes) {
-    t.first = std::min(t.first, c.vertex);
-    t.last = std::max(t.last, c.vertex);
+  t.layoutChanged = layoutChanged;
+  t.first = t.last = vertices.front();
+  for (uint32_t v : vertices) {
+    if (v > t.last + kGap) {
+      doc.touched.push_back(t);
+      t.first = v;
+    }
+    t.last = v;
   }
-  t.layoutChanged = doc.model.meshes[mesh].primitives[primitive].influences != slotsBefore;
   doc.touched.push_back(t);
   doc.changes.mark(Change::Weights);
 }

@@ -20,6 +20,25 @@ bool hitsBox(const glm::vec3& lo, const glm::vec3& hi, const glm::vec3& o, const
   return true;
 }
 
+// The hit on triangle `first` (its first index) at distance t and barycentrics (u, v).
+RayHit hitOn(const std::vector<glm::vec3>& pos, const std::vector<uint32_t>& tri, int part, uint32_t first, float t,
+             float u, float v, const glm::vec3& origin, const glm::vec3& dir) {
+  RayHit h;
+  h.hit = true;
+  h.part = part;
+  h.triangle = first;
+  h.distance = t;
+  h.point = origin + dir * t;
+  const glm::vec3 a = pos[tri[first]];
+  glm::vec3 n = glm::cross(pos[tri[first + 1]] - a, pos[tri[first + 2]] - a);
+  const float len = glm::length(n);
+  n = len > 0 ? n / len : -dir;
+  h.normal = glm::dot(n, dir) > 0 ? -n : n;
+  const float w = 1.0f - u - v;
+  h.nearestVertex = w >= u && w >= v ? tri[first] : u >= v ? tri[first + 1] : tri[first + 2];
+  return h;
+}
+
 }  // namespace
 
 RayHit raycast(const std::vector<RayPart>& parts, const glm::vec3& origin, const glm::vec3& dir) {
@@ -31,6 +50,15 @@ RayHit raycast(const std::vector<RayPart>& parts, const glm::vec3& origin, const
     const auto& pos = *parts[p].positions;
     const auto& tri = *parts[p].triangles;
     if (pos.empty() || tri.empty()) continue;
+    if (parts[p].bvh) {
+      // The tree's root box stands for the part's box, which would cost a pass over its vertices.
+      const TriangleBvh::RayHit h = parts[p].bvh->raycast(pos, origin, dir, bestT);
+      if (h.hit && h.t < bestT) {
+        bestT = h.t;
+        best = hitOn(pos, tri, static_cast<int>(p), 3 * h.triangle, h.t, h.u, h.v, origin, dir);
+      }
+      continue;
+    }
     const Bounds box = boundsOf(pos);
     if (!hitsBox(box.min, box.max, origin, inv, bestT)) continue;
     for (size_t i = 0; i + 2 < tri.size(); i += 3) {
@@ -49,17 +77,7 @@ RayHit raycast(const std::vector<RayPart>& parts, const glm::vec3& origin, const
       const float t = glm::dot(e2, qv) * invDet;
       if (t <= 0.0f || t >= bestT) continue;
       bestT = t;
-      best.hit = true;
-      best.part = static_cast<int>(p);
-      best.triangle = static_cast<uint32_t>(i);
-      best.distance = t;
-      best.point = origin + dir * t;
-      glm::vec3 n = glm::cross(e1, e2);
-      const float len = glm::length(n);
-      n = len > 0 ? n / len : -dir;
-      best.normal = glm::dot(n, dir) > 0 ? -n : n;
-      const float w = 1.0f - u - v;
-      best.nearestVertex = w >= u && w >= v ? tri[i] : u >= v ? tri[i + 1] : tri[i + 2];
+      best = hitOn(pos, tri, static_cast<int>(p), static_cast<uint32_t>(i), t, u, v, origin, dir);
     }
   }
   return best;

@@ -8,6 +8,8 @@
 
 #include <glm/glm.hpp>
 
+#include "core/mesh/triangle_bvh.h"
+
 namespace skin {
 
 struct RayHit {
@@ -23,6 +25,10 @@ struct RayHit {
 struct RayPart {
   const std::vector<glm::vec3>* positions = nullptr;  // posed, world space
   const std::vector<uint32_t>* triangles = nullptr;   // triangle list
+  // Built over `triangles` and refitted to `positions`: the part is searched through it, in
+  // time that grows with the log of its triangles. Null: every triangle is tested (the
+  // reference the tree is checked against).
+  const TriangleBvh* bvh = nullptr;
 };
 
 RayHit raycast(const std::vector<RayPart>& parts, const glm::vec3& origin, const glm::vec3& direction);

@@ -39,35 +39,70 @@ float falloff(float t, Falloff f) {
   return 0.0f;
 }
 
+namespace {
+
+// Footprint points in ascending order, as the callers (and the undo records) expect them.
+Footprint sortedByPoint(Footprint fp) {
+  std::vector<size_t> order(fp.points.size());
+  for (size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::sort(order.begin(), order.end(), [&](size_t a, size_t b) { return fp.points[a] < fp.points[b]; });
+  Footprint sorted;
+  sorted.points.reserve(order.size());
+  sorted.factor.reserve(order.size());
+  for (size_t i : order) {
+    sorted.points.push_back(fp.points[i]);
+    sorted.factor.push_back(fp.factor[i]);
+  }
+  return sorted;
+}
+
+}  // namespace
+
 Footprint footprint(const Topology& topology, const std::vector<glm::vec3>& posed, const glm::vec3& center,
-                    float radius, const Brush& brush) {
+                    float radius, const Brush& brush, const PointLocator* locator) {
   Footprint fp;
   if (!(radius > 0.0f)) return fp;
   const float r2 = radius * radius;
-  for (uint32_t p = 0; p < topology.points(); ++p) {
+  const float strength = std::clamp(brush.strength, 0.0f, 1.0f);
+  auto consider = [&](uint32_t p) {
     // A welded point's vertices share a bind position and so a posed one; the first stands for all.
     const glm::vec3 d = posed[topology.members[p][0]] - center;
     const float d2 = glm::dot(d, d);
-    if (d2 >= r2) continue;
-    const float f = falloff(std::sqrt(d2) / radius, brush.falloff) * std::clamp(brush.strength, 0.0f, 1.0f);
-    if (f <= 0.0f) continue;
+    if (d2 >= r2) return;
+    const float f = falloff(std::sqrt(d2) / radius, brush.falloff) * strength;
+    if (f <= 0.0f) return;
     fp.points.push_back(p);
     fp.factor.push_back(f);
+  };
+  if (locator && locator->bvh && locator->loose && locator->marks) {
+    // Every point's first vertex is on a triangle of the tree or in the loose list, and a leaf
+    // box holds its triangles' vertices, so the leaves meeting the sphere reach every point in it.
+    VisitMarks& marks = *locator->marks;
+    marks.begin(topology.points());
+    locator->bvh->forEachVertexNear(center, radius, [&](uint32_t v) {
+      const uint32_t p = topology.weld[v];
+      if (topology.members[p][0] == v && marks.mark(p)) consider(p);
+    });
+    for (uint32_t p : *locator->loose) consider(p);
+    return sortedByPoint(std::move(fp));
   }
+  for (uint32_t p = 0; p < topology.points(); ++p) consider(p);
   return fp;
 }
 
 Footprint connectedFootprint(const Topology& topology, const std::vector<glm::vec3>& posed, uint32_t seed,
-                             const glm::vec3& center, float radius, const Brush& brush) {
+                             const glm::vec3& center, float radius, const Brush& brush, VisitMarks* marks) {
   Footprint fp;
   if (!(radius > 0.0f) || seed >= topology.points()) return fp;
   auto factorOf = [&](uint32_t p) {
     const float d = glm::length(posed[topology.members[p][0]] - center);
     return d < radius ? falloff(d / radius, brush.falloff) * std::clamp(brush.strength, 0.0f, 1.0f) : 0.0f;
   };
+  VisitMarks local;
+  VisitMarks& seen = marks ? *marks : local;
+  seen.begin(topology.points());
   std::vector<uint32_t> stack{seed};
-  std::vector<char> seen(topology.points(), 0);
-  seen[seed] = 1;
+  seen.mark(seed);
   while (!stack.empty()) {
     const uint32_t p = stack.back();
     stack.pop_back();
@@ -78,21 +113,9 @@ Footprint connectedFootprint(const Topology& topology, const std::vector<glm::ve
       fp.factor.push_back(f);
     }
     for (uint32_t q : topology.neighbours[p])
-      if (!seen[q]) {
-        seen[q] = 1;
-        stack.push_back(q);
-      }
+      if (seen.mark(q)) stack.push_back(q);
   }
-  // Sorted by point, as footprint() gives them.
-  std::vector<size_t> order(fp.points.size());
-  for (size_t i = 0; i < order.size(); ++i) order[i] = i;
-  std::sort(order.begin(), order.end(), [&](size_t a, size_t b) { return fp.points[a] < fp.points[b]; });
-  Footprint sorted;
-  for (size_t i : order) {
-    sorted.points.push_back(fp.points[i]);
-    sorted.factor.push_back(fp.factor[i]);
-  }
-  return sorted;
+  return sortedByPoint(std::move(fp));
 }
 
 std::vector<VertexChange> applyBrush(const Primitive& prim, const Topology& topology, const Footprint& fp,

@@ -8,6 +8,7 @@
 #include <glm/glm.hpp>
 
 #include "core/paint/influences.h"
+#include "core/paint/point_locator.h"
 #include "core/paint/topology.h"
 
 namespace skin::paint {
@@ -29,18 +30,22 @@ struct Brush {
 float falloff(float distanceOverRadius, Falloff f);
 
 // Welded points within `radius` of `center` (world) on `posed` (per vertex, world), each with
-// strength x falloff. Sorted by point.
+// strength x falloff. Sorted by point. With a locator the search visits only the tree's leaves
+// near the sphere (the same points as without, at a cost that follows the footprint); without,
+// every point is measured.
 struct Footprint {
   std::vector<uint32_t> points;
   std::vector<float> factor;
 };
 Footprint footprint(const Topology& topology, const std::vector<glm::vec3>& posed, const glm::vec3& center,
-                    float radius, const Brush& brush);
+                    float radius, const Brush& brush, const PointLocator* locator = nullptr);
 
 // The same, restricted to the surface connected to `seedPoint` within the sphere: what is under
-// the cursor, not another limb or the far side that the sphere also reaches.
+// the cursor, not another limb or the far side that the sphere also reaches. It walks from the
+// seed, so it costs what it reaches; `marks` (scratch kept between dabs) saves clearing a
+// mesh-sized array each time.
 Footprint connectedFootprint(const Topology& topology, const std::vector<glm::vec3>& posed, uint32_t seedPoint,
-                             const glm::vec3& center, float radius, const Brush& brush);
+                             const glm::vec3& center, float radius, const Brush& brush, VisitMarks* marks = nullptr);
 
 struct VertexChange {
   uint32_t vertex = 0;
