@@ -134,6 +134,7 @@ add_library(skin_core STATIC
   src/core/mesh/implicit_smoothing.cpp
   src/core/mesh/raycast.cpp
   src/core/rig/generate.cpp
+  src/core/rig/large_rig.cpp
   src/core/model_info.cpp
 )
 target_include_directories(skin_core PUBLIC src)

@@ -14,6 +14,7 @@
 #include "core/mesh/obj_writer.h"
 #include "core/model_info.h"
 #include "core/rig/generate.h"
+#include "core/rig/large_rig.h"
 #include "core/skinning/skin_model.h"
 #include "core/weights/methods.h"
 #include "core/util/text.h"
@@ -49,10 +50,13 @@ std::string bakeHelp() {
 }
 
 const char* kMakeRigsHelp =
-    "usage: skinlab make-rigs [--output-dir DIR]\n"
+    "usage: skinlab make-rigs [--output-dir DIR] [--large N]\n"
     "  Writes the project's own rigs into DIR (default: assets): candy_wrapper.glb (two-joint\n"
     "  cylinder; animation 0 'twist' 0-180 degrees, 1 'bend' 0-150 degrees) and\n"
-    "  eight_influences.glb (8 influences per vertex over JOINTS_0 and JOINTS_1).\n";
+    "  eight_influences.glb (8 influences per vertex over JOINTS_0 and JOINTS_1).\n"
+    "  --large N   instead, only large_rig_N.glb: a standing figure of about N vertices (N from\n"
+    "              2000 to 20000000) with a 50-joint skeleton, 4 smooth influences per vertex and a\n"
+    "              'walk' clip, for measuring how costs grow with the mesh (not committed).\n";
 
 
 }  // namespace
@@ -95,7 +99,7 @@ const std::vector<Command>& commands() {
        "                             [--plot OUT.png] the volume, section and bulge charts\n"},
       {"retarget", runRetarget,
        "  retarget RIG MOTION.bvh -o OUT.glb  motion capture onto a rig, as a new clip (see retarget --help)\n"},
-      {"make-rigs", runMakeRigs, "  make-rigs [--output-dir D] write the project's own test rigs\n"},
+      {"make-rigs", runMakeRigs, "  make-rigs [--output-dir D] write the project's own test rigs ([--large N]: a figure of N vertices)\n"},
   };
   return table;
 }
@@ -192,14 +196,25 @@ int runBake(int argc, char** argv) {
 int runMakeRigs(int argc, char** argv) {
   if (wantsHelp(argc, argv)) return std::cout << kMakeRigsHelp, 0;
   std::string error;
-  auto args = parseArgs(argc, argv, 2, {{"--output-dir", true, "DIR"}}, error);
+  auto args = parseArgs(argc, argv, 2, {{"--output-dir", true, "DIR"}, {"--large", true, "N"}}, error);
   if (!args) return usageError("make-rigs", error, kMakeRigsHelp);
   if (!args->positional.empty()) return usageError("make-rigs", "takes no positional arguments", kMakeRigsHelp);
+  int large = 0;
+  if (auto n = args->get("--large")) {
+    if (!parseIndex(*n, large) || large < static_cast<int>(LargeRigShape::kMinVertices) || large > 20000000)
+      return usageError("make-rigs", "--large '" + *n + "': expected a vertex count from 2000 to 20000000", kMakeRigsHelp);
+  }
   std::string dir = args->get("--output-dir").value_or("assets");
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
-  for (auto& [name, model] : {std::pair{"candy_wrapper.glb", makeCandyWrapperRig()},
-                              std::pair{"eight_influences.glb", makeEightInfluenceRig()}}) {
+  std::vector<std::pair<std::string, Model>> rigs;
+  if (large) {
+    rigs.emplace_back("large_rig_" + std::to_string(large) + ".glb", makeLargeRig(static_cast<size_t>(large)));
+  } else {
+    rigs.emplace_back("candy_wrapper.glb", makeCandyWrapperRig());
+    rigs.emplace_back("eight_influences.glb", makeEightInfluenceRig());
+  }
+  for (const auto& [name, model] : rigs) {
     std::string path = dir + "/" + name;
     Status s = exportGltf(model, path);
     if (!s) return std::cerr << "error: " << s.error().message << "\n", 1;
