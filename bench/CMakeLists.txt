@@ -16,6 +16,9 @@ add_executable(skinlab_paint_bench paint_bench.cpp)
 target_link_libraries(skinlab_paint_bench PRIVATE skin_app benchmark::benchmark)
 target_compile_definitions(skinlab_paint_bench PRIVATE SKINLAB_SHARED_DIR="${SKINLAB_SHARED}")
 
+add_executable(skinlab_scale_bench skinlab_scale_bench.cpp)
+target_link_libraries(skinlab_scale_bench PRIVATE skin_app benchmark::benchmark)
+
 add_executable(skinlab_cor_bench cor_bench.cpp)
 target_link_libraries(skinlab_cor_bench PRIVATE skin_core benchmark::benchmark)
 target_compile_definitions(skinlab_cor_bench PRIVATE SKINLAB_SHARED_DIR="${SKINLAB_SHARED}")
@@ -57,8 +60,11 @@ if(SKINLAB_TESTS)
   set(smoke_skinlab_ddm_bench --benchmark_filter=BM_Kernel/CesiumMan)
   set(smoke_skinlab_bvh_bench "")
   set(smoke_skinlab_retarget_bench --benchmark_filter=CesiumMan)
+  # The 10k rig only, bone heat left out (seconds under ASan).
+  set(smoke_skinlab_scale_bench "--benchmark_filter=^Scale/(import|upload|pose|frame|frame_nomsaa|pick|dab40|dab200|stroke20|compare|memcpy)/10000/")
   foreach(bench skinlab_bench skinlab_render_bench skinlab_viewer_bench skinlab_paint_bench skinlab_autoweights_bench
-          skinlab_cor_bench skinlab_method_data_bench skinlab_ddm_bench skinlab_bvh_bench skinlab_retarget_bench)
+          skinlab_cor_bench skinlab_method_data_bench skinlab_ddm_bench skinlab_bvh_bench skinlab_retarget_bench
+          skinlab_scale_bench)
     add_test(NAME bench_smoke_${bench} COMMAND $<TARGET_FILE:${bench}> --benchmark_min_time=0.01 ${smoke_${bench}})
     set_tests_properties(bench_smoke_${bench} PROPERTIES TIMEOUT 180 FAIL_REGULAR_EXPRESSION "ERROR OCCURRED"
                          ENVIRONMENT SKINLAB_BENCH_BACKEND=osmesa)
