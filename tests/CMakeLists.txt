@@ -99,6 +99,14 @@ add_test(NAME ui_vrm
   WORKING_DIRECTORY ${dir})
 set_tests_properties(ui_vrm PROPERTIES TIMEOUT 300 RESOURCE_LOCK xvfb)
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/ui/ik_and_files/bad.gltf "{ this is not json")
+# Painting on the generated 100k-vertex rig: the triangle tree and the per-dab re-skinning give
+# exactly the weights of the brute-force reference paths.
+set(dir ${CMAKE_CURRENT_BINARY_DIR}/ui/paint_large)
+file(MAKE_DIRECTORY ${dir})
+add_test(NAME ui_paint_large
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/ui/paint_large.sh $<TARGET_FILE:skinlab> ${CMAKE_CURRENT_SOURCE_DIR}/ui/paint_large.txt
+  WORKING_DIRECTORY ${dir})
+set_tests_properties(ui_paint_large PROPERTIES TIMEOUT 300)
 # File > Open and Save Pose through the ImGui file browser (the script needs absolute paths).
 set(UI_DIR ${CMAKE_CURRENT_BINARY_DIR}/ui/file_browser)
 file(MAKE_DIRECTORY ${UI_DIR})

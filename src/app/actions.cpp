@@ -19,6 +19,19 @@ namespace {
 
 using namespace args;
 
+// Every primitive's influences, vertex by vertex: what the script marks keep.
+ScriptMarks::Weights everyWeight(const Model& model) {
+  ScriptMarks::Weights out;
+  for (const auto& m : model.meshes)
+    for (const auto& p : m.primitives) {
+      std::vector<paint::Influences> rows;
+      rows.reserve(p.vertexCount());
+      for (size_t v = 0; v < p.vertexCount(); ++v) rows.push_back(paint::read(p, v));
+      out.push_back(std::move(rows));
+    }
+  return out;
+}
+
 std::vector<Action> makeActions() {
   using C = ActionContext;
   using A = const std::string&;
@@ -335,13 +348,13 @@ std::vector<Action> makeActions() {
        }},
       {"mark-weights", "", "remember every weight (weights_at_mark compares with them)", false,
        [](C& c, A) -> Status {
-         c.ui.marks.weights.clear();
-         for (const auto& m : c.s.doc.model.meshes)
-           for (const auto& p : m.primitives) {
-             std::vector<paint::Influences> rows;
-             for (size_t v = 0; v < p.vertexCount(); ++v) rows.push_back(paint::read(p, v));
-             c.ui.marks.weights.push_back(std::move(rows));
-           }
+         c.ui.marks.weights = everyWeight(c.s.doc.model);
+         return Ok{};
+       }},
+      {"keep-weights", "NAME", "remember every weight as NAME (weights_as:NAME compares them exactly)", false,
+       [](C& c, A a) -> Status {
+         if (a.empty()) return Error{"keep-weights needs a NAME"};
+         c.ui.marks.kept[a] = everyWeight(c.s.doc.model);
          return Ok{};
        }},
   };

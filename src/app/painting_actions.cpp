@@ -19,6 +19,12 @@ std::vector<Action> paintingActions() {
          if (was && !c.s.paintMode) c.s.painter->endStroke(c.s);
          return Ok{};
        }},
+      {"paint-reference", "[on|off]", "picking and brushes test every triangle and skin the whole mesh (the reference the fast paths are checked against)", false,
+       [](C& c, A a) -> Status {
+         c.s.painter->endStroke(c.s);
+         c.s.paint.referencePaths = parseOnOff(a, c.s.paint.referencePaths);
+         return Ok{};
+       }},
       {"brush", "add|subtract|set|smooth", "the brush", false,
        [](C& c, A a) {
          return choose<paint::BrushMode>({{"add", paint::BrushMode::Add},

@@ -223,6 +223,21 @@ std::vector<Query> makeQueries() {
          return fixed(paint::weightOf(paint::read(prim, v), static_cast<uint16_t>(slot)), 3);
        }},
       {"weights_modified", "weight edits are unsaved", [](C& c, A) { return yesNo(c.s.weightsModified); }},
+      {"weights_as", "weights_as:NAME: yes when every weight is exactly what keep-weights NAME kept, else how many vertices differ",
+       [](C& c, A a) -> std::string {
+         auto it = c.ui.marks.kept.find(a);
+         if (it == c.ui.marks.kept.end()) return "nothing kept as " + a;
+         size_t differ = 0, i = 0;
+         for (const auto& m : c.s.doc.model.meshes)
+           for (const auto& p : m.primitives) {
+             if (i >= it->second.size() || it->second[i].size() != p.vertexCount()) return "another mesh";
+             for (size_t v = 0; v < p.vertexCount(); ++v) differ += paint::read(p, v) != it->second[i][v];
+             ++i;
+           }
+         return differ ? std::to_string(differ) + " vertices differ" : std::string("yes");
+       }},
+      {"paint_reference", "picking and brushes take the brute-force reference paths",
+       [](C& c, A) { return onOff(c.s.paint.referencePaths); }},
       {"weights_at_mark", "every weight equals the marked one",
        [](C& c, A) {
          const WeightChanges w = weightChanges(c);

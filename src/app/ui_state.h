@@ -43,8 +43,10 @@ struct SourceChangedQuestion {
 
 // What scripts mark to compare against later (`command mark`, `command mark-weights`).
 struct ScriptMarks {
+  using Weights = std::vector<std::vector<paint::Influences>>;  // per mesh primitive, per vertex
   Pose pose;
-  std::vector<std::vector<paint::Influences>> weights;  // per mesh primitive, per vertex
+  Weights weights;
+  std::map<std::string, Weights> kept;  // `keep-weights NAME`: compared exactly by weights_as:NAME
 };
 
 struct UiState {
