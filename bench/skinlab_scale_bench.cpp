@@ -234,6 +234,9 @@ void prepareBrush(Fixture& f, float radiusPixels) {
   dabAt(f, cam, f.size * 0.5f);
   f.s.painter->endStroke(f.s);
   app::undo(f.s);
+  // The undo changed the weights: the posed surface and its tree follow before the timing, as
+  // they do in the viewer at the pick under the cursor before the first dab.
+  f.s.painter->pick(f.s, cam, f.size, f.size * 0.5f);
 }
 
 void Dab(benchmark::State& state, Fixture& f, float radiusPixels) {
@@ -260,6 +263,7 @@ void Stroke(benchmark::State& state, Fixture& f) {
     f.s.painter->endStroke(f.s);
     state.PauseTiming();
     app::undo(f.s);
+    f.s.painter->pick(f.s, cam, f.size, f.size * 0.5f);  // the surface after the undo, as above
     state.ResumeTiming();
   }
   state.counters["vertices_per_dab"] = static_cast<double>(touched) / (static_cast<double>(state.iterations()) * kDabs);
