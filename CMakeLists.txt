@@ -90,6 +90,8 @@ add_library(skin_core STATIC
   src/core/weights/envelope.cpp
   src/core/weights/heat.cpp
   src/core/weights/bbw.cpp
+  src/core/weights/bbw_problem.cpp
+  src/core/weights/box_qp.cpp
   src/core/weights/methods.cpp
   src/core/weights/bind_mesh.cpp
   src/core/doc/bind_edit.cpp
@@ -146,7 +148,8 @@ target_link_libraries(skin_core PUBLIC glm::glm Threads::Threads Eigen3::Eigen
 # The SIMD kernels pick AVX2+FMA at run time; the rest stays baseline x86-64.
 set_source_files_properties(src/core/skinning/fast.cpp PROPERTIES COMPILE_OPTIONS "-O3;-fno-math-errno")
 # Eigen's sparse solvers are unusably slow unoptimised: these stay optimised in Debug builds too.
-set_source_files_properties(src/core/weights/heat.cpp src/core/weights/bbw.cpp src/core/mesh/laplacian.cpp
+set_source_files_properties(src/core/weights/heat.cpp src/core/weights/bbw.cpp src/core/weights/bbw_problem.cpp
+                            src/core/weights/box_qp.cpp src/core/mesh/laplacian.cpp
                             src/core/skinning/ddm_precompute.cpp src/core/skinning/ddm_kernel.cpp
                             src/core/skinning/cor_precompute.cpp src/core/skinning/delta_mush.cpp
                             PROPERTIES COMPILE_OPTIONS "-O2")

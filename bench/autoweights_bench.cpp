@@ -1,12 +1,16 @@
 // Automatic weights on generated closed tubes with a chain of 20 bones along them: about 35k
 // vertices (BrainStem's size) and 100k. Envelope, bone heat (visibility tests, cotangent
-// Laplacian, one sparse factorisation, 20 solves) and bounded biharmonic weights (an active-set
-// method refactorising per iteration, per bone).
+// Laplacian, one sparse factorisation, 20 solves) and bounded biharmonic weights (one shared
+// factorisation, then an active-set method per bone on its support). The tube hides BBW's cost,
+// since its bounds stay almost inactive; the generated 67-joint humanoid (humanoid_rig.h, ~30k
+// vertices, separate fingers) is where they bite, so heat and BBW run on it side by side:
+// BM_Bbw/humanoid67 over BM_Heat/humanoid67 is the ratio to watch.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
 
 #include "core/weights/bbw.h"
+#include "humanoid_rig.h"
 
 namespace {
 
@@ -68,8 +72,33 @@ void BM_Bbw(benchmark::State& state) {
   state.counters["active_set_iterations"] = iterations;
 }
 
+const bench::HumanoidRig& humanoid() {
+  static const bench::HumanoidRig rig = bench::makeHumanoid();
+  return rig;
+}
+
+void BM_HeatHumanoid(benchmark::State& state) {
+  const bench::HumanoidRig& h = humanoid();
+  for (auto _ : state) benchmark::DoNotOptimize(weights::heatWeights(h.prim, h.bones, 4));
+  state.counters["vertices"] = static_cast<double>(h.prim.vertexCount());
+  state.counters["bones"] = static_cast<double>(h.bones.size());
+}
+
+void BM_BbwHumanoid(benchmark::State& state) {
+  const bench::HumanoidRig& h = humanoid();
+  weights::BbwResult r;
+  for (auto _ : state) r = weights::bbwWeights(h.prim, h.bones, 4);
+  state.counters["vertices"] = static_cast<double>(h.prim.vertexCount());
+  state.counters["bones"] = static_cast<double>(h.bones.size());
+  state.counters["active_set_iterations"] = r.activeSetIterations;
+  state.counters["bound_violation"] = r.worstBoundViolation;
+  if (r.worstBoundViolation > 0) state.SkipWithError("BBW left the bounds");
+}
+
 }  // namespace
 
+BENCHMARK(BM_HeatHumanoid)->Name("BM_Heat/humanoid67")->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(2);
+BENCHMARK(BM_BbwHumanoid)->Name("BM_Bbw/humanoid67")->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 BENCHMARK(BM_Envelope)->ArgName("rings")->Arg(350)->Arg(1000)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Heat)->ArgName("rings")->Arg(350)->Arg(1000)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(2);
 BENCHMARK(BM_Bbw)->ArgName("rings")->Arg(350)->Arg(1000)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);

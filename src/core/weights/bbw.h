@@ -5,10 +5,13 @@
 // and the results normalised, which is how the paper's implementation meets partition of unity
 // (Section 4): non-negative values in [0, 1] stay in [0, 1] when divided by their sum.
 //
-// The bounds are met by a primal active-set method over a sparse Cholesky factorisation: solve
-// on the free variables, pin the ones that leave [0, 1] at the bound they crossed, release a
-// pinned one whose Lagrange multiplier has the wrong sign, until neither happens. Nothing is
-// clamped afterwards.
+// The bounds are met by an active-set method (box_qp.h): one sparse factorisation of the energy
+// on the points no handle holds gives every bone's unconstrained minimiser; each bone then starts
+// with the points where that is above 1e-3 free and the rest pinned at a bound, and solves on
+// its free set only (small: a bone's weight is 0 over most of a character), pinning what leaves
+// [0, 1] and releasing what has the wrong multiplier sign, until neither happens. Nothing is
+// clamped afterwards. Bones are solved on every hardware thread. The problem itself is
+// bbw_problem.h.
 //
 // Handles: on a surface no vertex lies on a bone (bones are inside), so a bone's handles are the
 // vertices nearest to it along its middle (projection within [0.15, 0.85] of its length, and at

@@ -1,0 +1,168 @@
+#include "core/weights/box_qp.h"
+
+#include <Eigen/SparseCholesky>
+#include <algorithm>
+#include <cmath>
+
+namespace skin::weights {
+namespace {
+
+using SpMat = Eigen::SparseMatrix<double>;
+
+enum State : char { kFree = 0, kHeld = 1, kLower = 2, kUpper = 3 };
+
+// y += x_j * Q(:, j) for every j with x_j != 0 listed in `support`: Q x when x is sparse, at the
+// cost of the columns it touches rather than of the whole matrix.
+void addColumns(const SpMat& q, const Eigen::VectorXd& x, const std::vector<int>& support, Eigen::VectorXd& y) {
+  for (int j : support) {
+    const double xj = x[j];
+    if (xj == 0.0) continue;
+    for (SpMat::InnerIterator it(q, j); it; ++it) y[it.row()] += it.value() * xj;
+  }
+}
+
+}  // namespace
+
+struct BoxQp::Factor {
+  Eigen::SimplicialLDLT<SpMat> ldlt;
+};
+
+BoxQp::BoxQp(SpMat q, std::vector<char> held) : q_(std::move(q)), held_(std::move(held)) {
+  const int n = static_cast<int>(q_.rows());
+  held_.resize(n, 0);
+  slot_.assign(n, -1);
+  for (int i = 0; i < n; ++i)
+    if (!held_[i]) slot_[i] = freeCount_++;
+  diag_.resize(n);
+  for (int i = 0; i < n; ++i) {
+    const double d = std::abs(q_.coeff(i, i));
+    diag_[i] = d > 0 && std::isfinite(d) ? d : 1.0;
+  }
+  factor_ = std::make_unique<Factor>();
+  if (freeCount_ == 0) return;
+  std::vector<Eigen::Triplet<double>> t;
+  t.reserve(q_.nonZeros());
+  for (int k = 0; k < q_.outerSize(); ++k)
+    for (SpMat::InnerIterator it(q_, k); it; ++it)
+      if (slot_[it.row()] >= 0 && slot_[it.col()] >= 0) t.emplace_back(slot_[it.row()], slot_[it.col()], it.value());
+  SpMat qff(freeCount_, freeCount_);
+  qff.setFromTriplets(t.begin(), t.end());
+  factor_->ldlt.compute(qff);
+}
+
+BoxQp::~BoxQp() = default;
+
+bool BoxQp::factored() const { return freeCount_ == 0 || factor_->ldlt.info() == Eigen::Success; }
+
+Eigen::VectorXd BoxQp::unconstrained(const Eigen::VectorXd& values) const {
+  const int n = static_cast<int>(q_.rows());
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(n);
+  std::vector<int> heldNonZero;
+  for (int i = 0; i < n; ++i)
+    if (held_[i] && values[i] != 0.0) {
+      x[i] = values[i];
+      heldNonZero.push_back(i);
+    }
+  if (freeCount_ == 0 || !factored()) return x;
+  // Q_ff x_f = -Q_fh x_h.
+  Eigen::VectorXd qx = Eigen::VectorXd::Zero(n);
+  addColumns(q_, x, heldNonZero, qx);
+  Eigen::VectorXd rhs(freeCount_);
+  for (int i = 0; i < n; ++i)
+    if (slot_[i] >= 0) rhs[slot_[i]] = -qx[i];
+  const Eigen::VectorXd xf = factor_->ldlt.solve(rhs);
+  for (int i = 0; i < n; ++i)
+    if (slot_[i] >= 0) x[i] = xf[slot_[i]];
+  return x;
+}
+
+BoxQpSolution BoxQp::solve(const Eigen::VectorXd& values, const Eigen::VectorXd& guess, double freeAbove,
+                           const std::function<bool()>& keepGoing, int maxIterations, double tolerance) const {
+  const int n = static_cast<int>(q_.rows());
+  BoxQpSolution s;
+  Eigen::VectorXd& x = s.x;
+  x = Eigen::VectorXd::Zero(n);
+  std::vector<char> state(n, kFree);
+  for (int i = 0; i < n; ++i) {
+    if (held_[i]) {
+      state[i] = kHeld;
+      x[i] = values[i];
+    } else if (!(guess[i] > freeAbove)) {
+      state[i] = kLower;  // NaN lands here too
+    } else if (guess[i] >= 1.0) {
+      state[i] = kUpper;
+      x[i] = 1.0;
+    }
+  }
+  std::vector<int> slot(n, -1), freeList, support;
+  Eigen::VectorXd qx(n);
+  for (; s.iterations < maxIterations; ++s.iterations) {
+    if (keepGoing && !keepGoing()) {
+      s.cancelled = true;
+      break;
+    }
+    // Solve Q_ff x_f = -Q_fp x_p on the free set f (p: held and pinned; the pinned at 0 add nothing).
+    freeList.clear();
+    support.clear();
+    for (int i = 0; i < n; ++i) {
+      if (state[i] == kFree) {
+        slot[i] = static_cast<int>(freeList.size());
+        freeList.push_back(i);
+      } else {
+        slot[i] = -1;
+        if (x[i] != 0.0) support.push_back(i);
+      }
+    }
+    if (!freeList.empty()) {
+      const int m = static_cast<int>(freeList.size());
+      qx.setZero();
+      addColumns(q_, x, support, qx);
+      Eigen::VectorXd rhs(m);
+      std::vector<Eigen::Triplet<double>> t;
+      for (int k = 0; k < m; ++k) {
+        const int j = freeList[k];
+        rhs[k] = -qx[j];
+        for (SpMat::InnerIterator it(q_, j); it; ++it)
+          if (slot[it.row()] >= 0) t.emplace_back(slot[it.row()], k, it.value());
+      }
+      SpMat qff(m, m);
+      qff.setFromTriplets(t.begin(), t.end());
+      Eigen::SimplicialLDLT<SpMat> ldlt(qff);
+      if (ldlt.info() != Eigen::Success) {
+        s.failed = true;
+        break;
+      }
+      const Eigen::VectorXd xf = ldlt.solve(rhs);
+      for (int k = 0; k < m; ++k) x[freeList[k]] = xf[k];
+    }
+    // Release pinned variables whose multiplier points inward (moving into the box lowers the
+    // energy), judged at this solve's x; the gradient Q x is needed only there, and x is
+    // non-zero on its support alone. In the same step, pin what left [0, 1] at the bound it
+    // crossed (a primal-dual active-set step: both sets change at once).
+    bool changed = false;
+    support.clear();
+    for (int i = 0; i < n; ++i)
+      if (x[i] != 0.0) support.push_back(i);
+    qx.setZero();
+    addColumns(q_, x, support, qx);
+    for (int i = 0; i < n; ++i)
+      if ((state[i] == kLower && qx[i] < -tolerance * diag_[i]) || (state[i] == kUpper && qx[i] > tolerance * diag_[i])) {
+        state[i] = kFree;
+        changed = true;
+      }
+    for (int j : freeList)
+      if (x[j] < 0.0 || x[j] > 1.0 || std::isnan(x[j])) {
+        state[j] = x[j] > 1.0 ? kUpper : kLower;
+        x[j] = x[j] > 1.0 ? 1.0 : 0.0;
+        changed = true;
+      }
+    if (!changed) {
+      s.converged = true;
+      ++s.iterations;
+      break;
+    }
+  }
+  return s;
+}
+
+}  // namespace skin::weights

@@ -1,0 +1,73 @@
+#pragma once
+// Minimising a convex quadratic 1/2 x^T Q x over the box 0 <= x <= 1 with some variables held at
+// given values: the problem bounded biharmonic weights solves once per bone (bbw.h). Every bone
+// shares Q and the set of held variables (every bone's handles are held for every bone, only
+// the values differ), so the solver is built once and solves any number of problems:
+//
+// - `unconstrained`: the minimiser without the box, from one sparse factorisation of Q on the
+//   variables not held, shared by every solve (a back substitution each, safe to run on several
+//   threads at once);
+// - `solve`: the bounded minimiser by an active-set method warm-started from a guess. The guess
+//   (usually the unconstrained minimiser) names the variables that start free: those above
+//   `freeAbove` and below 1; the rest start at the bound nearest them. Each iteration solves on
+//   the free variables only (a factorisation of Q restricted to them, small when the weight's
+//   support is: a bone's weight is 0 over most of a character), then in one primal-dual step
+//   pins the free ones that left [0, 1] at the bound they crossed and releases pinned ones
+//   whose Lagrange multiplier (the gradient there) has the wrong sign, until neither happens:
+//   the KKT conditions then hold. The answer is exactly in the box: the only values set by
+//   hand are the pinned ones, which are the bounds themselves.
+//
+// The sign test allows a gradient of `tolerance` x Q_ii: releasing such a variable alone would
+// move it by less than `tolerance`, far below what a float weight holds. A zero tolerance lets
+// the support creep out by a few points per iteration for changes of 1e-12 (measured: dozens
+// of iterations more for nothing visible).
+#include <functional>
+#include <memory>
+#include <vector>
+
+#include <Eigen/Sparse>
+
+namespace skin::weights {
+
+struct BoxQpSolution {
+  Eigen::VectorXd x;         // every variable; the held ones at their values
+  int iterations = 0;        // solves on the free set
+  bool converged = false;    // the KKT conditions hold (false: the iteration limit, cancelled or a failed factorisation)
+  bool cancelled = false;    // keepGoing said stop
+  bool failed = false;       // a factorisation failed
+};
+
+class BoxQp {
+ public:
+  // `q`: symmetric positive definite on the variables not held (n x n, both triangles stored).
+  // held[i] != 0: variable i takes the value a solve is given.
+  BoxQp(Eigen::SparseMatrix<double> q, std::vector<char> held);
+  ~BoxQp();
+  BoxQp(const BoxQp&) = delete;
+  BoxQp& operator=(const BoxQp&) = delete;
+
+  // False when Q on the free variables could not be factored (then unconstrained returns the
+  // held values and 0 elsewhere).
+  bool factored() const;
+  const Eigen::SparseMatrix<double>& q() const { return q_; }
+
+  // The minimiser without bounds, given the held values (`values`: n entries, read where held).
+  Eigen::VectorXd unconstrained(const Eigen::VectorXd& values) const;
+
+  // The bounded minimiser, warm-started from `guess` (n entries, read where not held).
+  // keepGoing is asked between iterations; false stops (cancelled).
+  BoxQpSolution solve(const Eigen::VectorXd& values, const Eigen::VectorXd& guess, double freeAbove = 1e-3,
+                      const std::function<bool()>& keepGoing = {}, int maxIterations = 200,
+                      double tolerance = 1e-9) const;
+
+ private:
+  struct Factor;
+  Eigen::SparseMatrix<double> q_;
+  std::vector<char> held_;
+  std::vector<int> slot_;  // per variable: its index among the free ones, -1 when held
+  int freeCount_ = 0;
+  Eigen::VectorXd diag_;  // |Q_ii| (1 where 0)
+  std::unique_ptr<Factor> factor_;
+};
+
+}  // namespace skin::weights
