@@ -63,6 +63,8 @@ BbwResult bbwWeights(const Primitive& prim, const std::vector<Bone>& bones, int 
   for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work, false);
   work(true);
   for (auto& th : pool) th.join();
+  // The last bone may have been a worker's: say "all done" once, from here.
+  if (!cancel && progress && !progress(1.0f)) cancel = true;
   if (cancel) {
     r.cancelled = true;
     r.notes.push_back("cancelled");
