@@ -21,6 +21,21 @@ void addColumns(const SpMat& q, const Eigen::VectorXd& x, const std::vector<int>
   }
 }
 
+// Solves a x = b by a sparse LDL^T factorisation, in the given order (`inOrder`: a was built in
+// a good elimination order already) or one AMD chooses. False when it cannot be factored.
+bool solveSparse(const SpMat& a, const Eigen::VectorXd& b, bool inOrder, Eigen::VectorXd& x) {
+  if (inOrder) {
+    const Eigen::SimplicialLDLT<SpMat, Eigen::Lower, Eigen::NaturalOrdering<int>> ldlt(a);
+    if (ldlt.info() != Eigen::Success) return false;
+    x = ldlt.solve(b);
+  } else {
+    const Eigen::SimplicialLDLT<SpMat> ldlt(a);
+    if (ldlt.info() != Eigen::Success) return false;
+    x = ldlt.solve(b);
+  }
+  return true;
+}
+
 }  // namespace
 
 struct BoxQp::Factor {
@@ -48,6 +63,17 @@ BoxQp::BoxQp(SpMat q, std::vector<char> held) : q_(std::move(q)), held_(std::mov
   SpMat qff(freeCount_, freeCount_);
   qff.setFromTriplets(t.begin(), t.end());
   factor_->ldlt.compute(qff);
+  // Every later solve is on a subset of these variables: eliminating them in the order the
+  // shared factorisation chose (AMD over the whole surface) keeps their fill no larger than
+  // its, and spares each iteration an ordering of its own.
+  elimination_.clear();
+  if (factor_->ldlt.info() == Eigen::Success) {
+    const auto& perm = factor_->ldlt.permutationP().indices();  // free slot -> its place in the order
+    std::vector<int> byPlace(freeCount_);
+    for (int i = 0; i < n; ++i)
+      if (slot_[i] >= 0) byPlace[perm[slot_[i]]] = i;
+    elimination_ = std::move(byPlace);
+  }
 }
 
 BoxQp::~BoxQp() = default;
@@ -105,14 +131,16 @@ BoxQpSolution BoxQp::solve(const Eigen::VectorXd& values, const Eigen::VectorXd&
     freeList.clear();
     support.clear();
     for (int i = 0; i < n; ++i) {
+      slot[i] = -1;
       if (state[i] == kFree) {
-        slot[i] = static_cast<int>(freeList.size());
-        freeList.push_back(i);
-      } else {
-        slot[i] = -1;
-        if (x[i] != 0.0) support.push_back(i);
+        if (elimination_.empty()) freeList.push_back(i);
+      } else if (x[i] != 0.0) {
+        support.push_back(i);
       }
     }
+    for (int i : elimination_)
+      if (state[i] == kFree) freeList.push_back(i);
+    for (size_t k = 0; k < freeList.size(); ++k) slot[freeList[k]] = static_cast<int>(k);
     if (!freeList.empty()) {
       const int m = static_cast<int>(freeList.size());
       qx.setZero();
@@ -127,12 +155,11 @@ BoxQpSolution BoxQp::solve(const Eigen::VectorXd& values, const Eigen::VectorXd&
       }
       SpMat qff(m, m);
       qff.setFromTriplets(t.begin(), t.end());
-      Eigen::SimplicialLDLT<SpMat> ldlt(qff);
-      if (ldlt.info() != Eigen::Success) {
+      Eigen::VectorXd xf;
+      if (!solveSparse(qff, rhs, !elimination_.empty(), xf)) {
         s.failed = true;
         break;
       }
-      const Eigen::VectorXd xf = ldlt.solve(rhs);
       for (int k = 0; k < m; ++k) x[freeList[k]] = xf[k];
     }
     // Release pinned variables whose multiplier points inward (moving into the box lowers the

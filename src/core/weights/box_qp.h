@@ -67,6 +67,7 @@ class BoxQp {
   std::vector<int> slot_;  // per variable: its index among the free ones, -1 when held
   int freeCount_ = 0;
   Eigen::VectorXd diag_;  // |Q_ii| (1 where 0)
+  std::vector<int> elimination_;  // the variables not held, in the shared factorisation's order
   std::unique_ptr<Factor> factor_;
 };
 
