@@ -11,6 +11,10 @@ using SpMat = Eigen::SparseMatrix<double>;
 
 enum State : char { kFree = 0, kHeld = 1, kLower = 2, kUpper = 3 };
 
+// Primal-dual steps before the cautious rule takes over (the most any bone of the humanoid
+// benchmark, Godette, Lumberjack or CesiumMan needs is 85; most need under 30).
+constexpr int kCarefulAfter = 100;
+
 // y += x_j * Q(:, j) for every j with x_j != 0 listed in `support`: Q x when x is sparse, at the
 // cost of the columns it touches rather than of the whole matrix.
 void addColumns(const SpMat& q, const Eigen::VectorXd& x, const std::vector<int>& support, Eigen::VectorXd& y) {
@@ -162,27 +166,51 @@ BoxQpSolution BoxQp::solve(const Eigen::VectorXd& values, const Eigen::VectorXd&
       }
       for (int k = 0; k < m; ++k) x[freeList[k]] = xf[k];
     }
-    // Release pinned variables whose multiplier points inward (moving into the box lowers the
-    // energy), judged at this solve's x; the gradient Q x is needed only there, and x is
-    // non-zero on its support alone. In the same step, pin what left [0, 1] at the bound it
-    // crossed (a primal-dual active-set step: both sets change at once).
+    // Pin what left [0, 1] at the bound it crossed, and release pinned variables whose
+    // multiplier points inward (moving into the box lowers the energy), judged at this solve's
+    // x; the gradient Q x is needed only there, and x is non-zero on its support alone. At
+    // first both sets change at once (a primal-dual active-set step: few iterations, but it can
+    // cycle on some meshes, measured on two of BrainStem's parts); after kCarefulAfter iterations
+    // releases wait until nothing is left to pin and then free only the worst variable, the
+    // cautious primal rule.
+    const bool careful = s.iterations >= kCarefulAfter;
     bool changed = false;
-    support.clear();
-    for (int i = 0; i < n; ++i)
-      if (x[i] != 0.0) support.push_back(i);
-    qx.setZero();
-    addColumns(q_, x, support, qx);
-    for (int i = 0; i < n; ++i)
-      if ((state[i] == kLower && qx[i] < -tolerance * diag_[i]) || (state[i] == kUpper && qx[i] > tolerance * diag_[i])) {
-        state[i] = kFree;
+    auto pin = [&] {
+      for (int j : freeList)
+        if (x[j] < 0.0 || x[j] > 1.0 || std::isnan(x[j])) {
+          state[j] = x[j] > 1.0 ? kUpper : kLower;
+          changed = true;
+        }
+    };
+    if (careful) pin();
+    if (!careful || !changed) {
+      support.clear();
+      for (int i = 0; i < n; ++i)
+        if (x[i] != 0.0) support.push_back(i);
+      qx.setZero();
+      addColumns(q_, x, support, qx);
+      int worst = -1;
+      double worstBy = 0;
+      for (int i = 0; i < n; ++i) {
+        const double by = state[i] == kLower ? -qx[i] / diag_[i] : state[i] == kUpper ? qx[i] / diag_[i] : 0.0;
+        if (by <= tolerance) continue;
+        if (!careful) {
+          state[i] = kFree;
+          changed = true;
+        } else if (by > worstBy) {
+          worstBy = by;
+          worst = i;
+        }
+      }
+      if (worst >= 0) {
+        state[worst] = kFree;
         changed = true;
       }
+    }
+    if (!careful) pin();
     for (int j : freeList)
-      if (x[j] < 0.0 || x[j] > 1.0 || std::isnan(x[j])) {
-        state[j] = x[j] > 1.0 ? kUpper : kLower;
-        x[j] = x[j] > 1.0 ? 1.0 : 0.0;
-        changed = true;
-      }
+      if (state[j] == kLower) x[j] = 0.0;
+      else if (state[j] == kUpper) x[j] = 1.0;
     if (!changed) {
       s.converged = true;
       ++s.iterations;

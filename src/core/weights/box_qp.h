@@ -14,7 +14,9 @@
 //   support is: a bone's weight is 0 over most of a character), then in one primal-dual step
 //   pins the free ones that left [0, 1] at the bound they crossed and releases pinned ones
 //   whose Lagrange multiplier (the gradient there) has the wrong sign, until neither happens:
-//   the KKT conditions then hold. The answer is exactly in the box: the only values set by
+//   the KKT conditions then hold. That step can cycle (two of BrainStem's parts): after 100
+//   iterations releases wait until nothing is left to pin and free only the worst variable.
+//   The answer is exactly in the box: the only values set by
 //   hand are the pinned ones, which are the bounds themselves.
 //
 // The sign test allows a gradient of `tolerance` x Q_ii: releasing such a variable alone would
@@ -57,7 +59,7 @@ class BoxQp {
   // The bounded minimiser, warm-started from `guess` (n entries, read where not held).
   // keepGoing is asked between iterations; false stops (cancelled).
   BoxQpSolution solve(const Eigen::VectorXd& values, const Eigen::VectorXd& guess, double freeAbove = 1e-3,
-                      const std::function<bool()>& keepGoing = {}, int maxIterations = 200,
+                      const std::function<bool()>& keepGoing = {}, int maxIterations = 500,
                       double tolerance = 1e-9) const;
 
  private:
