@@ -47,7 +47,7 @@ target_compile_definitions(skinlab_retarget_bench PRIVATE SKINLAB_SHARED_DIR="${
 # alone take 18 s under ASan; autoweights' 100k-vertex tube); a benchmark that skips with an
 # error fails. The render benchmark uses the headless OSMesa context, as the render tests do.
 if(SKINLAB_TESTS)
-  set(smoke_skinlab_bench --benchmark_filter=V:100000/)
+  set(smoke_skinlab_bench --benchmark_filter=V:100000/K:8)
   set(smoke_skinlab_render_bench "")
   set(smoke_skinlab_viewer_bench "")
   set(smoke_skinlab_paint_bench "")

@@ -1,10 +1,14 @@
-// The fast skinning kernels, with positions and normals, against a memcpy of the vertex stream.
+// The skinning kernels on each instruction-set path (isa: reference, avx2, avx512; a path the
+// CPU lacks skips), with positions and normals, against a memcpy of the same bytes.
 //
-// With 4 influences a vertex is 72 bytes of stream (position, normal, 4 u16 joints, 4 float
-// weights in; position and normal out), so BM_Memcpy copies 72 bytes per vertex, the yardstick
-// for 8 influences too. Each kernel row also has x_memcpy: its time over that of the same copy
-// (the fastest of ten, timed right after the row), which holds steadier than raw times on a
-// shared machine. Run with e.g. --benchmark_min_time=0.2 (benchmark 1.7 takes seconds, no unit).
+// A vertex is 24 bytes of positions and normals in, K u16 joints and K float weights in, and 24
+// bytes of positions and normals out: 72 bytes at K = 4, 96 at K = 8. BM_Memcpy/V/K copies that
+// many bytes per vertex (the kernel's reads plus writes, as one stream). Each kernel row has two
+// ratios, taken right after the row (each the fastest of a few runs, which holds steadier than
+// raw times on a shared machine): x_memcpy, its time over that of the copy of its own bytes, and
+// x_lbs4, its time over LBS at K = 4 on the same path, vertex count and threads. Run with e.g.
+// --benchmark_min_time=0.2 --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+// (benchmark 1.7 takes seconds, no unit).
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -14,6 +18,7 @@
 #include <memory>
 #include <numeric>
 #include <random>
+#include <string>
 #include <vector>
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -25,7 +30,7 @@
 namespace {
 using namespace skin;
 
-constexpr size_t kVertexBytes = 72;
+size_t vertexBytes(int k) { return 24 + k * (sizeof(uint16_t) + sizeof(float)) + 24; }
 constexpr int kJoints = 64;
 
 enum class Stretch { Rigid, Uniform, General };
@@ -87,34 +92,61 @@ const Mesh& mesh(size_t vertices, int k) {
   return *m;
 }
 
-double memcpySeconds(size_t vertices) {
-  std::vector<char> src(kVertexBytes * vertices, 1), dst(src.size(), 0);
+// The fastest of `runs` calls of fn, in seconds.
+template <class Fn>
+double bestSeconds(int runs, Fn&& fn) {
   double best = 1e30;
-  for (int i = 0; i < 10; ++i) {
+  for (int i = 0; i < runs; ++i) {
     auto t0 = std::chrono::steady_clock::now();
-    std::memcpy(dst.data(), src.data(), src.size());
+    fn();
     benchmark::ClobberMemory();
     best = std::min(best, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   }
   return best;
 }
 
-// Runs skin() as the benchmark loop and reports vertices per second and x_memcpy.
+double memcpySeconds(size_t vertices, int k) {
+  std::vector<char> src(vertexBytes(k) * vertices, 1), dst(src.size(), 0);
+  return bestSeconds(10, [&] { std::memcpy(dst.data(), src.data(), src.size()); });
+}
+
+double lbs4Seconds(KernelIsa isa, size_t vertices, int threads) {
+  const Mesh& m = mesh(vertices, 4);
+  const std::vector<glm::mat4> joints = makeJoints(Stretch::Rigid);
+  return bestSeconds(5, [&] { skinLbsOn(isa, m.job, joints, threads); });
+}
+
+// The path of a row (its argument `arg`), labelled; a path the CPU lacks runs (as skinLbsOn
+// does) the next one below it, which the label names.
+KernelIsa pathOf(benchmark::State& state, int arg) {
+  auto isa = static_cast<KernelIsa>(state.range(arg));
+  if (!kernelIsaSupported(isa)) {
+    std::string wanted = kernelIsaName(isa);
+    while (!kernelIsaSupported(isa)) isa = static_cast<KernelIsa>(static_cast<int>(isa) - 1);
+    state.SetLabel(std::string(kernelIsaName(isa)) + " (no " + wanted + ")");
+  } else {
+    state.SetLabel(kernelIsaName(isa));
+  }
+  return isa;
+}
+
+// Runs skin() as the benchmark loop and reports vertices per second, x_memcpy and x_lbs4.
 template <class Fn>
-void run(benchmark::State& state, size_t vertices, Fn&& skin) {
+void run(benchmark::State& state, const SkinningJob& job, KernelIsa isa, int threads, Fn&& skin) {
   auto start = std::chrono::steady_clock::now();
   for (auto _ : state) {
     skin();
     benchmark::ClobberMemory();
   }
-  double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  state.SetItemsProcessed(state.iterations() * vertices);
-  state.counters["x_memcpy"] = seconds / state.iterations() / memcpySeconds(vertices);
+  double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() / state.iterations();
+  state.SetItemsProcessed(state.iterations() * job.vertexCount);
+  state.counters["x_memcpy"] = seconds / memcpySeconds(job.vertexCount, job.influences);
+  state.counters["x_lbs4"] = seconds / lbs4Seconds(isa, job.vertexCount, threads);
 }
 
 void BM_Memcpy(benchmark::State& state) {
   const size_t vertices = state.range(0);
-  std::vector<char> src(kVertexBytes * vertices, 1), dst(src.size(), 0);
+  std::vector<char> src(vertexBytes(static_cast<int>(state.range(1))) * vertices, 1), dst(src.size(), 0);
   for (auto _ : state) {
     std::memcpy(dst.data(), src.data(), src.size());
     benchmark::ClobberMemory();
@@ -127,7 +159,8 @@ void BM_Lbs(benchmark::State& state) {
   const Mesh& m = mesh(state.range(0), static_cast<int>(state.range(1)));
   const std::vector<glm::mat4> joints = makeJoints(Stretch::Rigid);
   const int threads = static_cast<int>(state.range(2));
-  run(state, m.job.vertexCount, [&] { skinLbs(m.job, joints, threads); });
+  const KernelIsa isa = pathOf(state, 3);
+  run(state, m.job, isa, threads, [&] { skinLbsOn(isa, m.job, joints, threads); });
 }
 
 void BM_Dqs(benchmark::State& state, Stretch stretch) {
@@ -136,32 +169,26 @@ void BM_Dqs(benchmark::State& state, Stretch stretch) {
   const StretchKind expected[] = {StretchKind::Identity, StretchKind::Uniform, StretchKind::General};
   if (palette.stretchKind != expected[static_cast<int>(stretch)]) return state.SkipWithError("unexpected stretch kind");
   const int threads = static_cast<int>(state.range(2));
-  run(state, m.job.vertexCount, [&] { skinDqs(m.job, palette, threads); });
+  const KernelIsa isa = pathOf(state, 3);
+  run(state, m.job, isa, threads, [&] { skinDqsOn(isa, m.job, palette, threads); });
 }
 
-// The reference kernels, for scale.
-void BM_LbsReference(benchmark::State& state) {
-  const Mesh& m = mesh(state.range(0), static_cast<int>(state.range(1)));
-  const std::vector<glm::mat4> joints = makeJoints(Stretch::Rigid);
-  run(state, m.job.vertexCount, [&] { skinLbsReference(m.job, joints); });
-}
-
-void BM_DqsReference(benchmark::State& state) {
-  const Mesh& m = mesh(state.range(0), static_cast<int>(state.range(1)));
-  const DqsPalette palette = makeDqsPalette(makeJoints(Stretch::Rigid));
-  run(state, m.job.vertexCount, [&] { skinDqsReference(m.job, palette); });
-}
-
+// V, K, threads and isa (0 reference, 1 avx2, 2 avx512); the reference path on one thread only.
 // Wall time throughout: the threaded runs spend most of their CPU time off the calling thread.
-const std::vector<std::vector<int64_t>> kShapes = {{100'000, 1'000'000}, {4, 8}, {1, 2}};
+void kernelShapes(benchmark::internal::Benchmark* b) {
+  b->ArgNames({"V", "K", "threads", "isa"});
+  for (int64_t v : {100'000, 1'000'000})
+    for (int64_t k : {4, 8})
+      for (int64_t isa : {2, 1, 0})
+        for (int64_t threads : {1, 2})
+          if (isa != 0 || threads == 1) b->Args({v, k, threads, isa});
+}
 
-BENCHMARK(BM_Memcpy)->ArgName("V")->Arg(100'000)->Arg(1'000'000)->UseRealTime();
-BENCHMARK(BM_Lbs)->ArgNames({"V", "K", "threads"})->ArgsProduct(kShapes)->UseRealTime();
-BENCHMARK_CAPTURE(BM_Dqs, rigid, Stretch::Rigid)->ArgNames({"V", "K", "threads"})->ArgsProduct(kShapes)->UseRealTime();
-BENCHMARK_CAPTURE(BM_Dqs, uniform, Stretch::Uniform)->ArgNames({"V", "K", "threads"})->ArgsProduct(kShapes)->UseRealTime();
-BENCHMARK_CAPTURE(BM_Dqs, general, Stretch::General)->ArgNames({"V", "K", "threads"})->ArgsProduct(kShapes)->UseRealTime();
-BENCHMARK(BM_LbsReference)->ArgNames({"V", "K"})->Args({1'000'000, 4})->UseRealTime();
-BENCHMARK(BM_DqsReference)->ArgNames({"V", "K"})->Args({1'000'000, 4})->UseRealTime();
+BENCHMARK(BM_Memcpy)->ArgNames({"V", "K"})->ArgsProduct({{100'000, 1'000'000}, {4, 8}})->UseRealTime();
+BENCHMARK(BM_Lbs)->Apply(kernelShapes)->UseRealTime();
+BENCHMARK_CAPTURE(BM_Dqs, rigid, Stretch::Rigid)->Apply(kernelShapes)->UseRealTime();
+BENCHMARK_CAPTURE(BM_Dqs, uniform, Stretch::Uniform)->Apply(kernelShapes)->UseRealTime();
+BENCHMARK_CAPTURE(BM_Dqs, general, Stretch::General)->Apply(kernelShapes)->UseRealTime();
 
 }  // namespace
 

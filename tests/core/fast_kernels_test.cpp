@@ -1,8 +1,11 @@
 // The fast kernels against the reference ones, vertex by vertex, over the shapes that take
 // different code paths: influence counts around the 4-slot groups, partial blocks, optional
-// attributes, each DQS stretch kind, reflected joints and the threaded split.
+// attributes, each DQS stretch kind, reflected joints and the threaded split; and each
+// instruction-set path (skinLbsOn/skinDqsOn) on its own, where the CPU runs it.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+#include <cstring>
 #include <random>
 #include <string>
 #include <vector>
@@ -111,14 +114,16 @@ struct Attributes {
   bool normals, tangents;
 };
 constexpr Attributes kAttributes[] = {{false, false}, {true, false}, {false, true}, {true, true}};
-constexpr int kInfluences[] = {1, 2, 4, 6, 8, 12};
+const std::vector<int> kInfluences = {1, 2, 4, 6, 8, 12};
 
-// Both kernels, every influence count and attribute set, on one rig and vertex count.
-void checkAll(Rig rig, size_t vertices, int threads) {
+// Both kernels, every influence count and attribute set, on one rig and vertex count; on the
+// default path (skinLbs/skinDqs), or on `isa` where given.
+void checkAll(Rig rig, size_t vertices, int threads, const std::vector<int>& influences = kInfluences,
+              const KernelIsa* isa = nullptr) {
   std::mt19937 rng(static_cast<unsigned>(vertices * 31 + static_cast<int>(rig)));
   std::vector<glm::mat4> joints = makeJoints(rig, rng);
   DqsPalette palette = makeDqsPalette(joints);
-  for (int k : kInfluences) {
+  for (int k : influences) {
     Mesh mesh = makeMesh(vertices, k, static_cast<uint16_t>(joints.size()), rng);
     for (Attributes a : kAttributes) {
       SCOPED_TRACE("K=" + std::to_string(k) + " normals=" + std::to_string(a.normals) +
@@ -129,13 +134,15 @@ void checkAll(Rig rig, size_t vertices, int threads) {
       ASSERT_EQ(fastJob.validate(joints.size()), "");
 
       skinLbsReference(refJob, joints);
-      skinLbs(fastJob, joints, threads);
+      if (isa) skinLbsOn(*isa, fastJob, joints, threads);
+      else skinLbs(fastJob, joints, threads);
       {
         SCOPED_TRACE("LBS");
         expectSame(fast, ref);
       }
       skinDqsReference(refJob, palette);
-      skinDqs(fastJob, palette, threads);
+      if (isa) skinDqsOn(*isa, fastJob, palette, threads);
+      else skinDqs(fastJob, palette, threads);
       {
         SCOPED_TRACE("DQS");
         expectSame(fast, ref);
@@ -170,6 +177,31 @@ TEST(FastKernels, TwoThreads) {
   checkAll(Rig::Reflected, 4099, 2);
 }
 TEST(FastKernels, AllHardwareThreads) { checkAll(Rig::Rigid, 9001, 0); }
+
+// One path, forced: every rig, K = 1..8, vertex counts that leave tails of every length.
+void checkPath(KernelIsa isa) {
+  if (!kernelIsaSupported(isa)) GTEST_SKIP() << "this CPU lacks " << kernelIsaName(isa);
+  SCOPED_TRACE(kernelIsaName(isa));
+  const std::vector<int> k1to8 = {1, 2, 3, 4, 5, 6, 7, 8};
+  for (Rig rig : {Rig::Rigid, Rig::Uniform, Rig::General, Rig::Reflected})
+    for (size_t v : {1, 9, 15, 23, 29}) {
+      SCOPED_TRACE("rig " + std::to_string(static_cast<int>(rig)) + ", " + std::to_string(v) + " vertices");
+      checkAll(rig, v, 1, k1to8, &isa);
+    }
+  checkAll(Rig::General, 4101, 2, {4, 8}, &isa);
+}
+TEST(FastKernels, Avx2Path) { checkPath(KernelIsa::Avx2); }
+TEST(FastKernels, Avx512Path) { checkPath(KernelIsa::Avx512); }
+
+TEST(FastKernels, DefaultPathIsSupportedAndHonoursTheCap) {
+  const KernelIsa isa = kernelIsa();
+  EXPECT_TRUE(kernelIsaSupported(isa)) << kernelIsaName(isa);
+  EXPECT_TRUE(kernelIsaSupported(KernelIsa::Reference));
+  // SKINLAB_KERNEL_ISA (read once) caps the default; CI can run this binary under each word.
+  if (const char* cap = std::getenv("SKINLAB_KERNEL_ISA"))
+    for (KernelIsa word : {KernelIsa::Reference, KernelIsa::Avx2, KernelIsa::Avx512})
+      if (std::strcmp(cap, kernelIsaName(word)) == 0) EXPECT_LE(static_cast<int>(isa), static_cast<int>(word));
+}
 
 TEST(FastKernels, EmptyJob) {
   SkinningJob job;

@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <thread>
 
@@ -28,16 +29,18 @@ namespace {
 
 // The kernels are written for 8-float vectors, i.e. AVX2. Where GCC has to emulate those
 // (baseline x86-64, 128-bit NEON) it makes code slower than the scalar reference, so there the
-// reference runs per vertex instead.
+// reference runs per vertex instead. The same templates are compiled twice, into entry points
+// with the AVX2 and the AVX-512 target: the helpers are all inlined, so each copy is generated
+// for its instruction set (AVX-512VL adds 32 vector registers, mask registers for the selects
+// and two-source shuffles).
 #if defined(__x86_64__)
-#define SKIN_KERNEL __attribute__((target("avx2,fma")))
-bool haveKernels() {
-  static const bool yes = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
-  return yes;
-}
+#define SKIN_AVX2 __attribute__((target("avx2,fma")))
+#define SKIN_AVX512 __attribute__((target("avx2,fma,avx512f,avx512vl,avx512dq,avx512bw")))
+constexpr bool kX86 = true;
 #else
-#define SKIN_KERNEL
-constexpr bool haveKernels() { return false; }
+#define SKIN_AVX2
+#define SKIN_AVX512
+constexpr bool kX86 = false;
 #endif
 #define SKIN_INLINE [[gnu::always_inline]] inline
 #define SKIN_INLINE_LAMBDA __attribute__((always_inline))
@@ -48,6 +51,8 @@ typedef uint16_t v4hi __attribute__((vector_size(8)));
 typedef int v8si __attribute__((vector_size(32)));
 
 constexpr int kLanes = 8;
+// Which copy of the kernels a template is compiled into (for code that differs between them).
+enum class Target { Avx2, Avx512 };
 static_assert(sizeof(glm::mat4) == 64 && sizeof(glm::mat3) == 36 && sizeof(DualQuat) == 32);
 static_assert(sizeof(glm::vec3) == 12 && sizeof(glm::vec4) == 16);
 
@@ -197,7 +202,7 @@ SKIN_INLINE void blendMatrix(const char* m, const v8sf& w, v8sf& a, v8sf& b) {
   b += w * load8(m + 32);
 }
 
-template <int KS>
+template <int KS, Target T>
 SKIN_INLINE void lbsBlend(const SkinningJob& job, const char* palette, size_t v0, LbsBlend& out) {
   const int k = KS ? KS : job.influences;
   v8sf c01[kLanes], c23[kLanes];  // per vertex: the blended (c0|c1) and (c2|c3)
@@ -306,7 +311,7 @@ SKIN_INLINE void forEachSlot(const float* wt, int k, Fn&& fn) {
 }
 
 // Returns the lanes whose vertex touches a reflected joint; the caller reskins those with LBS.
-template <int KS>
+template <int KS, Target T>
 SKIN_INLINE unsigned dqsBlock(const SkinningJob& job, const DqsPalette& pal, size_t v0, DqSlot* slots) {
   const int k = KS ? KS : job.influences;
   const uint16_t* jt = job.joints + v0 * k;
@@ -407,28 +412,35 @@ struct TailBlock {
   }
 };
 
-template <int KS>
+template <int KS, Target T>
 SKIN_INLINE void lbsRangeK(const SkinningJob& job, const char* palette, size_t b, size_t e) {
   size_t v = b;
   for (; v + kLanes <= e; v += kLanes) {
     LbsBlend blend;
-    lbsBlend<KS>(job, palette, v, blend);
+    lbsBlend<KS, T>(job, palette, v, blend);
     lbsTransform(job, v, blend);
   }
   if (v == e) return;
   TailBlock tail(job, v, e - v);
   LbsBlend blend;
-  lbsBlend<KS>(tail.job, palette, 0, blend);
+  lbsBlend<KS, T>(tail.job, palette, 0, blend);
   lbsTransform(tail.job, 0, blend);
   tail.copyOut(job, v, e - v);
 }
 
-SKIN_KERNEL void lbsRange(const SkinningJob& job, const char* palette, size_t b, size_t e) {
+template <Target T>
+SKIN_INLINE void lbsRangeAny(const SkinningJob& job, const char* palette, size_t b, size_t e) {
   switch (job.influences) {
-    case 4: return lbsRangeK<4>(job, palette, b, e);
-    case 8: return lbsRangeK<8>(job, palette, b, e);
-    default: return lbsRangeK<0>(job, palette, b, e);
+    case 4: return lbsRangeK<4, T>(job, palette, b, e);
+    case 8: return lbsRangeK<8, T>(job, palette, b, e);
+    default: return lbsRangeK<0, T>(job, palette, b, e);
   }
+}
+SKIN_AVX2 void lbsRangeAvx2(const SkinningJob& job, const char* palette, size_t b, size_t e) {
+  lbsRangeAny<Target::Avx2>(job, palette, b, e);
+}
+SKIN_AVX512 void lbsRangeAvx512(const SkinningJob& job, const char* palette, size_t b, size_t e) {
+  lbsRangeAny<Target::Avx512>(job, palette, b, e);
 }
 
 void reskinReflected(const SkinningJob& job, const DqsPalette& pal, size_t v0, unsigned lanes) {
@@ -436,44 +448,110 @@ void reskinReflected(const SkinningJob& job, const DqsPalette& pal, size_t v0, u
     if (lanes >> i & 1) lbsVertex(job, pal.matrices.data(), v0 + i);
 }
 
-template <int KS>
+template <int KS, Target T>
 SKIN_INLINE void dqsRangeK(const SkinningJob& job, const DqsPalette& pal, size_t b, size_t e) {
   std::vector<DqSlot> slots(job.influences);
   size_t v = b;
   for (; v + kLanes <= e; v += kLanes)
-    if (unsigned reflected = dqsBlock<KS>(job, pal, v, slots.data())) reskinReflected(job, pal, v, reflected);
+    if (unsigned reflected = dqsBlock<KS, T>(job, pal, v, slots.data())) reskinReflected(job, pal, v, reflected);
   if (v == e) return;
   TailBlock tail(job, v, e - v);
-  unsigned reflected = dqsBlock<KS>(tail.job, pal, 0, slots.data()) & ((1u << (e - v)) - 1);
+  unsigned reflected = dqsBlock<KS, T>(tail.job, pal, 0, slots.data()) & ((1u << (e - v)) - 1);
   tail.copyOut(job, v, e - v);
   reskinReflected(job, pal, v, reflected);
 }
 
-SKIN_KERNEL void dqsRange(const SkinningJob& job, const DqsPalette& pal, size_t b, size_t e) {
+template <Target T>
+SKIN_INLINE void dqsRangeAny(const SkinningJob& job, const DqsPalette& pal, size_t b, size_t e) {
   switch (job.influences) {
-    case 4: return dqsRangeK<4>(job, pal, b, e);
-    case 8: return dqsRangeK<8>(job, pal, b, e);
-    default: return dqsRangeK<0>(job, pal, b, e);
+    case 4: return dqsRangeK<4, T>(job, pal, b, e);
+    case 8: return dqsRangeK<8, T>(job, pal, b, e);
+    default: return dqsRangeK<0, T>(job, pal, b, e);
   }
 }
+SKIN_AVX2 void dqsRangeAvx2(const SkinningJob& job, const DqsPalette& pal, size_t b, size_t e) {
+  dqsRangeAny<Target::Avx2>(job, pal, b, e);
+}
+SKIN_AVX512 void dqsRangeAvx512(const SkinningJob& job, const DqsPalette& pal, size_t b, size_t e) {
+  dqsRangeAny<Target::Avx512>(job, pal, b, e);
+}
+
+bool cpuRuns(KernelIsa isa) {
+  if (isa == KernelIsa::Reference) return true;
+  if constexpr (kX86) {
+    static const bool avx2 = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+    static const bool avx512 = avx2 && __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl") &&
+                               __builtin_cpu_supports("avx512dq") && __builtin_cpu_supports("avx512bw");
+    return isa == KernelIsa::Avx2 ? avx2 : avx512;
+  }
+  return false;
+}
+
+KernelIsa supportedAtMost(KernelIsa isa) {
+  while (isa != KernelIsa::Reference && !cpuRuns(isa)) isa = static_cast<KernelIsa>(static_cast<int>(isa) - 1);
+  return isa;
+}
+
+constexpr KernelIsa kAllIsas[] = {KernelIsa::Reference, KernelIsa::Avx2, KernelIsa::Avx512};
 
 }  // namespace
 
+const char* kernelIsaName(KernelIsa isa) {
+  switch (isa) {
+    case KernelIsa::Reference: return "reference";
+    case KernelIsa::Avx2: return "avx2";
+    case KernelIsa::Avx512: return "avx512";
+  }
+  return "?";
+}
+
+bool kernelIsaSupported(KernelIsa isa) { return cpuRuns(isa); }
+
+KernelIsa kernelIsa() {
+  static const KernelIsa chosen = [] {
+    KernelIsa cap = KernelIsa::Avx512;
+    if (const char* env = std::getenv("SKINLAB_KERNEL_ISA"))
+      for (KernelIsa isa : kAllIsas)
+        if (std::strcmp(env, kernelIsaName(isa)) == 0) cap = isa;
+    return supportedAtMost(cap);
+  }();
+  return chosen;
+}
+
 void skinLbs(const SkinningJob& job, const std::vector<glm::mat4>& jointMatrices, int threads) {
+  skinLbsOn(kernelIsa(), job, jointMatrices, threads);
+}
+
+void skinDqs(const SkinningJob& job, const DqsPalette& palette, int threads) {
+  skinDqsOn(kernelIsa(), job, palette, threads);
+}
+
+void skinLbsOn(KernelIsa isa, const SkinningJob& job, const std::vector<glm::mat4>& jointMatrices, int threads) {
+  isa = supportedAtMost(isa);
+  const char* palette = bytes(jointMatrices.data());
   parallelFor(
       job.vertexCount, threads,
       [&](size_t b, size_t e) {
-        if (haveKernels()) return lbsRange(job, bytes(jointMatrices.data()), b, e);
+        switch (isa) {
+          case KernelIsa::Avx512: return lbsRangeAvx512(job, palette, b, e);
+          case KernelIsa::Avx2: return lbsRangeAvx2(job, palette, b, e);
+          case KernelIsa::Reference: break;
+        }
         for (size_t v = b; v < e; ++v) lbsVertex(job, jointMatrices.data(), v);
       },
       size_t(kLanes));
 }
 
-void skinDqs(const SkinningJob& job, const DqsPalette& palette, int threads) {
+void skinDqsOn(KernelIsa isa, const SkinningJob& job, const DqsPalette& palette, int threads) {
+  isa = supportedAtMost(isa);
   parallelFor(
       job.vertexCount, threads,
       [&](size_t b, size_t e) {
-        if (haveKernels()) return dqsRange(job, palette, b, e);
+        switch (isa) {
+          case KernelIsa::Avx512: return dqsRangeAvx512(job, palette, b, e);
+          case KernelIsa::Avx2: return dqsRangeAvx2(job, palette, b, e);
+          case KernelIsa::Reference: break;
+        }
         for (size_t v = b; v < e; ++v) dqsVertex(job, palette, v);
       },
       size_t(kLanes));
