@@ -8,7 +8,8 @@
 // raw times on a shared machine): x_memcpy, its time over that of the copy of its own bytes, and
 // x_lbs4, its time over LBS at K = 4 on the same path, vertex count and threads. Run with e.g.
 // --benchmark_min_time=0.2 --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
-// (benchmark 1.7 takes seconds, no unit).
+// (benchmark 1.7 takes seconds, no unit). Rows also report _min over the repetitions, which a
+// busy machine disturbs less than the median.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -184,11 +185,13 @@ void kernelShapes(benchmark::internal::Benchmark* b) {
           if (isa != 0 || threads == 1) b->Args({v, k, threads, isa});
 }
 
-BENCHMARK(BM_Memcpy)->ArgNames({"V", "K"})->ArgsProduct({{100'000, 1'000'000}, {4, 8}})->UseRealTime();
-BENCHMARK(BM_Lbs)->Apply(kernelShapes)->UseRealTime();
-BENCHMARK_CAPTURE(BM_Dqs, rigid, Stretch::Rigid)->Apply(kernelShapes)->UseRealTime();
-BENCHMARK_CAPTURE(BM_Dqs, uniform, Stretch::Uniform)->Apply(kernelShapes)->UseRealTime();
-BENCHMARK_CAPTURE(BM_Dqs, general, Stretch::General)->Apply(kernelShapes)->UseRealTime();
+double fastest(const std::vector<double>& v) { return v.empty() ? 0.0 : *std::min_element(v.begin(), v.end()); }
+
+BENCHMARK(BM_Memcpy)->ArgNames({"V", "K"})->ArgsProduct({{100'000, 1'000'000}, {4, 8}})->UseRealTime()->ComputeStatistics("min", fastest);
+BENCHMARK(BM_Lbs)->Apply(kernelShapes)->UseRealTime()->ComputeStatistics("min", fastest);
+BENCHMARK_CAPTURE(BM_Dqs, rigid, Stretch::Rigid)->Apply(kernelShapes)->UseRealTime()->ComputeStatistics("min", fastest);
+BENCHMARK_CAPTURE(BM_Dqs, uniform, Stretch::Uniform)->Apply(kernelShapes)->UseRealTime()->ComputeStatistics("min", fastest);
+BENCHMARK_CAPTURE(BM_Dqs, general, Stretch::General)->Apply(kernelShapes)->UseRealTime()->ComputeStatistics("min", fastest);
 
 }  // namespace
 

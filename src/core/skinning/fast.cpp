@@ -9,6 +9,16 @@
 // because the hemisphere test needs a dot product per influence, which is a plain multiply-add
 // with one vertex per lane. Everything after the blend (transforms, cross products, normalising)
 // then runs with one vertex per lane and no horizontal operations.
+//
+// Tried for issue 14 and measured slower or no better (bench/skinning_bench.cpp, one thread, CPU
+// time, the best of alternating runs, on a shared 2-core Xeon with AVX-512), so not kept: on the
+// AVX-512 path a whole matrix per 16-float vector with the weight broadcast from memory (LBS,
+// 0-12% slower); weights broadcast from memory instead of in-register shuffles (LBS AVX2, 5-11%
+// slower); non-temporal stores of the outputs (7% faster at 1M vertices K = 4, 4-11% slower
+// elsewhere); for DQS, transposing only the rotations and blending whole dual quaternions per
+// vertex (4-14% slower), four joint indices per load (0-15% slower), the pivot found from the
+// weights first so that nothing is stored per slot (within noise, +10% to -8%); rsqrt with a
+// Newton step for the normalisations (1-20% slower: the square roots are not what limits).
 #include "core/skinning/fast.h"
 
 #include <algorithm>
