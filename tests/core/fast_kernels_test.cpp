@@ -198,9 +198,13 @@ TEST(FastKernels, DefaultPathIsSupportedAndHonoursTheCap) {
   EXPECT_TRUE(kernelIsaSupported(isa)) << kernelIsaName(isa);
   EXPECT_TRUE(kernelIsaSupported(KernelIsa::Reference));
   // SKINLAB_KERNEL_ISA (read once) caps the default; CI can run this binary under each word.
-  if (const char* cap = std::getenv("SKINLAB_KERNEL_ISA"))
-    for (KernelIsa word : {KernelIsa::Reference, KernelIsa::Avx2, KernelIsa::Avx512})
-      if (std::strcmp(cap, kernelIsaName(word)) == 0) EXPECT_LE(static_cast<int>(isa), static_cast<int>(word));
+  if (const char* cap = std::getenv("SKINLAB_KERNEL_ISA")) {
+    for (KernelIsa word : {KernelIsa::Reference, KernelIsa::Avx2, KernelIsa::Avx512}) {
+      if (std::strcmp(cap, kernelIsaName(word)) == 0) {
+        EXPECT_LE(static_cast<int>(isa), static_cast<int>(word));
+      }
+    }
+  }
 }
 
 TEST(FastKernels, EmptyJob) {
