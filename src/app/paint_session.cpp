@@ -235,7 +235,7 @@ size_t PaintSession::dab(ViewerState& s, const RayHit& hit, float radius, const 
     for (const auto& c : changes) list.push_back(c.vertex);
     std::sort(list.begin(), list.end());
     list.erase(std::unique(list.begin(), list.end()), list.end());
-    paint::mergeChanges(stroke_[key], changes);
+    stroke_[key].merge(std::move(changes));
   }
   if (!changed) return 0;
   if (reference) {
@@ -259,18 +259,20 @@ void PaintSession::record(ViewerState& s, const std::string& label, std::map<Key
 void PaintSession::endStroke(ViewerState& s) {
   if (!stroking_) return;
   stroking_ = false;
-  record(s, std::string(paint::brushModeName(s.paint.brush.mode)) + " " + strokeJoint_, std::move(stroke_));
+  std::map<Key, std::vector<paint::VertexChange>> parts;
+  for (auto& [key, changes] : stroke_) parts[key] = changes.take();
   stroke_.clear();
+  record(s, std::string(paint::brushModeName(s.paint.brush.mode)) + " " + strokeJoint_, std::move(parts));
 }
 
 void PaintSession::cancelStroke(ViewerState& s) {
   if (!stroking_) return;
   stroking_ = false;
-  for (auto& [key, changes] : stroke_) {
+  for (auto& [key, stroke] : stroke_) {
     Primitive& prim = s.doc.model.meshes[key.first].primitives[key.second];
     const int slotsBefore = prim.influences;
-    paint::applyChanges(prim, changes, true);
-    touch(s.doc, key.first, key.second, changes, slotsBefore);
+    paint::applyChanges(prim, stroke.all(), true);
+    touch(s.doc, key.first, key.second, stroke.all(), slotsBefore);
   }
   stroke_.clear();
   weightsChanged(s);

@@ -146,7 +146,7 @@ class PaintSession {
   int axisSkin_ = -1, axisSet_ = -1;  // the skin the axis was detected for, and the axis set
   bool axisChosen_ = false;           // the user changed the axis for this model
   bool stroking_ = false;
-  std::map<std::pair<int, int>, std::vector<paint::VertexChange>> stroke_;
+  std::map<std::pair<int, int>, paint::StrokeChanges> stroke_;
   std::vector<glm::vec3> path_;
   float pathRadius_ = 0;
   std::string strokeJoint_;

@@ -35,6 +35,7 @@ void dropZeros(Influences& list) {
 Influences read(const Primitive& prim, size_t v) {
   Influences out;
   const int k = prim.influences;
+  out.reserve(k);  // one allocation, not one per growth
   for (int s = 0; s < k; ++s) {
     const uint16_t j = prim.joints[v * k + s];
     const float w = prim.weights[v * k + s];

@@ -120,4 +120,21 @@ void mergeChanges(std::vector<VertexChange>& into, const std::vector<VertexChang
              into.end());
 }
 
+void StrokeChanges::merge(std::vector<VertexChange>&& later) {
+  for (auto& c : later) {
+    auto [it, added] = at_.try_emplace(c.vertex, changes_.size());
+    if (added) changes_.push_back(std::move(c));
+    else changes_[it->second].after = std::move(c.after);
+  }
+}
+
+std::vector<VertexChange> StrokeChanges::take() {
+  std::vector<VertexChange> out = std::move(changes_);
+  changes_.clear();
+  at_.clear();
+  // A vertex painted and then painted back is no change at all.
+  out.erase(std::remove_if(out.begin(), out.end(), [](const VertexChange& c) { return c.after == c.before; }), out.end());
+  return out;
+}
+
 }  // namespace skin::paint

@@ -2,6 +2,7 @@
 // Whole-mesh weight operations (each becomes one undo step in the viewer and runs headless in
 // `skinlab weights`): normalize, prune small weights, limit influences, smooth, flood fill.
 // Each returns only the vertices it changes.
+#include <unordered_map>
 #include <vector>
 
 #include "core/paint/brush.h"
@@ -22,5 +23,21 @@ std::vector<VertexChange> floodFill(const Primitive& prim, const Topology& topol
 // Changes of several operations in a row on the same primitive, merged into one list (the first
 // `before`, the last `after`).
 void mergeChanges(std::vector<VertexChange>& into, const std::vector<VertexChange>& later);
+
+// The same, dab after dab of a stroke, at a cost that follows each dab rather than the stroke
+// so far: the index of each vertex's change is kept between merges, and changes that came back
+// to where they started are dropped once, when the stroke is taken.
+class StrokeChanges {
+ public:
+  void merge(std::vector<VertexChange>&& later);
+  // Everything merged so far, no-ops included (undoing them is harmless).
+  const std::vector<VertexChange>& all() const { return changes_; }
+  // The net changes, in order of each vertex's first change; the record is left empty.
+  std::vector<VertexChange> take();
+
+ private:
+  std::vector<VertexChange> changes_;
+  std::unordered_map<uint32_t, size_t> at_;
+};
 
 }  // namespace skin::paint
