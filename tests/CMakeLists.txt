@@ -145,11 +145,17 @@ add_test(NAME ui_source_changed
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/ui/source_changed)
 set_tests_properties(ui_source_changed PROPERTIES TIMEOUT 300)
 
+# An idle viewer uses < 2% of one core (it waits for events instead of redrawing).
+file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/ui/idle_cpu)
+add_test(NAME ui_idle_cpu COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/ui/idle_cpu.sh $<TARGET_FILE:skinlab> 10 2
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/ui/idle_cpu)
+set_tests_properties(ui_idle_cpu PROPERTIES TIMEOUT 300)
+
 # `xvfb-run -a` picks a free display by looking for lock files, which races when two start at
 # once: the window tests take turns.
 set_tests_properties(ui_candy_wrapper ui_shared_model ui_ik_and_files ui_file_browser ui_real_input
                      ui_layout_persists ui_paint ui_recovery ui_autoweights ui_grid_views ui_source_changed ui_sweep
-                     PROPERTIES RESOURCE_LOCK xvfb)
+                     ui_idle_cpu PROPERTIES RESOURCE_LOCK xvfb)
 
 # The WebP texture test encodes its image with libwebp itself.
 find_package(PkgConfig REQUIRED)

@@ -36,6 +36,7 @@ add_library(skin_app STATIC
   autosave.cpp
   autoweights_job.cpp
   method_data_job.cpp
+  comparison_job.cpp
   method_data.cpp
   gpu_mirror.cpp
   sweep_job.cpp

@@ -29,7 +29,7 @@ void pumpMethodData(ViewerState& s) {
   }
   // A stroke changes the weights every dab: the data is made once it ends.
   if (s.methodJob || s.painter->stroking() || s.methodData.wanted().empty()) return;
-  s.methodJob = std::make_shared<MethodDataJob>(std::make_shared<const Model>(s.doc.model), s.draws,
+  s.methodJob = std::make_shared<MethodDataJob>(sharedModel(s), s.draws,
                                                 s.methodData.wanted(), s.doc.changes.latest());
 }
 

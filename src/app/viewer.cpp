@@ -19,6 +19,8 @@
 #include <map>
 #include <sstream>
 
+#include <unistd.h>
+
 #include "app/actions.h"
 #include "app/binding.h"
 #include "app/sweeping.h"
@@ -70,6 +72,21 @@ std::string readText(const std::string& path, std::string& error) {
   return ss.str();
 }
 
+// The CPU time the whole process has used (every thread, Mesa's included), from /proc/self/stat;
+// negative where there is none.
+double processCpuSeconds() {
+  std::ifstream in("/proc/self/stat");
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const auto close = text.rfind(')');  // the command name may hold spaces and parentheses
+  if (close == std::string::npos) return -1;
+  std::istringstream fields(text.substr(close + 1));
+  std::string skip;
+  for (int field = 3; field < 14; ++field) fields >> skip;  // state ... cmajflt
+  unsigned long long utime = 0, stime = 0;
+  if (!(fields >> utime >> stime)) return -1;
+  return static_cast<double>(utime + stime) / static_cast<double>(sysconf(_SC_CLK_TCK));
+}
+
 class Viewer final : public ViewerHost {
  public:
   explicit Viewer(const ViewerOptions& o) : options_(o) {}
@@ -105,6 +122,10 @@ class Viewer final : public ViewerHost {
   ActionContext actionContext() { return {s_, ui_, this}; }
   void applyScriptInput();
   void updateTitle();
+  // A job is running on its thread (its progress shows, its result lands in a frame).
+  bool jobRunning() const;
+  // --measure-idle: starts once start-up settled; true when the time is up (printed).
+  bool measureIdle(bool settled);
 
   ViewerOptions options_;
   ViewerState s_;
@@ -130,7 +151,31 @@ class Viewer final : public ViewerHost {
   void autosaveIfDue(bool now);
   int letterAt_[512] = {};  // the letter a physical key gives in the user's layout (0: itself)  // a script that lets the devices through (tests driving X with xdotool)
   std::vector<double> frameTimes_;
+  double idleFrom_ = -1, idleCpuFrom_ = 0;  // --measure-idle: when it started, the CPU time then
 };
+
+bool Viewer::jobRunning() const {
+  return s_.painter->job() || s_.bindJob || s_.sweepJob || s_.methodJob || s_.comparisonJob;
+}
+
+bool Viewer::measureIdle(bool settled) {
+  if (options_.measureIdle <= 0) return false;
+  const double now = glfwGetTime();
+  // Start-up settles once its jobs are done; a viewer that never settles is measured anyway.
+  if (idleFrom_ < 0 && (settled || now > 30.0)) {
+    idleFrom_ = now;
+    idleCpuFrom_ = processCpuSeconds();
+  }
+  if (idleFrom_ < 0 || now - idleFrom_ < options_.measureIdle) return false;
+  const double cpu = processCpuSeconds();
+  if (cpu < 0 || idleCpuFrom_ < 0)
+    std::printf("idle cpu: unknown (no /proc/self/stat) over %.1f s\n", now - idleFrom_);
+  else
+    std::printf("idle cpu: %.2f%% of one core over %.1f s\n", 100.0 * (cpu - idleCpuFrom_) / (now - idleFrom_),
+                now - idleFrom_);
+  std::fflush(stdout);
+  return true;
+}
 
 bool Viewer::open(const std::string& path) {
   LoadedModel loaded;
@@ -278,6 +323,7 @@ int Viewer::run() {
       runAction(c, "quit");  // asks first about unsaved edits
     }
     if (quitNow_) break;
+    if (measureIdle(frameTimes_.size() > 30 && !jobRunning())) break;
     const auto now = std::chrono::steady_clock::now();
     const double seconds = std::chrono::duration<double>(now - last).count();
     last = now;

@@ -11,6 +11,9 @@ struct ViewerOptions {
   int width = 0, height = 0;  // 0: the size saved in the settings
   bool reportFrameTimes = false;  // print frame-time figures at exit
   float uiScale = 0;              // 0: the monitor's content scale (HiDPI); else this factor
+  // > 0: once start-up settles, sit idle this many seconds, print the process's CPU use over
+  // them ("idle cpu: X% of one core over S s") and quit (the idle-CPU test under Xvfb).
+  double measureIdle = 0;
 };
 
 // Runs until the window closes (or the script ends); the process exit code.

@@ -1,6 +1,7 @@
 #include "app/viewer_state.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <set>
@@ -101,7 +102,8 @@ void adoptModel(ViewerState& s, LoadedModel loaded, const std::string& path) {
   // A file with animations opens on its first one, paused at the start, as the sample viewer does.
   if (!s.doc.model.animations.empty()) setAnimation(s, 0);
   s.view.differenceScale = 0.01f * s.modelSize;
-  s.comparer = std::make_shared<const MethodComparer>(s.doc.model, s.draws);
+  // The comparer (rest volume, closedness: costly at a million vertices) is made by the first
+  // comparison job, on its thread.
   // Locks, envelopes and bone choices are by joint index: they belonged to the previous model.
   s.paint.rules.locked.clear();
   s.paint.envelopes.clear();
@@ -359,24 +361,96 @@ Status loadPoseFile(ViewerState& s, const std::string& path) {
   return Ok{};
 }
 
-void refreshComparison(ViewerState& s) {
-  // Mid-stroke the figures wait for the stroke to end (the rest volume depends on the weights).
+namespace {
+
+ComparisonRequest currentRequest(const ViewerState& s) {
   ComparisonRequest request{measuredMethods(s.view), s.view.differencePair, s.view.methodSettings};
   // Collapse and bulge at the selected joint; with none selected, where the most vertices blend.
   request.joint = std::binary_search(s.joints.begin(), s.joints.end(), s.selected) ? s.selected : -1;
-  const bool current = s.comparisonSeen != 0 && !s.doc.changes.since(Change::Pose, s.comparisonSeen) &&
-                       !s.doc.changes.since(Change::Weights, s.comparisonSeen) &&
-                       s.comparison.methods == request.methods && s.comparedPair == request.difference &&
-                       s.comparedSettings == request.settings && s.comparedJoint == request.joint &&
-                       s.comparedMethodData == s.methodData.generation();
-  if (current || s.painter->stroking()) return;
-  if (!s.comparer) s.comparer = std::make_shared<const MethodComparer>(s.doc.model, s.draws);
-  s.comparison = s.comparer->compare(s.doc.model, s.draws, s.doc.pose, request, &s.methodData);
-  s.comparisonSeen = s.doc.changes.latest();
-  s.comparedPair = request.difference;
-  s.comparedSettings = request.settings;
-  s.comparedMethodData = s.methodData.generation();
-  s.comparedJoint = request.joint;
+  return request;
+}
+
+// Whether figures measured for `k` are those of the document now.
+bool isCurrent(const ViewerState& s, const ComparisonJob::Key& k, const ComparisonRequest& request) {
+  return k.serial != 0 && !s.doc.changes.since(Change::Pose, k.serial) &&
+         !s.doc.changes.since(Change::Weights, k.serial) && !s.doc.changes.since(Change::Model, k.serial) &&
+         sameRequest(k.request, request) && k.methodData == s.methodData.generation();
+}
+
+bool sameKey(const ComparisonJob::Key& a, const ComparisonJob::Key& b) {
+  return a.serial == b.serial && a.methodData == b.methodData && sameRequest(a.request, b.request);
+}
+
+double steadySeconds() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+// A finished job's figures become the ones shown, even when the pose moved on meanwhile: newer
+// than what was shown, and marked stale until the next job measures the newest request.
+void landComparison(ViewerState& s, double now) {
+  auto job = std::move(s.comparisonJob);
+  const uint64_t serial = job->key().serial;
+  // Another mesh (a binding, its undo): the figures are per vertex of the old one.
+  if (job->cancelled() || s.doc.changes.since(Change::Model, serial)) return;
+  s.comparison = job->takeResult();
+  s.comparisonKey = job->key();
+  s.comparisonSeconds = job->seconds();
+  s.comparisonLandedAt = now;
+  // The comparer it made measured the weights of its copy: kept while they still hold.
+  if (!s.comparer && !s.doc.changes.since(Change::Weights, serial)) s.comparer = job->comparer();
+  // What it lacked of the methods' precomputations is asked of the viewer's cache, which the
+  // method-data job fills (deferred; a cache that is not makes it here, as before).
+  for (const auto& r : job->wanted())
+    if (r.draw < s.draws.size()) s.methodData.get(r.method, s.doc.model, s.draws, r.draw, r.values);
+}
+
+void startComparison(ViewerState& s, const ComparisonJob::Key& key) {
+  ComparisonJob::Input in;
+  in.model = sharedModel(s);
+  in.draws = s.draws;
+  in.pose = s.doc.pose;
+  in.comparer = s.comparer;  // null after a weight edit: the job makes one for its copy
+  in.methodData = s.methodData;  // shares the data, copies the map
+  in.key = key;
+  s.comparisonJob = std::make_shared<ComparisonJob>(std::move(in));
+}
+
+}  // namespace
+
+std::shared_ptr<const Model> sharedModel(ViewerState& s) {
+  if (!s.modelSnapshot || s.doc.changes.since(Change::Weights, s.modelSnapshotSeen) ||
+      s.doc.changes.since(Change::Model, s.modelSnapshotSeen)) {
+    s.modelSnapshot = std::make_shared<const Model>(s.doc.model);
+    s.modelSnapshotSeen = s.doc.changes.latest();
+  }
+  return s.modelSnapshot;
+}
+
+bool comparisonCurrent(const ViewerState& s) { return isCurrent(s, s.comparisonKey, currentRequest(s)); }
+
+void refreshComparison(ViewerState& s, bool wait) {
+  const ComparisonRequest request = currentRequest(s);
+  const ComparisonJob::Key key{s.doc.changes.latest(), request, s.methodData.generation()};
+  const double now = steadySeconds();
+  if (!sameKey(key, s.comparisonAsked)) {
+    s.comparisonAsked = key;
+    s.comparisonAskedAt = now;
+  }
+  // A job on another mesh would hand back figures that fit none of its vertices.
+  if (s.comparisonJob && s.doc.changes.since(Change::Model, s.comparisonJob->key().serial)) s.comparisonJob->cancel();
+  // Landing a result can ask for precomputations (a cache that is not deferred makes them at
+  // once, which changes the request): a few rounds at most.
+  for (int round = 0; round < 4; ++round) {
+    if (s.comparisonJob && wait) s.comparisonJob->wait();
+    if (s.comparisonJob && s.comparisonJob->done()) landComparison(s, now);
+    const ComparisonRequest asked = currentRequest(s);
+    if (isCurrent(s, s.comparisonKey, asked) || s.comparisonJob || s.painter->stroking()) return;
+    const bool settled = now - s.comparisonAskedAt >= kComparisonSettleSeconds;
+    const bool tooStale = now - s.comparisonLandedAt >= kComparisonStaleSeconds;
+    if (!wait && !settled && !tooStale) return;
+    startComparison(s, {s.doc.changes.latest(), asked, s.methodData.generation()});
+    if (!wait) return;
+  }
 }
 
 float differenceScale(const ViewerState& s) {

@@ -11,6 +11,7 @@
 
 #include "app/animation_player.h"
 #include "app/bind_job.h"
+#include "app/comparison_job.h"
 #include "app/joint_drag.h"
 #include "app/method_data_job.h"
 #include "app/motion_import.h"
@@ -104,18 +105,25 @@ struct ModelState {
   bool scrubbing = false;      // the timeline is held: playback waits
   bool editedSinceSample = false;  // a pose edit since then, which a time change would replace
 
-  // The comparison follows the document's changes (doc.changes) and the methods asked for.
+  // The model as of a change serial, shared read-only with the jobs that read it (comparison,
+  // precomputations): copied again only after its weights or structure changed (sharedModel).
+  std::shared_ptr<const Model> modelSnapshot;
+  uint64_t modelSnapshotSeen = 0;
+
+  // The comparison follows the document's changes (doc.changes) and the methods asked for. It is
+  // measured off the UI thread (app/comparison_job.h): `comparison` holds the last figures, for
+  // `comparisonKey`; while that is not the current request they are shown as stale.
   std::shared_ptr<const MethodComparer> comparer;
   MethodComparison comparison;
-  uint64_t comparisonSeen = 0;  // doc.changes.latest() when it was measured
-  std::pair<Method, Method> comparedPair{Method::Lbs, Method::Dqs};
-  MethodSettings comparedSettings;
-  int comparedJoint = -1;      // the joint asked for (-1: the comparer's default)
+  ComparisonJob::Key comparisonKey;          // what `comparison` measured (serial 0: nothing yet)
+  std::shared_ptr<ComparisonJob> comparisonJob;  // measuring the newest request
+  double comparisonSeconds = 0;              // how long the last one took on its thread
+  ComparisonJob::Key comparisonAsked;        // the request seen last, and since when
+  double comparisonAskedAt = 0, comparisonLandedAt = 0;  // seconds on the steady clock
   MethodDataCache methodData;  // the methods' precomputations for this model and its weights
   std::shared_ptr<MethodDataJob> methodJob;  // making what methodData lacks (app/method_data.h)
   double methodDataSeconds = 0;              // how long the last job took
   std::map<std::string, std::string> methodDataNotes;  // per method id: its data's summary
-  uint64_t comparedMethodData = 0;           // methodData.generation() the comparison used
 
   // Weight painting on this model.
   std::shared_ptr<PaintSession> painter = std::make_shared<PaintSession>();
@@ -238,9 +246,19 @@ void evaluateAnimation(ViewerState& s);
 Status savePoseFile(ViewerState& s, const std::string& path, bool overwrite);
 Status loadPoseFile(ViewerState& s, const std::string& path);
 
-// The comparison of the methods shown for the current pose (recomputed only when the pose or
-// the methods changed).
-void refreshComparison(ViewerState& s);
+// The comparison of the methods shown for the current pose, remeasured only when the pose, the
+// weights, the methods or their data changed. Off the UI thread: a call lands a finished job and
+// starts one for the newest request once the pose settles (no change for
+// kComparisonSettleSeconds, or the figures have been stale for kComparisonStaleSeconds: a long
+// drag still updates them), one job at a time. `wait`: returns with the figures current (tests,
+// scripts, the command line). Mid-stroke nothing starts (the figures wait for the stroke's end).
+void refreshComparison(ViewerState& s, bool wait = false);
+constexpr double kComparisonSettleSeconds = 0.1;
+constexpr double kComparisonStaleSeconds = 0.25;
+// Whether s.comparison measured the current pose, weights, methods and data.
+bool comparisonCurrent(const ViewerState& s);
+// The model shared with jobs (ModelState::modelSnapshot), copied when it is out of date.
+std::shared_ptr<const Model> sharedModel(ViewerState& s);
 float differenceScale(const ViewerState& s);
 
 // Whether the pose differs from the rest pose anywhere.

@@ -12,12 +12,16 @@ namespace skin::cli {
 
 static const char* kViewHelp =
     "usage: skinlab [view] [MODEL] [--script FILE] [--size WxH] [--ui-scale S] [--report-frame-times]\n"
+    "                     [--measure-idle SECONDS]\n"
     "  Opens the viewer: MODEL (.gltf, .glb or .vrm), or the built-in candy-wrapper rig.\n"
     "  --script FILE          run a script of input events and commands, then quit\n"
     "                         (exit 1 when an expectation fails; see src/app/script.h)\n"
     "  --size WxH             window size (default: the last one used)\n"
     "  --ui-scale S           UI scale, 1 to 4 (default: the monitor's content scale)\n"
-    "  --report-frame-times   print frame-time figures at exit\n";
+    "  --report-frame-times   print frame-time figures at exit (mean, median, 95th percentile,\n"
+    "                         longest: the time each frame's work took, swap included)\n"
+    "  --measure-idle SECONDS once start-up settles, stay idle SECONDS, print the CPU the\n"
+    "                         process used meanwhile (\"idle cpu: X% of one core over S s\"), quit\n";
 
 namespace {
 // The script commands and states, from the viewer's action and query tables.
@@ -42,7 +46,7 @@ int runView(int argc, char** argv, int first) {
   std::string error;
   auto args = parseArgs(argc, argv, first,
                         {{"--script", true, "FILE"}, {"--size", true, "WxH"}, {"--ui-scale", true, "S"},
-                         {"--report-frame-times", false, ""}},
+                         {"--report-frame-times", false, ""}, {"--measure-idle", true, "SECONDS"}},
                         error);
   if (!args) {
     std::cerr << "skinlab: " << error << "\n" << kViewHelp;
@@ -68,6 +72,14 @@ int runView(int argc, char** argv, int first) {
     o.uiScale = std::strtof(scale->c_str(), &end);
     if (scale->empty() || *end != 0 || !(o.uiScale >= 1.0f && o.uiScale <= 4.0f)) {
       std::cerr << "skinlab: --ui-scale needs a number from 1 to 4\n";
+      return 2;
+    }
+  }
+  if (auto idle = args->get("--measure-idle")) {
+    char* end = nullptr;
+    o.measureIdle = std::strtod(idle->c_str(), &end);
+    if (idle->empty() || *end != 0 || !(o.measureIdle > 0 && o.measureIdle <= 3600)) {
+      std::cerr << "skinlab: --measure-idle needs seconds, more than 0 and at most 3600\n";
       return 2;
     }
   }

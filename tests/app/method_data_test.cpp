@@ -141,11 +141,11 @@ TEST(MethodData, TheComparisonFollowsTheDataThatLands) {
   s.view.methods[1] = seen();
   s.view.viewportCount = 2;
   app::pumpMethodData(s);
-  app::refreshComparison(s);
-  const uint64_t first = s.comparedMethodData;
+  app::refreshComparison(s, true);
+  const uint64_t first = s.comparisonKey.methodData;
   ASSERT_TRUE(app::waitForMethodData(s, 20));
-  app::refreshComparison(s);
-  EXPECT_NE(s.comparedMethodData, first);  // measured again once the data was there
+  app::refreshComparison(s, true);
+  EXPECT_NE(s.comparisonKey.methodData, first);  // measured again once the data was there
 }
 
 }  // namespace

@@ -44,7 +44,7 @@ class NullBackend {
     auto v = app::ui::drawPanels(s, ui);
     app::handleViewportMouse(s, v);
     app::handleShortcuts(s, ui);
-    if (s.comparisonWanted) app::refreshComparison(s);
+    if (s.comparisonWanted) app::refreshComparison(s, true);
     ImGui::Render();
     EXPECT_GT(ImGui::GetDrawData()->CmdListsCount, 0);
     // Key presses last one frame, like the script runner's.

@@ -280,14 +280,14 @@ TEST(ViewerState, PoseFilesRoundTripAndNeverOverwriteUnasked) {
 TEST(ViewerState, ComparisonFollowsThePose) {
   app::ViewerState s = candy();
   app::setAnimation(s, -1);
-  app::refreshComparison(s);
+  app::refreshComparison(s, true);
   EXPECT_TRUE(s.comparison.closed);
   EXPECT_LT(s.comparison.largest, 1e-5f);
   EXPECT_GE(app::differenceScale(s), 1e-3f * s.modelSize);  // floor: the rest pose stays blue
   Pose p = s.doc.pose;
   setRotation(p, app::findNode(s, "Tip"), turn(180));
   app::applyPose(s, "twist", p);
-  app::refreshComparison(s);
+  app::refreshComparison(s, true);
   EXPECT_GT(s.comparison.largest, 0.1f);  // the candy wrapper: LBS collapses, DQS does not
   EXPECT_LT(s.comparison.volumeOf(Method::Lbs) / s.comparison.restVolume, s.comparison.volumeOf(Method::Dqs) / s.comparison.restVolume);
   EXPECT_FLOAT_EQ(app::differenceScale(s), s.comparison.largest);

@@ -213,7 +213,7 @@ TEST(ThirdMethod, ThePanelOffersItAndAClickPicksIt) {
   auto frame = [&] {
     ImGui::NewFrame();
     app::ui::drawPanels(s, ui);
-    if (s.comparisonWanted) app::refreshComparison(s);
+    if (s.comparisonWanted) app::refreshComparison(s, true);
     ImGui::Render();
   };
   auto click = [&](const std::string& widget) {

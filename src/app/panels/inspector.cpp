@@ -144,6 +144,10 @@ bool methodCombo(UiState& ui, const char* label, const std::string& widget, Meth
 
 }  // namespace
 
+namespace {
+void compareFigures(const ViewerState& s, const MethodComparison& c);
+}  // namespace
+
 void compareSection(ViewerState& s, UiState& ui) {
   const float em = ImGui::GetFontSize() / 13.0f;
   // The layouts first, so choosing one never moves the buttons themselves.
@@ -187,6 +191,28 @@ void compareSection(ViewerState& s, UiState& ui) {
     ImGui::TextWrapped("This model has no skinned mesh: every method draws the same.");
     return;
   }
+  // Measured off the UI thread (app/comparison_job.h): until the figures of this pose land, the
+  // last ones stay, greyed, under a mark (never blank: the rows would jump).
+  const bool current = comparisonCurrent(s);
+  const bool none = s.comparisonKey.serial == 0;
+  if (!current) {
+    ImGui::TextDisabled(none ? "(measuring...)" : "(updating...)");
+    rememberWidget(ui, "compare-updating");
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip("The figures below are for an earlier pose or choice: new ones are being measured.");
+  } else {
+    ImGui::TextDisabled("(measured in %.1f ms)", 1000.0 * s.comparisonSeconds);
+  }
+  if (none) return;  // the first figures of this model: nothing to show yet
+  if (!current) ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyle().Colors[ImGuiCol_TextDisabled]);
+  compareFigures(s, c);
+  if (!current) ImGui::PopStyleColor();
+}
+
+namespace {
+
+// The figures of one comparison (the panel greys them while they are stale).
+void compareFigures(const ViewerState& s, const MethodComparison& c) {
   const auto& pair = s.view.differencePair;
   ImGui::Text("Largest %s-%s distance", pair.first->shortName.c_str(), pair.second->shortName.c_str());
   ImGui::Text("  %.5g units (%.3g%% of the model)", c.largest, 100.0 * c.largest / std::max(c.modelSize, 1e-12f));
@@ -223,6 +249,8 @@ void compareSection(ViewerState& s, UiState& ui) {
                       c.largestBetween[i][j], 100.0 * c.largestBetween[i][j] / std::max(c.modelSize, 1e-12f));
   }
 }
+
+}  // namespace
 
 void viewSection(ViewerState& s, UiState& ui) {
   ImGui::SliderFloat("Exposure", &s.view.exposure, 0.1f, 4.0f, "%.2f", ImGuiSliderFlags_Logarithmic);

@@ -17,8 +17,10 @@ void statusBar(ViewerState& s, glm::vec2 pos, glm::vec2 size) {
     for (Method m : shownMethods(s.view)) method += (method.empty() ? "" : " | ") + m->shortName;
     if (s.view.difference)
       method += ", difference " + s.view.differencePair.first->shortName + "-" + s.view.differencePair.second->shortName;
-    ImGui::Text("%s   %zu vertices   %zu joints   %s   %.1f ms (%.0f fps)%s", s.displayName.c_str(), s.vertexCount,
-                s.joints.size(), method.c_str(), s.frameMs, s.frameMs > 0 ? 1000.0f / s.frameMs : 0.0f,
+    // The frame's work, not a rate: the viewer draws on demand, so frames per second would
+    // count the waits between them.
+    ImGui::Text("%s   %zu vertices   %zu joints   %s   frame %.1f ms%s", s.displayName.c_str(), s.vertexCount,
+                s.joints.size(), method.c_str(), s.frameMs,
                 s.weightsModified ? "   weights edited" : s.poseEditsUnsaved ? "   pose edited" : "");
     if (!s.autosaveNote.empty() && s.weightsModified) {
       ImGui::SameLine();
