@@ -49,8 +49,29 @@ namespace {
 
 std::vector<std::string> g_dropped;  // files dropped on the window since the last frame
 
+// Input and window events since the loop last looked: the viewer draws only after one (or while
+// something moves on its own), so every callback counts. Those ImGui's backend installs too are
+// set before it, which chains to them.
+unsigned g_events = 0;
+
 void onDrop(GLFWwindow*, int count, const char** paths) {
+  ++g_events;
   for (int i = 0; i < count; ++i) g_dropped.emplace_back(paths[i]);
+}
+
+void countEvents(GLFWwindow* w) {
+  glfwSetCursorPosCallback(w, [](GLFWwindow*, double, double) { ++g_events; });
+  glfwSetMouseButtonCallback(w, [](GLFWwindow*, int, int, int) { ++g_events; });
+  glfwSetScrollCallback(w, [](GLFWwindow*, double, double) { ++g_events; });
+  glfwSetCharCallback(w, [](GLFWwindow*, unsigned) { ++g_events; });
+  glfwSetWindowFocusCallback(w, [](GLFWwindow*, int) { ++g_events; });
+  glfwSetCursorEnterCallback(w, [](GLFWwindow*, int) { ++g_events; });
+  glfwSetWindowSizeCallback(w, [](GLFWwindow*, int, int) { ++g_events; });
+  glfwSetFramebufferSizeCallback(w, [](GLFWwindow*, int, int) { ++g_events; });
+  glfwSetWindowRefreshCallback(w, [](GLFWwindow*) { ++g_events; });
+  glfwSetWindowIconifyCallback(w, [](GLFWwindow*, int) { ++g_events; });
+  glfwSetWindowMaximizeCallback(w, [](GLFWwindow*, int) { ++g_events; });
+  glfwSetWindowContentScaleCallback(w, [](GLFWwindow*, float, float) { ++g_events; });
 }
 
 // Letter keys as pressed at their physical places (GLFW's codes follow the US layout); the frame
@@ -58,6 +79,7 @@ void onDrop(GLFWwindow*, int count, const char** paths) {
 // a QWERTZ or AZERTY keyboard too. ImGui's backend chains to this callback.
 bool g_letterDown[26] = {};
 void onKey(GLFWwindow*, int key, int, int action, int) {
+  ++g_events;
   if (key >= GLFW_KEY_A && key <= GLFW_KEY_Z) g_letterDown[key - GLFW_KEY_A] = action != GLFW_RELEASE;
 }
 
@@ -124,6 +146,10 @@ class Viewer final : public ViewerHost {
   void updateTitle();
   // A job is running on its thread (its progress shows, its result lands in a frame).
   bool jobRunning() const;
+  // How often frames are needed without input: every frame (0) while the clip plays, a few a
+  // second while a job runs or the comparison waits to start (they are polled, their progress
+  // shows), twice a second for the text caret; negative: none until an event.
+  double redrawEvery() const;
   // --measure-idle: starts once start-up settled; true when the time is up (printed).
   bool measureIdle(bool settled);
 
@@ -156,6 +182,15 @@ class Viewer final : public ViewerHost {
 
 bool Viewer::jobRunning() const {
   return s_.painter->job() || s_.bindJob || s_.sweepJob || s_.methodJob || s_.comparisonJob;
+}
+
+double Viewer::redrawEvery() const {
+  if (s_.player.playing() && !s_.scrubbing) return 0;
+  const bool comparisonPending = (s_.comparisonWanted || s_.view.difference) && !comparisonCurrent(s_) &&
+                                 !s_.painter->stroking();
+  if (jobRunning() || comparisonPending) return 1.0 / 30;
+  if (ImGui::GetCurrentContext() && ImGui::GetIO().WantTextInput) return 0.5;
+  return -1;
 }
 
 bool Viewer::measureIdle(bool settled) {
@@ -272,6 +307,7 @@ int Viewer::run() {
   glfwSwapInterval(script_ ? 0 : 1);
   glfwSetDropCallback(window_, onDrop);
   glfwSetKeyCallback(window_, onKey);  // before ImGui's backend, which calls it first
+  countEvents(window_);
   for (int k = GLFW_KEY_A; k <= GLFW_KEY_Z; ++k) {
     const char* name = glfwGetKeyName(k, 0);
     letterAt_[k] = name && name[0] >= 'a' && name[0] <= 'z' && name[1] == 0 ? keys::letter(name[0]) : k;
@@ -313,24 +349,55 @@ int Viewer::run() {
     if (script_) return 1;
   }
 
+  // Redraw on demand: a frame after each event (and a few more, so ImGui settles: hover, popups
+  // placed the frame after they open), every frame while the clip plays, a few a second while a
+  // job runs; otherwise the loop sleeps in glfwWaitEvents and neither the GPU nor the CPU skinning
+  // runs. Scripted runs draw every frame, as their frame counts assume.
+  constexpr int kSettleFrames = 3;
+  int settle = kSettleFrames;
+  unsigned seenEvents = g_events;
   auto last = std::chrono::steady_clock::now();
+  bool playedLastFrame = false;
   int exitCode = 0;
   while (true) {
-    glfwPollEvents();
+    if (const double every = redrawEvery(); script_ || settle > 0 || every == 0) {
+      glfwPollEvents();
+    } else {
+      // Woken by an event, the next frame a job needs, an autosave or the end of --measure-idle
+      // (5 s at most: a wake that finds nothing to do costs nothing).
+      const double now = glfwGetTime();
+      double timeout = every > 0 ? every : 5.0;
+      if (s_.weightsModified) timeout = std::min(timeout, std::max(lastAutosave_ + 60.0 - now, 0.05));
+      if (idleFrom_ >= 0) timeout = std::min(timeout, std::max(idleFrom_ + options_.measureIdle - now, 0.0));
+      glfwWaitEventsTimeout(timeout);
+    }
+    if (g_events != seenEvents) {
+      seenEvents = g_events;
+      settle = kSettleFrames;
+    }
     if (glfwWindowShouldClose(window_)) {
       glfwSetWindowShouldClose(window_, GLFW_FALSE);
       ActionContext c = actionContext();
       runAction(c, "quit");  // asks first about unsaved edits
     }
     if (quitNow_) break;
-    if (measureIdle(frameTimes_.size() > 30 && !jobRunning())) break;
-    const auto now = std::chrono::steady_clock::now();
-    const double seconds = std::chrono::duration<double>(now - last).count();
-    last = now;
-    frameTimes_.push_back(seconds);
-    s_.frameMs = static_cast<float>(s_.frameMs <= 0 ? seconds * 1000 : 0.9 * s_.frameMs + 0.1 * seconds * 1000);
+    const bool still = settle == 0 && redrawEvery() < 0;
+    if (measureIdle(!frameTimes_.empty() && still)) break;
+    const bool autosaveDue = s_.weightsModified && glfwGetTime() - lastAutosave_ >= 60.0;
+    if (!script_ && still && !autosaveDue) continue;  // nothing to draw: wait again
+    const auto start = std::chrono::steady_clock::now();
+    double seconds = std::chrono::duration<double>(start - last).count();
+    last = start;
+    // After a wait the clip starts from where it was, not a jump by the idle time.
+    if (!playedLastFrame) seconds = std::min(seconds, 1.0 / 60);
     // Scripted runs advance animation by a fixed step, so they are the same on any machine.
     frame(script_ ? 1.0f / 60.0f : static_cast<float>(std::min(seconds, 0.25)));
+    // The frame's work (panels, skinning, drawing, the swap), not the wait before it.
+    const double work = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    frameTimes_.push_back(work);
+    s_.frameMs = static_cast<float>(s_.frameMs <= 0 ? work * 1000 : 0.9 * s_.frameMs + 0.1 * work * 1000);
+    playedLastFrame = s_.player.playing();
+    if (settle > 0) --settle;
     if (script_ && script_->finished()) break;
   }
   if (script_ && script_->failed()) {
@@ -343,8 +410,10 @@ int Viewer::run() {
     std::sort(t.begin(), t.end());
     double sum = 0;
     for (double x : t) sum += x;
-    std::printf("viewer: %zu frames, mean %.2f ms, median %.2f ms, 95th percentile %.2f ms\n", t.size(),
-                1000 * sum / t.size(), 1000 * t[t.size() / 2], 1000 * t[t.size() * 95 / 100]);
+    // The longest frame: how long the UI was unresponsive at worst (issue 14: at most 50 ms).
+    std::printf("viewer: %zu frames, mean %.2f ms, median %.2f ms, 95th percentile %.2f ms, longest %.2f ms\n",
+                t.size(), 1000 * sum / t.size(), 1000 * t[t.size() / 2], 1000 * t[t.size() * 95 / 100],
+                1000 * t.back());
   }
   if (!script_) saveSettings();
   gpu_.reset();

@@ -110,7 +110,7 @@ TEST(ComparisonJob, ANewerPoseReplacesTheRunningJobsFigures) {
   twist(s, 170);
   app::refreshComparison(s);
   ASSERT_NE(s.comparisonJob, nullptr);
-  const ComparisonJob* first = s.comparisonJob.get();
+  const app::ComparisonJob* first = s.comparisonJob.get();
   const uint64_t firstSerial = s.comparisonJob->key().serial;
   // Newer poses while it runs: no second job alongside, the newest one is measured next.
   twist(s, 120);
