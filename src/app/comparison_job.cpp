@@ -5,7 +5,9 @@
 namespace skin::app {
 
 ComparisonJob::ComparisonJob(Input input) : input_(std::move(input)) {
-  input_.methodData.setDeferred(true);
+  // The viewer's cache is deferred (its method-data job makes what is missing, and a method
+  // without its data draws as LBS meanwhile); one that is not (tests) makes it here, on this
+  // job's thread, into the copy.
   input_.methodData.clearWanted();  // the viewer's own requests are its own; these are the job's
   thread_ = std::thread([this] { run(); });
 }

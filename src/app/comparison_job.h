@@ -31,7 +31,7 @@ class ComparisonJob {
     std::vector<SkinnedDraw> draws;
     Pose pose;
     std::shared_ptr<const MethodComparer> comparer;  // null: made on the job's thread
-    MethodDataCache methodData;                      // a copy; deferred, so nothing is made here
+    MethodDataCache methodData;                      // a copy (the viewer's is deferred: nothing made here)
     Key key;
   };
   explicit ComparisonJob(Input input);
