@@ -7,9 +7,14 @@ namespace skin::paint {
 namespace {
 
 void sortLargestFirst(Influences& list) {
-  std::stable_sort(list.begin(), list.end(), [](const Influence& a, const Influence& b) {
+  // Insertion sort: a vertex has a handful of influences, and std::stable_sort would allocate a
+  // buffer for every one of a dab's vertices. The order is total (weight, then joint), so any
+  // correct sort gives the same list.
+  auto before = [](const Influence& a, const Influence& b) {
     return a.weight != b.weight ? a.weight > b.weight : a.joint < b.joint;
-  });
+  };
+  for (size_t i = 1; i < list.size(); ++i)
+    for (size_t j = i; j > 0 && before(list[j], list[j - 1]); --j) std::swap(list[j], list[j - 1]);
 }
 
 bool isLocked(const Rules& r, uint16_t joint) { return r.locked.count(joint) > 0; }
