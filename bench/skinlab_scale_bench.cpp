@@ -12,8 +12,10 @@
 //   frame         one 1280x800 frame as the viewer draws it (joint upload, 4x MSAA target, copy to
 //                 the window's framebuffer), glFinish; frame_nomsaa the same with 1 sample
 //   pick          PaintSession::pick at the middle of the view, the posed surface ready
+//   refit, lbs    the triangle tree refitted to a pose; one LBS pass over the mesh (one thread each)
 //   dab40/dab200  one dab (pick, radiusAt, dab, the upload of doc.touched, glFinish) with a 40 or 200
 //                 pixel brush at low strength; counter vertices_per_dab
+//   dab_fixed     a dab with a world radius holding about the same number of vertices at each size
 //   stroke20      20 dabs along an 80-pixel path and endStroke (the undo record), timed; the undo
 //                 that restores the weights for the next iteration is not timed
 //   compare       a pose change, then MethodComparer::compare with LBS and DQS measured (the
@@ -26,6 +28,7 @@
 
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -37,6 +40,7 @@
 #include "core/gltf/export.h"
 #include "core/gltf/import.h"
 #include "core/rig/large_rig.h"
+#include "core/mesh/triangle_bvh.h"
 #include "core/rig/pose.h"
 #include "core/skinning/compare.h"
 #include "core/skinning/palette.h"
@@ -305,6 +309,41 @@ void Memcpy(benchmark::State& state, Fixture& f) {
   state.SetBytesProcessed(static_cast<int64_t>(state.iterations()) * static_cast<int64_t>(a.size()));
 }
 
+// The posed surface's triangle tree refitted to a new pose, beside one LBS pass over the same
+// mesh (one thread each): the bound is refit <= LBS.
+void Refit(benchmark::State& state, Fixture& f) {
+  const auto draws = skinnedDraws(f.s.doc.model);
+  const auto posed = deformDraws(f.s.doc.model, draws, f.s.doc.pose, {Method::Lbs, Kernel::Fast, 1});
+  const Primitive& prim = f.s.doc.model.meshes[f.s.doc.model.nodes[draws[0].node].mesh].primitives[draws[0].primitive];
+  TriangleBvh tree = TriangleBvh::fromIndexList(posed[0].positions, prim.triangles());
+  for (auto _ : state) {
+    tree.refit(posed[0].positions, 1);
+    benchmark::ClobberMemory();
+  }
+}
+
+void Lbs(benchmark::State& state, Fixture& f) {
+  const auto draws = skinnedDraws(f.s.doc.model);
+  for (auto _ : state)
+    benchmark::DoNotOptimize(deformDraws(f.s.doc.model, draws, f.s.doc.pose, {Method::Lbs, Kernel::Fast, 1}));
+}
+
+// A dab whose footprint holds the same number of vertices at every size (a world-space radius
+// shrinking with the square root of the vertex count): its cost should then stay flat.
+void DabFixedFootprint(benchmark::State& state, Fixture& f) {
+  prepareBrush(f, 40);
+  f.s.paint.worldRadius = true;
+  f.s.paint.radiusUnits = 0.06f * std::sqrt(10000.0f / static_cast<float>(f.s.vertexCount));
+  const render::Camera cam = f.camera();
+  size_t touched = 0;
+  for (auto _ : state) touched += dabAt(f, cam, f.size * 0.5f);
+  f.s.painter->endStroke(f.s);
+  app::undo(f.s);
+  f.s.paint.worldRadius = false;
+  state.counters["vertices_per_dab"] = static_cast<double>(touched) / static_cast<double>(state.iterations());
+  if (touched == 0) state.SkipWithError("the dabs touched nothing");
+}
+
 using Operation = void (*)(benchmark::State&, Fixture&);
 
 struct Row {
@@ -319,8 +358,11 @@ const Row kRows[] = {
     {"frame", [](benchmark::State& s, Fixture& f) { Frame(s, f, 4); }},
     {"frame_nomsaa", [](benchmark::State& s, Fixture& f) { Frame(s, f, 1); }},
     {"pick", Pick},
+    {"refit", Refit},
+    {"lbs", Lbs},
     {"dab40", [](benchmark::State& s, Fixture& f) { Dab(s, f, 40); }},
     {"dab200", [](benchmark::State& s, Fixture& f) { Dab(s, f, 200); }},
+    {"dab_fixed", DabFixedFootprint},
     {"stroke20", Stroke},
     {"compare", Compare},
     {"heat", Heat},
