@@ -333,7 +333,7 @@ void Lbs(benchmark::State& state, Fixture& f) {
 void DabFixedFootprint(benchmark::State& state, Fixture& f) {
   prepareBrush(f, 40);
   f.s.paint.worldRadius = true;
-  f.s.paint.radiusUnits = 0.06f * std::sqrt(10000.0f / static_cast<float>(f.s.vertexCount));
+  f.s.paint.radiusUnits = 0.15f * std::sqrt(10000.0f / static_cast<float>(f.s.vertexCount));
   const render::Camera cam = f.camera();
   size_t touched = 0;
   for (auto _ : state) touched += dabAt(f, cam, f.size * 0.5f);

@@ -10,7 +10,11 @@
 namespace skin {
 namespace {
 
-constexpr uint32_t kLeafSize = 4;
+// Triangles per leaf. Measured on the large rig (bench/skinlab_scale_bench, refit beside one LBS
+// pass at 1M vertices): 4 made the refit 1.8x an LBS pass, 8 1.1x, 16 0.84x, since a leaf's
+// distinct vertices repeat less between leaves and there are fewer nodes; a pick stays under a
+// microsecond.
+constexpr uint32_t kLeafSize = 16;
 
 glm::vec3 inverseDirection(const glm::vec3& d, float tiny) {
   return {1.0f / (std::abs(d.x) > tiny ? d.x : tiny), 1.0f / (std::abs(d.y) > tiny ? d.y : tiny),
