@@ -18,6 +18,7 @@ target_link_libraries(skin_imgui_backends PUBLIC PkgConfig::IMGUI glfw ${CMAKE_D
 target_compile_options(skin_imgui_backends PRIVATE -w -fno-sanitize=all)
 
 add_library(skin_app STATIC
+  frame_stats.cpp
   orbit_controller.cpp
   script_runner.cpp
   joint_picking.cpp
@@ -71,5 +72,5 @@ add_library(skin_app STATIC
 target_link_libraries(skin_app PUBLIC skin_render skin_app_formats PkgConfig::IMGUI PRIVATE nlohmann_json::nlohmann_json)
 
 # The window and its frame loop: GLFW and ImGui's backends.
-add_library(skin_viewer STATIC viewer.cpp)
+add_library(skin_viewer STATIC viewer.cpp window_events.cpp)
 target_link_libraries(skin_viewer PUBLIC skin_app PRIVATE skin_imgui_backends glfw)

@@ -23,6 +23,8 @@
 
 #include "app/actions.h"
 #include "app/binding.h"
+#include "app/frame_stats.h"
+#include "app/window_events.h"
 #include "app/sweeping.h"
 #include "app/autosave.h"
 #include "app/draw_settings.h"
@@ -47,42 +49,6 @@ static_assert(keys::kEscape == GLFW_KEY_ESCAPE && keys::kSpace == GLFW_KEY_SPACE
 
 namespace {
 
-std::vector<std::string> g_dropped;  // files dropped on the window since the last frame
-
-// Input and window events since the loop last looked: the viewer draws only after one (or while
-// something moves on its own), so every callback counts. Those ImGui's backend installs too are
-// set before it, which chains to them.
-unsigned g_events = 0;
-
-void onDrop(GLFWwindow*, int count, const char** paths) {
-  ++g_events;
-  for (int i = 0; i < count; ++i) g_dropped.emplace_back(paths[i]);
-}
-
-void countEvents(GLFWwindow* w) {
-  glfwSetCursorPosCallback(w, [](GLFWwindow*, double, double) { ++g_events; });
-  glfwSetMouseButtonCallback(w, [](GLFWwindow*, int, int, int) { ++g_events; });
-  glfwSetScrollCallback(w, [](GLFWwindow*, double, double) { ++g_events; });
-  glfwSetCharCallback(w, [](GLFWwindow*, unsigned) { ++g_events; });
-  glfwSetWindowFocusCallback(w, [](GLFWwindow*, int) { ++g_events; });
-  glfwSetCursorEnterCallback(w, [](GLFWwindow*, int) { ++g_events; });
-  glfwSetWindowSizeCallback(w, [](GLFWwindow*, int, int) { ++g_events; });
-  glfwSetFramebufferSizeCallback(w, [](GLFWwindow*, int, int) { ++g_events; });
-  glfwSetWindowRefreshCallback(w, [](GLFWwindow*) { ++g_events; });
-  glfwSetWindowIconifyCallback(w, [](GLFWwindow*, int) { ++g_events; });
-  glfwSetWindowMaximizeCallback(w, [](GLFWwindow*, int) { ++g_events; });
-  glfwSetWindowContentScaleCallback(w, [](GLFWwindow*, float, float) { ++g_events; });
-}
-
-// Letter keys as pressed at their physical places (GLFW's codes follow the US layout); the frame
-// loop hands them to ImGui as the letters the user's layout prints on them, so Ctrl+Z is Z on
-// a QWERTZ or AZERTY keyboard too. ImGui's backend chains to this callback.
-bool g_letterDown[26] = {};
-void onKey(GLFWwindow*, int key, int, int action, int) {
-  ++g_events;
-  if (key >= GLFW_KEY_A && key <= GLFW_KEY_Z) g_letterDown[key - GLFW_KEY_A] = action != GLFW_RELEASE;
-}
-
 std::string readText(const std::string& path, std::string& error) {
   std::ifstream in(path, std::ios::binary);
   if (!in) {
@@ -94,20 +60,6 @@ std::string readText(const std::string& path, std::string& error) {
   return ss.str();
 }
 
-// The CPU time the whole process has used (every thread, Mesa's included), from /proc/self/stat;
-// negative where there is none.
-double processCpuSeconds() {
-  std::ifstream in("/proc/self/stat");
-  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  const auto close = text.rfind(')');  // the command name may hold spaces and parentheses
-  if (close == std::string::npos) return -1;
-  std::istringstream fields(text.substr(close + 1));
-  std::string skip;
-  for (int field = 3; field < 14; ++field) fields >> skip;  // state ... cmajflt
-  unsigned long long utime = 0, stime = 0;
-  if (!(fields >> utime >> stime)) return -1;
-  return static_cast<double>(utime + stime) / static_cast<double>(sysconf(_SC_CLK_TCK));
-}
 
 class Viewer final : public ViewerHost {
  public:
@@ -119,7 +71,7 @@ class Viewer final : public ViewerHost {
   void quit() override { quitNow_ = true; }
   // A script's own quit ends the run; a window close (real, or a script's close-window) asks.
   bool asksBeforeQuitting() const override { return !script_ || closeRequested_; }
-  void dropFile(const std::string& path) override { g_dropped.push_back(path); }
+  void dropFile(const std::string& path) override { window_events::drop(path); }
   void closeWindow() override {
     closeRequested_ = true;
     glfwSetWindowShouldClose(window_, GLFW_TRUE);
@@ -305,9 +257,7 @@ int Viewer::run() {
   context_ = std::move(*ctx);
   window_ = static_cast<GLFWwindow*>(context_->nativeWindow());
   glfwSwapInterval(script_ ? 0 : 1);
-  glfwSetDropCallback(window_, onDrop);
-  glfwSetKeyCallback(window_, onKey);  // before ImGui's backend, which calls it first
-  countEvents(window_);
+  window_events::install(window_);  // before ImGui's backend, which chains to its callbacks
   for (int k = GLFW_KEY_A; k <= GLFW_KEY_Z; ++k) {
     const char* name = glfwGetKeyName(k, 0);
     letterAt_[k] = name && name[0] >= 'a' && name[0] <= 'z' && name[1] == 0 ? keys::letter(name[0]) : k;
@@ -355,7 +305,7 @@ int Viewer::run() {
   // runs. Scripted runs draw every frame, as their frame counts assume.
   constexpr int kSettleFrames = 3;
   int settle = kSettleFrames;
-  unsigned seenEvents = g_events;
+  unsigned seenEvents = window_events::count();
   auto last = std::chrono::steady_clock::now();
   bool playedLastFrame = false;
   int exitCode = 0;
@@ -371,8 +321,8 @@ int Viewer::run() {
       if (idleFrom_ >= 0) timeout = std::min(timeout, std::max(idleFrom_ + options_.measureIdle - now, 0.0));
       glfwWaitEventsTimeout(timeout);
     }
-    if (g_events != seenEvents) {
-      seenEvents = g_events;
+    if (window_events::count() != seenEvents) {
+      seenEvents = window_events::count();
       settle = kSettleFrames;
     }
     if (glfwWindowShouldClose(window_)) {
@@ -404,17 +354,8 @@ int Viewer::run() {
     std::cerr << "skinlab: script failed: " << script_->failure() << "\n";
     exitCode = 1;
   }
-  if (options_.reportFrameTimes && frameTimes_.size() > 10) {
-    // The first frames include start-up (shader compiles, uploads): leave out the first 5.
-    std::vector<double> t(frameTimes_.begin() + 5, frameTimes_.end());
-    std::sort(t.begin(), t.end());
-    double sum = 0;
-    for (double x : t) sum += x;
-    // The longest frame: how long the UI was unresponsive at worst (issue 14: at most 50 ms).
-    std::printf("viewer: %zu frames, mean %.2f ms, median %.2f ms, 95th percentile %.2f ms, longest %.2f ms\n",
-                t.size(), 1000 * sum / t.size(), 1000 * t[t.size() / 2], 1000 * t[t.size() * 95 / 100],
-                1000 * t.back());
-  }
+  if (const std::string line = frameTimeSummary(frameTimes_); options_.reportFrameTimes && !line.empty())
+    std::printf("%s\n", line.c_str());
   if (!script_) saveSettings();
   gpu_.reset();
   renderer_.reset();
@@ -466,9 +407,8 @@ void Viewer::frame(float dt) {
     };
     script_->beginFrame(hooks);
   }
-  if (!g_dropped.empty()) {
-    s_.deferred.push_back({"open-asking", g_dropped.front()});  // several files: the first one opens
-    g_dropped.clear();
+  if (const auto dropped = window_events::takeDropped(); !dropped.empty()) {
+    s_.deferred.push_back({"open-asking", dropped.front()});  // several files: the first one opens
   }
 
   ImGui_ImplOpenGL3_NewFrame();
@@ -479,7 +419,7 @@ void Viewer::frame(float dt) {
     ImGuiIO& io = ImGui::GetIO();
     for (int k = GLFW_KEY_A; k <= GLFW_KEY_Z; ++k) io.KeysDown[k] = false;
     for (int k = GLFW_KEY_A; k <= GLFW_KEY_Z; ++k)
-      if (g_letterDown[k - GLFW_KEY_A]) io.KeysDown[letterAt_[k]] = true;
+      if (window_events::letterDown(k)) io.KeysDown[letterAt_[k]] = true;
   }
   ImGui::NewFrame();
   viewports_ = ui::drawPanels(s_, ui_);

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/mesh/bounds.h"
+#include "core/mesh/ray_triangle.h"
 
 namespace skin {
 namespace {
@@ -62,19 +63,9 @@ RayHit raycast(const std::vector<RayPart>& parts, const glm::vec3& origin, const
     const Bounds box = boundsOf(pos);
     if (!hitsBox(box.min, box.max, origin, inv, bestT)) continue;
     for (size_t i = 0; i + 2 < tri.size(); i += 3) {
-      // Möller-Trumbore, both faces (open meshes show their inside).
-      const glm::vec3 a = pos[tri[i]], b = pos[tri[i + 1]], c = pos[tri[i + 2]];
-      const glm::vec3 e1 = b - a, e2 = c - a, pv = glm::cross(dir, e2);
-      const float det = glm::dot(e1, pv);
-      if (std::abs(det) < 1e-14f) continue;
-      const float invDet = 1.0f / det;
-      const glm::vec3 tv = origin - a;
-      const float u = glm::dot(tv, pv) * invDet;
-      if (u < 0.0f || u > 1.0f) continue;
-      const glm::vec3 qv = glm::cross(tv, e1);
-      const float v = glm::dot(dir, qv) * invDet;
-      if (v < 0.0f || u + v > 1.0f) continue;
-      const float t = glm::dot(e2, qv) * invDet;
+      // Both faces: open meshes show their inside.
+      float t = 0, u = 0, v = 0;
+      if (!rayMeetsTriangle(origin, dir, pos[tri[i]], pos[tri[i + 1]], pos[tri[i + 2]], 1e-14f, t, u, v)) continue;
       if (t <= 0.0f || t >= bestT) continue;
       bestT = t;
       best = hitOn(pos, tri, static_cast<int>(p), static_cast<uint32_t>(i), t, u, v, origin, dir);

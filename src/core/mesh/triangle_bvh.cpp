@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numeric>
 
+#include "core/mesh/ray_triangle.h"
 #include "core/util/parallel_for.h"
 
 namespace skin {
@@ -217,18 +218,10 @@ TriangleBvh::RayHit TriangleBvh::raycast(const std::vector<glm::vec3>& pos, cons
       for (uint32_t i = n.first; i < n.first + n.count; ++i) {
         // Möller-Trumbore, both faces (open meshes show their inside); the same test as the
         // brute-force raycast, and on equal distances the lower triangle wins as it does there.
-        const glm::vec3 a = pos[triangles_[i].x], b = pos[triangles_[i].y], c = pos[triangles_[i].z];
-        const glm::vec3 e1 = b - a, e2 = c - a, pv = glm::cross(dir, e2);
-        const float det = glm::dot(e1, pv);
-        if (std::abs(det) < 1e-14f) continue;
-        const float invDet = 1.0f / det;
-        const glm::vec3 tv = origin - a;
-        const float u = glm::dot(tv, pv) * invDet;
-        if (u < 0.0f || u > 1.0f) continue;
-        const glm::vec3 qv = glm::cross(tv, e1);
-        const float v = glm::dot(dir, qv) * invDet;
-        if (v < 0.0f || u + v > 1.0f) continue;
-        const float t = glm::dot(e2, qv) * invDet;
+        float t = 0, u = 0, v = 0;
+        if (!rayMeetsTriangle(origin, dir, pos[triangles_[i].x], pos[triangles_[i].y], pos[triangles_[i].z], 1e-14f, t,
+                              u, v))
+          continue;
         if (t <= 0.0f || t > bestT || (t == bestT && triangleIds_[i] >= bestId)) continue;
         bestT = t;
         bestId = triangleIds_[i];
@@ -270,17 +263,8 @@ bool TriangleBvh::crosses(const std::vector<glm::vec3>& pos, const glm::vec3& a,
       for (uint32_t i = n.first; i < n.first + n.count; ++i) {
         const glm::uvec3 tr = triangles_[i];
         if (tr.x == ignore || tr.y == ignore || tr.z == ignore) continue;
-        const glm::vec3 p0 = pos[tr.x], e1 = pos[tr.y] - p0, e2 = pos[tr.z] - p0, pv = glm::cross(d, e2);
-        const float det = glm::dot(e1, pv);
-        if (std::abs(det) < 1e-20f) continue;
-        const float invDet = 1.0f / det;
-        const glm::vec3 tv = a - p0;
-        const float u = glm::dot(tv, pv) * invDet;
-        if (u < 0.0f || u > 1.0f) continue;
-        const glm::vec3 qv = glm::cross(tv, e1);
-        const float v = glm::dot(d, qv) * invDet;
-        if (v < 0.0f || u + v > 1.0f) continue;
-        const float t = glm::dot(e2, qv) * invDet;
+        float t = 0, u = 0, v = 0;
+        if (!rayMeetsTriangle(a, d, pos[tr.x], pos[tr.y], pos[tr.z], 1e-20f, t, u, v)) continue;
         if (t > 1e-4f && t < 1.0f - 1e-4f) return true;
       }
     } else if (top < 62) {

@@ -1,0 +1,39 @@
+#include "app/frame_stats.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <fstream>
+#include <iterator>
+#include <sstream>
+
+namespace skin::app {
+
+double processCpuSeconds() {
+  std::ifstream in("/proc/self/stat");
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const auto close = text.rfind(')');  // the command name may hold spaces and parentheses
+  if (close == std::string::npos) return -1;
+  std::istringstream fields(text.substr(close + 1));
+  std::string skip;
+  for (int field = 3; field < 14; ++field) fields >> skip;  // state ... cmajflt
+  unsigned long long utime = 0, stime = 0;
+  if (!(fields >> utime >> stime)) return -1;
+  return static_cast<double>(utime + stime) / static_cast<double>(sysconf(_SC_CLK_TCK));
+}
+
+std::string frameTimeSummary(const std::vector<double>& seconds) {
+  if (seconds.size() <= 10) return "";
+  std::vector<double> t(seconds.begin() + 5, seconds.end());
+  std::sort(t.begin(), t.end());
+  double sum = 0;
+  for (double x : t) sum += x;
+  // The longest frame: how long the UI was unresponsive at worst (issue 14: at most 50 ms).
+  char line[256];
+  std::snprintf(line, sizeof line, "viewer: %zu frames, mean %.2f ms, median %.2f ms, 95th percentile %.2f ms, longest %.2f ms",
+                t.size(), 1000 * sum / t.size(), 1000 * t[t.size() / 2], 1000 * t[t.size() * 95 / 100], 1000 * t.back());
+  return line;
+}
+
+}  // namespace skin::app
