@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/model.h"
+#include "core/util/small_vector.h"
 
 namespace skin::paint {
 
@@ -18,7 +19,8 @@ struct Influence {
   float weight = 0;
   bool operator==(const Influence&) const = default;
 };
-using Influences = std::vector<Influence>;
+// Inline up to 8 (the most the viewer's limit allows): a dab copies thousands of these lists.
+using Influences = SmallVector<Influence, 8>;
 
 // The vertex's non-zero influences, largest first (kFollowRoot left out).
 Influences read(const Primitive& prim, size_t vertex);
