@@ -216,7 +216,11 @@ void Pick(benchmark::State& state, Fixture& f) {
 }
 
 // One dab at `cursor` with the fixture's brush, its influences uploaded; the vertices touched.
-size_t dabAt(Fixture& f, const render::Camera& cam, glm::vec2 cursor) {
+// `n`: the dab's number in a row at one spot. Odd ones subtract what the even ones added, so
+// the weights never saturate and every dab changes the same vertices however long the row runs
+// (the changed-vertex count, and so the cost, stays that of the first dab).
+size_t dabAt(Fixture& f, const render::Camera& cam, glm::vec2 cursor, size_t n = 0) {
+  f.s.paint.brush.mode = n % 2 ? paint::BrushMode::Subtract : paint::BrushMode::Add;
   const RayHit hit = f.s.painter->pick(f.s, cam, f.size, cursor);
   const float radius = f.s.painter->radiusAt(f.s, cam, f.size, hit);
   const size_t touched = f.s.painter->dab(f.s, hit, radius, cam.eye());
@@ -246,8 +250,8 @@ void prepareBrush(Fixture& f, float radiusPixels) {
 void Dab(benchmark::State& state, Fixture& f, float radiusPixels) {
   prepareBrush(f, radiusPixels);
   const render::Camera cam = f.camera();
-  size_t touched = 0;
-  for (auto _ : state) touched += dabAt(f, cam, f.size * 0.5f);
+  size_t touched = 0, dabs = 0;
+  for (auto _ : state) touched += dabAt(f, cam, f.size * 0.5f, dabs++);
   f.s.painter->endStroke(f.s);
   app::undo(f.s);  // the next row starts from the file's weights
   state.counters["vertices_per_dab"] = static_cast<double>(touched) / static_cast<double>(state.iterations());
@@ -335,8 +339,8 @@ void DabFixedFootprint(benchmark::State& state, Fixture& f) {
   f.s.paint.worldRadius = true;
   f.s.paint.radiusUnits = 0.15f * std::sqrt(10000.0f / static_cast<float>(f.s.vertexCount));
   const render::Camera cam = f.camera();
-  size_t touched = 0;
-  for (auto _ : state) touched += dabAt(f, cam, f.size * 0.5f);
+  size_t touched = 0, dabs = 0;
+  for (auto _ : state) touched += dabAt(f, cam, f.size * 0.5f, dabs++);
   f.s.painter->endStroke(f.s);
   app::undo(f.s);
   f.s.paint.worldRadius = false;

@@ -173,7 +173,7 @@ size_t PaintSession::dab(ViewerState& s, const RayHit& hit, float radius, const 
   if (!stroking_) {
     syncMirrorAxis(s);
     stroking_ = true;
-    stroke_.clear();
+    for (auto& [key, changes] : stroke_) changes.clear();  // their index arrays stay for this stroke
     path_.clear();
     strokeJoint_ = nodeName(s.doc.model, s.selected);
   }
@@ -260,8 +260,8 @@ void PaintSession::endStroke(ViewerState& s) {
   if (!stroking_) return;
   stroking_ = false;
   std::map<Key, std::vector<paint::VertexChange>> parts;
-  for (auto& [key, changes] : stroke_) parts[key] = changes.take();
-  stroke_.clear();
+  for (auto& [key, changes] : stroke_)
+    if (!changes.all().empty()) parts[key] = changes.take();
   record(s, std::string(paint::brushModeName(s.paint.brush.mode)) + " " + strokeJoint_, std::move(parts));
 }
 
@@ -273,8 +273,8 @@ void PaintSession::cancelStroke(ViewerState& s) {
     const int slotsBefore = prim.influences;
     paint::applyChanges(prim, stroke.all(), true);
     touch(s.doc, key.first, key.second, stroke.all(), slotsBefore);
+    stroke.clear();
   }
-  stroke_.clear();
   weightsChanged(s);
 }
 

@@ -135,12 +135,25 @@ void TriangleBvh::build(const std::vector<glm::vec3>& positions) {
 
 void TriangleBvh::refitVertices(const std::vector<glm::vec3>& positions, const std::vector<uint32_t>& vertices) {
   if (nodes_.empty()) return;
+  // Each leaf once, marked in this call's epoch: no sort of every vertex's leaves (a vertex is
+  // in a few, and a dab's vertices share most of theirs).
+  if (nodeMark_.size() != nodes_.size()) nodeMark_.assign(nodes_.size(), 0);
+  auto nextEpoch = [&] {
+    if (++markEpoch_ == 0) {
+      std::fill(nodeMark_.begin(), nodeMark_.end(), 0u);
+      markEpoch_ = 1;
+    }
+  };
+  nextEpoch();
   std::vector<uint32_t> leaves;
   for (uint32_t v : vertices)
     if (v + 1 < vertexLeafStart_.size())
-      leaves.insert(leaves.end(), vertexLeaves_.begin() + vertexLeafStart_[v], vertexLeaves_.begin() + vertexLeafStart_[v + 1]);
-  std::sort(leaves.begin(), leaves.end());
-  leaves.erase(std::unique(leaves.begin(), leaves.end()), leaves.end());
+      for (uint32_t i = vertexLeafStart_[v]; i < vertexLeafStart_[v + 1]; ++i) {
+        const uint32_t l = vertexLeaves_[i];
+        if (nodeMark_[leafNodes_[l]] == markEpoch_) continue;
+        nodeMark_[leafNodes_[l]] = markEpoch_;
+        leaves.push_back(l);
+      }
   std::vector<uint32_t> touched;
   for (uint32_t l : leaves) {
     Node& n = nodes_[leafNodes_[l]];
@@ -155,11 +168,7 @@ void TriangleBvh::refitVertices(const std::vector<glm::vec3>& positions, const s
   }
   // Every ancestor once, children before parents: a child's index is above its parent's.
   // A walk up stops at a node already collected: its ancestors are too.
-  if (nodeMark_.size() != nodes_.size()) nodeMark_.assign(nodes_.size(), 0);
-  if (++markEpoch_ == 0) {
-    std::fill(nodeMark_.begin(), nodeMark_.end(), 0u);
-    markEpoch_ = 1;
-  }
+  nextEpoch();
   std::vector<uint32_t> ancestors;
   for (uint32_t k : touched)
     for (; nodeMark_[k] != markEpoch_; k = parent_[k]) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <unordered_map>
 
 namespace skin::paint {
@@ -41,19 +42,23 @@ float falloff(float t, Falloff f) {
 
 namespace {
 
-// Footprint points in ascending order, as the callers (and the undo records) expect them.
+// Footprint points in ascending order, as the callers (and the undo records) expect them. Each
+// (point, factor) pair is sorted as one 64-bit key, point in the high half: no index array and
+// no indirection through it (a dab at 1M vertices sorts ten thousand points).
 Footprint sortedByPoint(Footprint fp) {
-  std::vector<size_t> order(fp.points.size());
-  for (size_t i = 0; i < order.size(); ++i) order[i] = i;
-  std::sort(order.begin(), order.end(), [&](size_t a, size_t b) { return fp.points[a] < fp.points[b]; });
-  Footprint sorted;
-  sorted.points.reserve(order.size());
-  sorted.factor.reserve(order.size());
-  for (size_t i : order) {
-    sorted.points.push_back(fp.points[i]);
-    sorted.factor.push_back(fp.factor[i]);
+  std::vector<uint64_t> keys(fp.points.size());
+  for (size_t i = 0; i < keys.size(); ++i) {
+    uint32_t bits;
+    std::memcpy(&bits, &fp.factor[i], sizeof bits);
+    keys[i] = uint64_t(fp.points[i]) << 32 | bits;
   }
-  return sorted;
+  std::sort(keys.begin(), keys.end());
+  for (size_t i = 0; i < keys.size(); ++i) {
+    fp.points[i] = static_cast<uint32_t>(keys[i] >> 32);
+    const uint32_t bits = static_cast<uint32_t>(keys[i]);
+    std::memcpy(&fp.factor[i], &bits, sizeof bits);
+  }
+  return fp;
 }
 
 }  // namespace
@@ -118,63 +123,75 @@ Footprint connectedFootprint(const Topology& topology, const std::vector<glm::ve
   return sortedByPoint(std::move(fp));
 }
 
+namespace {
+
+// The weight `brush` leaves at a point whose weight is `w`, at footprint factor `f` (not Smooth).
+float brushed(const Brush& brush, float w, float f) {
+  switch (brush.mode) {
+    case BrushMode::Add: return w + f;
+    case BrushMode::Subtract: return w - f;
+    case BrushMode::Set: return w + (std::clamp(brush.value, 0.0f, 1.0f) - w) * f;
+    case BrushMode::Smooth: break;
+  }
+  return w;
+}
+
+// Smooth's target weights: averages over neighbours, iterated on a working copy of the joint's
+// weight field so that several iterations spread as far as they would on the whole mesh.
+std::vector<float> smoothed(const Primitive& prim, const Topology& topology, const Footprint& fp, const Brush& brush,
+                            uint16_t joint) {
+  std::unordered_map<uint32_t, float> field;
+  auto weightAt = [&](uint32_t point) {
+    auto it = field.find(point);
+    if (it != field.end()) return it->second;
+    const float w = weightOf(read(prim, topology.members[point][0]), joint);
+    field.emplace(point, w);
+    return w;
+  };
+  const int iterations = std::max(brush.smoothIterations, 1);
+  std::vector<float> next(fp.points.size());
+  for (int it = 0; it < iterations; ++it) {
+    for (size_t i = 0; i < fp.points.size(); ++i) {
+      const uint32_t p = fp.points[i];
+      const float w = weightAt(p);
+      const auto& nb = topology.neighbours[p];
+      if (nb.empty()) {
+        next[i] = w;
+        continue;
+      }
+      float avg = 0;
+      for (uint32_t q : nb) avg += weightAt(q);
+      avg /= static_cast<float>(nb.size());
+      next[i] = w + (avg - w) * fp.factor[i];
+    }
+    for (size_t i = 0; i < fp.points.size(); ++i) field[fp.points[i]] = next[i];
+  }
+  return next;
+}
+
+}  // namespace
+
 std::vector<VertexChange> applyBrush(const Primitive& prim, const Topology& topology, const Footprint& fp,
                                      const Brush& brush, uint16_t joint, const Rules& rules) {
   std::vector<VertexChange> changes;
   if (prim.influences == 0 || fp.points.empty()) return changes;
-  // The weight of `joint` at each footprint point after the brush.
-  std::vector<float> target(fp.points.size());
-  if (brush.mode == BrushMode::Smooth) {
-    // Averages over neighbours, iterated on a working copy of the joint's weight field so that
-    // several iterations spread as far as they would on the whole mesh.
-    std::unordered_map<uint32_t, float> field;
-    auto weightAt = [&](uint32_t point) {
-      auto it = field.find(point);
-      if (it != field.end()) return it->second;
-      const float w = weightOf(read(prim, topology.members[point][0]), joint);
-      field.emplace(point, w);
-      return w;
-    };
-    const int iterations = std::max(brush.smoothIterations, 1);
-    for (int it = 0; it < iterations; ++it) {
-      std::vector<float> next(fp.points.size());
-      for (size_t i = 0; i < fp.points.size(); ++i) {
-        const uint32_t p = fp.points[i];
-        const float w = weightAt(p);
-        const auto& nb = topology.neighbours[p];
-        if (nb.empty()) {
-          next[i] = w;
-          continue;
-        }
-        float avg = 0;
-        for (uint32_t q : nb) avg += weightAt(q);
-        avg /= static_cast<float>(nb.size());
-        next[i] = w + (avg - w) * fp.factor[i];
-      }
-      for (size_t i = 0; i < fp.points.size(); ++i) field[fp.points[i]] = next[i];
-    }
-    for (size_t i = 0; i < fp.points.size(); ++i) target[i] = field[fp.points[i]];
-  } else {
-    for (size_t i = 0; i < fp.points.size(); ++i) {
-      const float w = weightOf(read(prim, topology.members[fp.points[i]][0]), joint);
-      const float f = fp.factor[i];
-      switch (brush.mode) {
-        case BrushMode::Add: target[i] = w + f; break;
-        case BrushMode::Subtract: target[i] = w - f; break;
-        case BrushMode::Set: target[i] = w + (std::clamp(brush.value, 0.0f, 1.0f) - w) * f; break;
-        case BrushMode::Smooth: break;
-      }
+  const bool smooth = brush.mode == BrushMode::Smooth;
+  const std::vector<float> smoothTarget = smooth ? smoothed(prim, topology, fp, brush, joint) : std::vector<float>{};
+  changes.reserve(fp.points.size());
+  VertexChange c;
+  for (size_t i = 0; i < fp.points.size(); ++i) {
+    const auto& members = topology.members[fp.points[i]];
+    float target = 0;
+    for (size_t m = 0; m < members.size(); ++m) {
+      c.vertex = members[m];
+      c.before = read(prim, c.vertex);
+      // The point's weight is its first vertex's (the others are seam copies).
+      if (m == 0) target = smooth ? smoothTarget[i] : brushed(brush, weightOf(c.before, joint), fp.factor[i]);
+      c.after = c.before;
+      setWeight(c.after, joint, target, rules);
+      if (c.after != c.before) changes.push_back(c);
     }
   }
-  for (size_t i = 0; i < fp.points.size(); ++i)
-    for (uint32_t v : topology.members[fp.points[i]]) {
-      VertexChange c;
-      c.vertex = v;
-      c.before = read(prim, v);
-      c.after = c.before;
-      setWeight(c.after, joint, target[i], rules);
-      if (c.after != c.before) changes.push_back(std::move(c));
-    }
   return changes;
 }
 

@@ -121,17 +121,29 @@ void mergeChanges(std::vector<VertexChange>& into, const std::vector<VertexChang
 }
 
 void StrokeChanges::merge(std::vector<VertexChange>&& later) {
+  uint32_t top = 0;
+  for (const auto& c : later) top = std::max(top, c.vertex);
+  if (!later.empty() && top >= at_.size()) at_.resize(size_t(top) + 1, 0);
   for (auto& c : later) {
-    auto [it, added] = at_.try_emplace(c.vertex, changes_.size());
-    if (added) changes_.push_back(std::move(c));
-    else changes_[it->second].after = std::move(c.after);
+    uint32_t& at = at_[c.vertex];
+    if (at == 0) {
+      changes_.push_back(std::move(c));
+      at = static_cast<uint32_t>(changes_.size());
+    } else {
+      changes_[at - 1].after = std::move(c.after);
+    }
   }
 }
 
+void StrokeChanges::clear() {
+  for (const auto& c : changes_) at_[c.vertex] = 0;
+  changes_.clear();
+}
+
 std::vector<VertexChange> StrokeChanges::take() {
+  for (const auto& c : changes_) at_[c.vertex] = 0;
   std::vector<VertexChange> out = std::move(changes_);
   changes_.clear();
-  at_.clear();
   // A vertex painted and then painted back is no change at all.
   out.erase(std::remove_if(out.begin(), out.end(), [](const VertexChange& c) { return c.after == c.before; }), out.end());
   return out;

@@ -2,7 +2,6 @@
 // Whole-mesh weight operations (each becomes one undo step in the viewer and runs headless in
 // `skinlab weights`): normalize, prune small weights, limit influences, smooth, flood fill.
 // Each returns only the vertices it changes.
-#include <unordered_map>
 #include <vector>
 
 #include "core/paint/brush.h"
@@ -25,8 +24,10 @@ std::vector<VertexChange> floodFill(const Primitive& prim, const Topology& topol
 void mergeChanges(std::vector<VertexChange>& into, const std::vector<VertexChange>& later);
 
 // The same, dab after dab of a stroke, at a cost that follows each dab rather than the stroke
-// so far: the index of each vertex's change is kept between merges, and changes that came back
-// to where they started are dropped once, when the stroke is taken.
+// so far: each vertex's place in the record is kept in an array indexed by vertex (grown to the
+// largest vertex seen, and kept from stroke to stroke: clearing touches only the vertices the
+// stroke changed), and changes that came back to where they started are dropped once, when the
+// stroke is taken.
 class StrokeChanges {
  public:
   void merge(std::vector<VertexChange>&& later);
@@ -34,10 +35,12 @@ class StrokeChanges {
   const std::vector<VertexChange>& all() const { return changes_; }
   // The net changes, in order of each vertex's first change; the record is left empty.
   std::vector<VertexChange> take();
+  // Forgets everything merged (the index array stays allocated for the next stroke).
+  void clear();
 
  private:
   std::vector<VertexChange> changes_;
-  std::unordered_map<uint32_t, size_t> at_;
+  std::vector<uint32_t> at_;  // per vertex: 1 + its index in changes_, 0 when not there
 };
 
 }  // namespace skin::paint
