@@ -8,6 +8,7 @@
 #include "core/mesh/bounds.h"
 #include "core/mesh/topology.h"
 #include "core/skinning/redeform.h"
+#include "core/util/radix_sort.h"
 #include "core/weights/bones.h"
 
 namespace skin::app {
@@ -233,7 +234,7 @@ size_t PaintSession::dab(ViewerState& s, const RayHit& hit, float radius, const 
     changed += changes.size();
     auto& list = moved[key];
     for (const auto& c : changes) list.push_back(c.vertex);
-    std::sort(list.begin(), list.end());
+    radixSort(list);
     list.erase(std::unique(list.begin(), list.end()), list.end());
     stroke_[key].merge(std::move(changes));
   }

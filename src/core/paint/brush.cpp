@@ -5,6 +5,8 @@
 #include <cstring>
 #include <unordered_map>
 
+#include "core/util/radix_sort.h"
+
 namespace skin::paint {
 
 const char* brushModeName(BrushMode m) {
@@ -52,7 +54,7 @@ Footprint sortedByPoint(Footprint fp) {
     std::memcpy(&bits, &fp.factor[i], sizeof bits);
     keys[i] = uint64_t(fp.points[i]) << 32 | bits;
   }
-  std::sort(keys.begin(), keys.end());
+  radixSort(keys, [](uint64_t k) { return static_cast<uint32_t>(k >> 32); });  // points are unique
   for (size_t i = 0; i < keys.size(); ++i) {
     fp.points[i] = static_cast<uint32_t>(keys[i] >> 32);
     const uint32_t bits = static_cast<uint32_t>(keys[i]);

@@ -1,10 +1,13 @@
-// SmallVector (core/util/small_vector.h): the same answers as std::vector inline, past the
-// inline capacity, and across copies and moves between the two storages.
+// SmallVector (core/util/small_vector.h) and radixSort (core/util/radix_sort.h) give the answers
+// of std::vector and std::stable_sort: a SmallVector inline, past its inline capacity and across
+// copies and moves between the two storages; the sort on keys of one to four bytes.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 #include <vector>
 
+#include "core/util/radix_sort.h"
 #include "core/util/small_vector.h"
 
 namespace {
@@ -91,6 +94,26 @@ TEST(SmallVector, EqualityComparesElementsNotStorage) {
   EXPECT_EQ(inlineList, grown);
   grown.back() = 5;
   EXPECT_NE(inlineList, grown);
+}
+
+}  // namespace
+
+
+namespace {
+
+TEST(RadixSort, MatchesStableSortOnKeysOfEverySize) {
+  std::mt19937 rng(11);
+  for (uint32_t range : {1u, 7u, 255u, 256u, 70000u, 0xffffffffu}) {
+    std::vector<uint64_t> items(1000);
+    for (size_t i = 0; i < items.size(); ++i) items[i] = uint64_t(rng() % range) << 32 | i;  // low half: the original place
+    std::vector<uint64_t> expected = items;
+    std::stable_sort(expected.begin(), expected.end(), [](uint64_t a, uint64_t b) { return (a >> 32) < (b >> 32); });
+    skin::radixSort(items, [](uint64_t k) { return static_cast<uint32_t>(k >> 32); });
+    EXPECT_EQ(items, expected) << "keys below " << range;
+  }
+  std::vector<uint32_t> plain{5, 3, 0xffffffffu, 0, 3};
+  skin::radixSort(plain);
+  EXPECT_EQ(plain, (std::vector<uint32_t>{0, 3, 3, 5, 0xffffffffu}));
 }
 
 }  // namespace
