@@ -21,6 +21,7 @@ add_library(skin_app STATIC
   frame_stats.cpp
   orbit_controller.cpp
   script_runner.cpp
+  script_input.cpp
   joint_picking.cpp
   joint_drag.cpp
   animation_player.cpp
@@ -72,5 +73,5 @@ add_library(skin_app STATIC
 target_link_libraries(skin_app PUBLIC skin_render skin_app_formats PkgConfig::IMGUI PRIVATE nlohmann_json::nlohmann_json)
 
 # The window and its frame loop: GLFW and ImGui's backends.
-add_library(skin_viewer STATIC viewer.cpp window_events.cpp)
+add_library(skin_viewer STATIC viewer.cpp window_events.cpp imgui_setup.cpp)
 target_link_libraries(skin_viewer PUBLIC skin_app PRIVATE skin_imgui_backends glfw)

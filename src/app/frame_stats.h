@@ -11,8 +11,9 @@ namespace skin::app {
 double processCpuSeconds();
 
 // "viewer: N frames, mean ..., median ..., 95th percentile ..., longest ..." over the frame
-// times in seconds, the first 5 left out (start-up: shader compiles, uploads); empty when
-// there are too few frames to say anything.
-std::string frameTimeSummary(const std::vector<double>& seconds);
+// times in seconds, the first 5 left out (start-up: shader compiles, uploads); then the same
+// frames without their drawing (`withoutDrawing`, when given: the UI thread's own work, which
+// blocks input whatever the GPU); empty when there are too few frames to say anything.
+std::string frameTimeSummary(const std::vector<double>& seconds, const std::vector<double>& withoutDrawing = {});
 
 }  // namespace skin::app

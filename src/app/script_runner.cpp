@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <fstream>
+#include <sstream>
 
 #include "app/key_codes.h"
 #include "render/image.h"
@@ -28,6 +30,16 @@ namespace {
 int buttonIndex(Button b) { return b == Button::Left ? 0 : b == Button::Right ? 1 : 2; }
 
 }  // namespace
+
+Result<std::unique_ptr<ScriptRunner>> ScriptRunner::load(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return Error{path + ": cannot read the script"};
+  std::stringstream text;
+  text << in.rdbuf();
+  auto steps = parseScript(text.str(), path);
+  if (!steps) return steps.error();
+  return std::make_unique<ScriptRunner>(std::move(*steps), path);
+}
 
 ScriptRunner::ScriptRunner(std::vector<ScriptStep> steps, std::string file) : steps_(std::move(steps)), file_(std::move(file)) {}
 

@@ -4,6 +4,7 @@
 // and expectations go through hooks into the viewer. A failed expectation ends the run with a
 // message naming the script line.
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -33,6 +34,8 @@ struct ScriptHooks {
 class ScriptRunner {
  public:
   ScriptRunner(std::vector<ScriptStep> steps, std::string file);
+  // The script in `path`, read and parsed (an error names the file, and the line when parsing).
+  static Result<std::unique_ptr<ScriptRunner>> load(const std::string& path);
 
   // Runs the steps of one frame: those that take no frame, then the first that takes one.
   // `input` is what the devices do this frame.

@@ -12,18 +12,14 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
-#include <map>
-#include <sstream>
 
-#include <unistd.h>
 
 #include "app/actions.h"
 #include "app/binding.h"
 #include "app/frame_stats.h"
+#include "app/imgui_setup.h"
 #include "app/window_events.h"
 #include "app/sweeping.h"
 #include "app/autosave.h"
@@ -33,6 +29,7 @@
 #include "app/file_requests.h"
 #include "app/key_codes.h"
 #include "app/panels/panels.h"
+#include "app/script_input.h"
 #include "app/script_runner.h"
 #include "app/viewport_input.h"
 #include "render/context/context.h"
@@ -48,18 +45,6 @@ static_assert(keys::kEscape == GLFW_KEY_ESCAPE && keys::kSpace == GLFW_KEY_SPACE
               keys::kHome == GLFW_KEY_HOME && keys::kDelete == GLFW_KEY_DELETE);
 
 namespace {
-
-std::string readText(const std::string& path, std::string& error) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    error = path + ": cannot read the script";
-    return {};
-  }
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 
 class Viewer final : public ViewerHost {
  public:
@@ -94,7 +79,6 @@ class Viewer final : public ViewerHost {
   // panels whose text changes every frame, such as the frame time).
   Status screenshot(const std::string& path, bool viewportOnly);
   ActionContext actionContext() { return {s_, ui_, this}; }
-  void applyScriptInput();
   void updateTitle();
   // A job is running on its thread (its progress shows, its result lands in a frame).
   bool jobRunning() const;
@@ -127,8 +111,10 @@ class Viewer final : public ViewerHost {
   std::vector<Recovery> recoveries_;  // autosaved weights from an earlier run
   double lastAutosave_ = 0;
   void autosaveIfDue(bool now);
-  int letterAt_[512] = {};  // the letter a physical key gives in the user's layout (0: itself)  // a script that lets the devices through (tests driving X with xdotool)
+  int letterAt_[512] = {};  // the letter a physical key gives in the user's layout (0: itself)
   std::vector<double> frameTimes_;
+  std::vector<double> uiTimes_;  // the same frames without their drawing (drawSeconds_)
+  double drawSeconds_ = 0;
   double idleFrom_ = -1, idleCpuFrom_ = 0;  // --measure-idle: when it started, the CPU time then
 };
 
@@ -229,18 +215,12 @@ int Viewer::run() {
   ui_.rightWidth = s_.settings.rightPanelWidth;
 
   if (!options_.script.empty()) {
-    std::string err;
-    const std::string text = readText(options_.script, err);
-    if (!err.empty()) {
-      std::cerr << "skinlab: " << err << "\n";
+    auto loaded = ScriptRunner::load(options_.script);
+    if (!loaded) {
+      std::cerr << "skinlab: " << loaded.error().message << "\n";
       return 2;
     }
-    auto steps = parseScript(text, options_.script);
-    if (!steps) {
-      std::cerr << "skinlab: " << steps.error().message << "\n";
-      return 2;
-    }
-    script_ = std::make_unique<ScriptRunner>(std::move(*steps), options_.script);
+    script_ = std::move(*loaded);
   }
 
   render::ContextRequest req;
@@ -263,26 +243,11 @@ int Viewer::run() {
     letterAt_[k] = name && name[0] >= 'a' && name[0] <= 'z' && name[1] == 0 ? keys::letter(name[0]) : k;
   }
 
-  IMGUI_CHECKVERSION();
-  ImGui::CreateContext();
-  ImGuiIO& io = ImGui::GetIO();
   std::error_code ec;
   std::filesystem::create_directories(configFolder(), ec);
   iniPath_ = configFolder() + "/imgui.ini";
-  io.IniFilename = script_ ? nullptr : iniPath_.c_str();  // scripted runs start from the defaults
-  // HiDPI: scale fonts and sizes by the monitor's content scale.
-  float xs = 1, ys = 1;
-  glfwGetWindowContentScale(window_, &xs, &ys);
-  ui_.uiScale = std::clamp(options_.uiScale > 0 ? options_.uiScale : std::max(xs, ys), 1.0f, 4.0f);
+  ui_.uiScale = setUpImGui(window_, options_.uiScale, script_ ? nullptr : iniPath_.c_str());  // scripted runs: the defaults
   setGizmoScale(ui_.uiScale);
-  ImFontConfig font;
-  font.SizePixels = std::round(13.0f * ui_.uiScale);
-  io.Fonts->AddFontDefault(&font);
-  ImGui::StyleColorsDark();
-  ImGui::GetStyle().ScaleAllSizes(ui_.uiScale);
-  ImGui::GetStyle().WindowRounding = 0;
-  ImGui_ImplGlfw_InitForOpenGL(window_, true);
-  ImGui_ImplOpenGL3_Init("#version 330 core");
 
   auto renderer = render::Renderer::create();
   if (!renderer) {
@@ -345,6 +310,7 @@ int Viewer::run() {
     // The frame's work (panels, skinning, drawing, the swap), not the wait before it.
     const double work = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     frameTimes_.push_back(work);
+    uiTimes_.push_back(std::max(work - drawSeconds_, 0.0));
     s_.frameMs = static_cast<float>(s_.frameMs <= 0 ? work * 1000 : 0.9 * s_.frameMs + 0.1 * work * 1000);
     playedLastFrame = s_.player.playing();
     if (settle > 0) --settle;
@@ -354,32 +320,13 @@ int Viewer::run() {
     std::cerr << "skinlab: script failed: " << script_->failure() << "\n";
     exitCode = 1;
   }
-  if (const std::string line = frameTimeSummary(frameTimes_); options_.reportFrameTimes && !line.empty())
+  if (const std::string line = frameTimeSummary(frameTimes_, uiTimes_); options_.reportFrameTimes && !line.empty())
     std::printf("%s\n", line.c_str());
   if (!script_) saveSettings();
   gpu_.reset();
   renderer_.reset();
-  ImGui_ImplOpenGL3_Shutdown();
-  ImGui_ImplGlfw_Shutdown();
-  ImGui::DestroyContext();
+  shutDownImGui();
   return exitCode;
-}
-
-void Viewer::applyScriptInput() {
-  // Scripted input replaces the devices entirely: what the script says is all ImGui sees.
-  ImGuiIO& io = ImGui::GetIO();
-  const VirtualInput& in = script_->input();
-  io.MousePos = ImVec2(in.mouse.x, in.mouse.y);
-  for (int b = 0; b < 3; ++b) io.MouseDown[b] = in.buttons[b];
-  io.MouseWheel = in.wheel;
-  for (bool& k : io.KeysDown) k = false;
-  for (int k : in.keys)
-    if (k >= 0 && k < static_cast<int>(IM_ARRAYSIZE(io.KeysDown))) io.KeysDown[k] = true;
-  io.KeyCtrl = in.ctrl;
-  io.KeyShift = in.shift;
-  io.KeyAlt = in.alt;
-  io.KeySuper = false;
-  if (!in.text.empty()) io.AddInputCharactersUTF8(in.text.c_str());
 }
 
 void Viewer::frame(float dt) {
@@ -414,7 +361,7 @@ void Viewer::frame(float dt) {
   ImGui_ImplOpenGL3_NewFrame();
   ImGui_ImplGlfw_NewFrame();
   if (script_ && !realInput_) {
-    applyScriptInput();
+    feedImGui(script_->input());
   } else {
     ImGuiIO& io = ImGui::GetIO();
     for (int k = GLFW_KEY_A; k <= GLFW_KEY_Z; ++k) io.KeysDown[k] = false;
@@ -459,6 +406,9 @@ void Viewer::frame(float dt) {
   gpuMirror_.sync(s_, *gpu_);
   if (s_.comparisonWanted || s_.view.difference) refreshComparison(s_);
 
+  // From here the frame draws: under llvmpipe that is the rasteriser's time, which a GPU takes
+  // off the UI thread; what came before is the UI thread's own work (--report-frame-times).
+  const auto drawStart = std::chrono::steady_clock::now();
   ImGui::Render();
   int fbW = 0, fbH = 0;
   glfwGetFramebufferSize(window_, &fbW, &fbH);
@@ -471,6 +421,7 @@ void Viewer::frame(float dt) {
   if (script_ && !script_->screenshotRequest().empty()) 
     script_->screenshotDone(screenshot(script_->screenshotRequest(), script_->screenshotViewportOnly()));
   context_->swapBuffers();
+  drawSeconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - drawStart).count();
 }
 
 void Viewer::renderViewports(const std::vector<ui::ViewportRect>& viewports) {

@@ -115,7 +115,9 @@ TEST(ComparisonJob, ANewerPoseReplacesTheRunningJobsFigures) {
   // Newer poses while it runs: no second job alongside, the newest one is measured next.
   twist(s, 120);
   app::refreshComparison(s);
-  if (s.comparisonJob && !s.comparisonJob->done()) EXPECT_EQ(s.comparisonJob.get(), first);
+  if (s.comparisonJob && !s.comparisonJob->done()) {
+    EXPECT_EQ(s.comparisonJob.get(), first);
+  }
   twist(s, 60);
   app::refreshComparison(s);
   EXPECT_FALSE(app::comparisonCurrent(s));
