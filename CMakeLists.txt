@@ -110,7 +110,9 @@ add_library(skin_core STATIC
   src/core/motion/retarget_report.cpp
   src/core/skinning/redeform.cpp
   src/core/skinning/reference.cpp
-  src/core/skinning/fast.cpp
+  src/core/skinning/fast_dispatch.cpp
+  src/core/skinning/fast_avx2.cpp
+  src/core/skinning/fast_avx512.cpp
   src/core/skinning/palette.cpp
   src/core/skinning/method_registry.cpp
   src/core/skinning/lbs_method.cpp
@@ -150,7 +152,7 @@ target_compile_definitions(skin_core PUBLIC GLM_FORCE_XYZW_ONLY GLM_ENABLE_EXPER
 target_link_libraries(skin_core PUBLIC glm::glm Threads::Threads Eigen3::Eigen
                       PRIVATE nlohmann_json::nlohmann_json draco::draco meshoptimizer::meshoptimizer)
 # The SIMD kernels pick AVX2+FMA at run time; the rest stays baseline x86-64.
-set_source_files_properties(src/core/skinning/fast.cpp PROPERTIES COMPILE_OPTIONS "-O3;-fno-math-errno")
+set_source_files_properties(src/core/skinning/fast_avx2.cpp src/core/skinning/fast_avx512.cpp PROPERTIES COMPILE_OPTIONS "-O3;-fno-math-errno")
 # Eigen's sparse solvers are unusably slow unoptimised: these stay optimised in Debug builds too.
 set_source_files_properties(src/core/weights/heat.cpp src/core/weights/bbw.cpp src/core/weights/bbw_problem.cpp
                             src/core/weights/box_qp.cpp src/core/mesh/laplacian.cpp
