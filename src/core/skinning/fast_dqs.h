@@ -6,7 +6,6 @@
 
 namespace skin::fast {
 
-
 // One influence slot of a block, one vertex per lane: the joint's dual quaternion and the weight.
 // Explicitly aligned: these live on the heap, which std::allocator aligns as the file's baseline
 // x86-64 sees the type (16 bytes for 32-byte vectors), while the AVX2 kernels use 32-byte aligned

@@ -5,7 +5,6 @@
 
 namespace skin::fast {
 
-
 // The blended matrices of a block, one vertex per lane: M[col][row] at [3 * col + row].
 struct LbsBlend {
   v8sf m[12];

@@ -1,5 +1,48 @@
 #pragma once
-// Internal to the fast kernels: whole ranges of vertices, the partial last block padded.
+// Internal to the fast kernels: whole ranges of vertices, the partial last block padded. The
+// kernels (fast_lbs.h, fast_dqs.h) work on blocks of eight vertices, one vertex per lane of an
+// 8-float vector. Measured on the machine they were tuned on, loads limit them most, then
+// instruction count (hence one load for four joint indices, and rows loaded whole).
+//
+// The joint data needs no repacking: a glm::mat4 is (c0|c1),(c2|c3) and a DualQuat is
+// (real|dual), each a whole number of 8-float vectors. Sums with a per-vertex scalar weight (LBS
+// matrices, DQS stretch) are formed per vertex in that form, where the weight is a broadcast, and
+// then transposed to one vertex per lane. The DQS rigid parts are transposed first instead,
+// because the hemisphere test needs a dot product per influence, which is a plain multiply-add
+// with one vertex per lane. Everything after the blend (transforms, cross products, normalising)
+// then runs with one vertex per lane and no horizontal operations.
+//
+// Tried for issue 14 and measured slower or no better (bench/skinning_bench.cpp, one thread, CPU
+// time, the best of alternating runs, on a shared 2-core Xeon with AVX-512), so not kept: on the
+// AVX-512 path a whole matrix per 16-float vector with the weight broadcast from memory (LBS,
+// 0-12% slower); weights broadcast from memory instead of in-register shuffles (LBS AVX2, 5-11%
+// slower); non-temporal stores of the outputs (7% faster at 1M vertices K = 4, 4-11% slower
+// elsewhere); for DQS, transposing only the rotations and blending whole dual quaternions per
+// vertex (4-14% slower), four joint indices per load (0-15% slower), the pivot found from the
+// weights first so that nothing is stored per slot (within noise, +10% to -8%); rsqrt with a
+// Newton step for the normalisations (1-20% slower: the square roots are not what limits).
+//
+// Tried in round 2 of issue 14 item 6 (the same kernels built side by side with these, one thread,
+// the best thread-CPU time of 10-15 interleaved runs, 100k vertices, K = 8 unless said; on the
+// shared 2-core Xeon with AVX-512) and not kept:
+// - DQS blended per vertex (AoS), each DualQuat loaded whole and multiply-added with its weight
+//   broadcast, the pivot found by a max butterfly and movmskps, the hemisphere dots by one tree
+//   of horizontal adds for four or eight slots, then one transpose per block: 1.6x slower
+//   (AVX2: 1.93 ms against 1.19 at K = 8, 1.17 against 0.75 at K = 4); with the signed weights
+//   broadcast from memory 1.2-1.65x slower; with the pivot and signs in a first loop over the
+//   eight vertices and the blends in a second (shorter independent chains) 1.08-1.26x slower.
+// - DQS rotations transposed (for the dots and their blend), dual parts blended per vertex:
+//   4-5% slower at K = 8, within noise at K = 4.
+// - DQS on the AVX-512 path with 16-float vectors (a slot as four vectors of (real | dual) per
+//   four vertices: 8 shuffles and 4 multiply-adds a slot instead of 24 and 8): within noise at
+//   K = 8, 8% slower at K = 4.
+// - DQS in one pass (the pivot from the weights first, each slot transposed and blended at once,
+//   nothing stored per slot): within noise, as in round 1; each slot's rows loaded as 128-bit
+//   halves (the lane-crossing step done by the loads): within noise.
+// - LBS at K = 8 with two accumulators of four slots each: within noise (-2% to +2%).
+// With the transposes removed altogether (wrong results, as a bound) DQS K = 8 took 0.83-0.94
+// ms against 1.10-1.15, still 1.7-1.9x LBS at K = 4: what is left is the loads, the index
+// arithmetic and the arithmetic of the blend itself, which LBS at K = 4 does not have.
 #include <algorithm>
 #include <vector>
 
@@ -8,7 +51,6 @@
 #include "core/skinning/reference.h"
 
 namespace skin::fast {
-
 
 // The last, partial block of a range, padded with copies of its first vertex so that the block
 // kernels need no lane masks.
