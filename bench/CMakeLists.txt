@@ -50,7 +50,8 @@ target_compile_definitions(skinlab_retarget_bench PRIVATE SKINLAB_SHARED_DIR="${
 # alone take 18 s under ASan; autoweights' 100k-vertex tube); a benchmark that skips with an
 # error fails. The render benchmark uses the headless OSMesa context, as the render tests do.
 if(SKINLAB_TESTS)
-  set(smoke_skinlab_bench --benchmark_filter=V:100000/K:8)
+  # One row of each benchmark function (the AVX2 path, one thread: the tests cover the others).
+  set(smoke_skinlab_bench "--benchmark_filter=V:100000/K:8(/threads:1/isa:1)?/real_time")
   set(smoke_skinlab_render_bench "")
   set(smoke_skinlab_viewer_bench "")
   set(smoke_skinlab_paint_bench "")
