@@ -3,7 +3,8 @@
 // in GCC vector extensions, compiled for more than one instruction set and picked at run time; a
 // CPU without AVX2+FMA (or a non-x86 build) runs the reference per vertex, which GCC's emulation
 // of 8-wide vectors would only slow down. Split over threads. Joint data comes in the palettes
-// computed once per frame.
+// computed once per frame. Built as fast_dispatch.cpp (this interface), fast_avx2.cpp and
+// fast_avx512.cpp (one copy of the kernels each, from the internal fast_*.h headers).
 #include <cstdint>
 #include <vector>
 

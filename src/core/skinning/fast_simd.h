@@ -19,6 +19,7 @@
 
 #define SKIN_AVX2 __attribute__((target("avx2,fma")))
 #define SKIN_AVX512 __attribute__((target("avx2,fma,avx512f,avx512vl,avx512dq,avx512bw")))
+
 namespace skin::fast {
 
 #define SKIN_INLINE [[gnu::always_inline]] inline
