@@ -79,9 +79,9 @@ void expectOptimal(const Primitive& prim, const std::vector<weights::Bone>& bone
     const weights::BoxQpSolution s = weights::bbwBoneSolution(problem, qp, b);
     EXPECT_TRUE(s.converged) << "bone " << b;
     const Kkt k = checkKkt(problem, b, s.x);
-    // The solver's release test allows 1e-9 (box_qp.h); the free gradients are round-off.
+    // The solver's release test allows kReleaseTolerance (box_qp.h); the free gradients are round-off.
     EXPECT_LT(k.worstFreeGradient, 1e-7) << "bone " << b;
-    EXPECT_LT(k.worstWrongSign, 1e-8) << "bone " << b;
+    EXPECT_LT(k.worstWrongSign, 10 * weights::kReleaseTolerance) << "bone " << b;
     EXPECT_GT(k.free, 0u) << "bone " << b;
     pinnedSomewhere += k.atLower + k.atUpper;
   }

@@ -10,7 +10,8 @@
 // with the points where that is above 1e-3 free and the rest pinned at a bound, and solves on
 // its free set only (small: a bone's weight is 0 over most of a character), pinning what leaves
 // [0, 1] and releasing what has the wrong multiplier sign, until neither happens. Nothing is
-// clamped afterwards. Bones are solved on every hardware thread. The problem itself is
+// clamped afterwards. Bones are solved on every hardware thread, the largest starting free set
+// first (the costliest bones, so that no core is left finishing one alone). The problem itself is
 // bbw_problem.h.
 //
 // Handles: on a surface no vertex lies on a bone (bones are inside), so a bone's handles are the

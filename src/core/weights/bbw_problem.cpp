@@ -95,10 +95,18 @@ BbwProblem bbwProblem(const Primitive& prim, const std::vector<Bone>& bones) {
   return r;
 }
 
+Eigen::VectorXd bbwBoneStart(const BbwProblem& problem, const BoxQp& qp, size_t bone) {
+  return qp.unconstrained(problem.heldValues(bone));
+}
+
+BoxQpSolution bbwBoneSolution(const BbwProblem& problem, const BoxQp& qp, size_t bone, const Eigen::VectorXd& start,
+                              const std::function<bool()>& keepGoing) {
+  return qp.solve(problem.heldValues(bone), start, kBbwFreeAbove, keepGoing);
+}
+
 BoxQpSolution bbwBoneSolution(const BbwProblem& problem, const BoxQp& qp, size_t bone,
                               const std::function<bool()>& keepGoing) {
-  const Eigen::VectorXd values = problem.heldValues(bone);
-  return qp.solve(values, qp.unconstrained(values), 1e-3, keepGoing);
+  return bbwBoneSolution(problem, qp, bone, bbwBoneStart(problem, qp, bone), keepGoing);
 }
 
 }  // namespace skin::weights

@@ -31,9 +31,18 @@ struct BbwProblem {
 
 BbwProblem bbwProblem(const Primitive& prim, const std::vector<Bone>& bones);
 
+// Where the unconstrained minimiser is above this, a bone's active set starts free.
+inline constexpr double kBbwFreeAbove = 1e-3;
+
 // One bone's bounded minimiser, as bbwWeights computes it: warm-started from the unconstrained
 // minimiser (the shared factorisation in `qp`, built over problem.Q and problem.held()).
 BoxQpSolution bbwBoneSolution(const BbwProblem& problem, const BoxQp& qp, size_t bone,
                               const std::function<bool()>& keepGoing = {});
+// The same from a given start: the bone's unconstrained minimiser, computed beforehand
+// (bbwWeights computes every bone's first to order them by cost).
+BoxQpSolution bbwBoneSolution(const BbwProblem& problem, const BoxQp& qp, size_t bone, const Eigen::VectorXd& start,
+                              const std::function<bool()>& keepGoing = {});
+// The unconstrained minimiser bone b's active set starts from.
+Eigen::VectorXd bbwBoneStart(const BbwProblem& problem, const BoxQp& qp, size_t bone);
 
 }  // namespace skin::weights

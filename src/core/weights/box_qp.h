@@ -20,9 +20,11 @@
 //   hand are the pinned ones, which are the bounds themselves.
 //
 // The sign test allows a gradient of `tolerance` x Q_ii: releasing such a variable alone would
-// move it by less than `tolerance`, far below what a float weight holds. A zero tolerance lets
-// the support creep out by a few points per iteration for changes of 1e-12 (measured: dozens
-// of iterations more for nothing visible).
+// move it by less than `tolerance`, about one float ulp of a weight near 1 (bbw.h keeps only
+// weights above 1e-4). Smaller tolerances let the support creep out by a few points per
+// iteration for changes nothing can show: with 1e-9 the 67-joint humanoid benchmark needs 1593
+// iterations over all bones against 1058 with 1e-7, CesiumMan 359 against 244, for weights that
+// differ by at most 3e-5.
 #include <functional>
 #include <memory>
 #include <vector>
@@ -38,6 +40,8 @@ struct BoxQpSolution {
   bool cancelled = false;    // keepGoing said stop
   bool failed = false;       // a factorisation failed
 };
+
+inline constexpr double kReleaseTolerance = 1e-7;
 
 class BoxQp {
  public:
@@ -60,7 +64,7 @@ class BoxQp {
   // keepGoing is asked between iterations; false stops (cancelled).
   BoxQpSolution solve(const Eigen::VectorXd& values, const Eigen::VectorXd& guess, double freeAbove = 1e-3,
                       const std::function<bool()>& keepGoing = {}, int maxIterations = 500,
-                      double tolerance = 1e-9) const;
+                      double tolerance = kReleaseTolerance) const;
 
  private:
   struct Factor;
