@@ -25,7 +25,7 @@ void addColumns(const SpMat& q, const Eigen::VectorXd& x, const std::vector<int>
   }
 }
 
-// Solves a x = b by a sparse LDL^T factorisation, in the given order (`inOrder`: a was built in
+// Solves a x = b by a sparse LDL^T factorisation (of a's lower triangle), in the given order (`inOrder`: a was built in
 // a good elimination order already) or one AMD chooses. False when it cannot be factored.
 bool solveSparse(const SpMat& a, const Eigen::VectorXd& b, bool inOrder, Eigen::VectorXd& x) {
   if (inOrder) {
@@ -77,6 +77,8 @@ BoxQp::BoxQp(SpMat q, std::vector<char> held) : q_(std::move(q)), held_(std::mov
     for (int i = 0; i < n; ++i)
       if (slot_[i] >= 0) byPlace[perm[slot_[i]]] = i;
     elimination_ = std::move(byPlace);
+    rank_.assign(n, -1);
+    for (int k = 0; k < freeCount_; ++k) rank_[elimination_[k]] = k;
   }
 }
 
@@ -112,55 +114,96 @@ BoxQpSolution BoxQp::solve(const Eigen::VectorXd& values, const Eigen::VectorXd&
   BoxQpSolution s;
   Eigen::VectorXd& x = s.x;
   x = Eigen::VectorXd::Zero(n);
+  // Every list below is kept in step with `state`, so that an iteration costs what the free
+  // set and the support touch, not the whole mesh (a bone's support is a few percent of a
+  // character's points, and a solve takes dozens of iterations).
   std::vector<char> state(n, kFree);
+  std::vector<int> freeList, fixedNonZero, upper;  // free; held at a non-zero value; pinned at 1
   for (int i = 0; i < n; ++i) {
     if (held_[i]) {
       state[i] = kHeld;
       x[i] = values[i];
+      if (x[i] != 0.0) fixedNonZero.push_back(i);
     } else if (!(guess[i] > freeAbove)) {
       state[i] = kLower;  // NaN lands here too
     } else if (guess[i] >= 1.0) {
       state[i] = kUpper;
       x[i] = 1.0;
+      upper.push_back(i);
+    } else {
+      freeList.push_back(i);
     }
   }
-  std::vector<int> slot(n, -1), freeList, support;
-  Eigen::VectorXd qx(n);
+  // Free variables are eliminated in the shared factorisation's order (see the constructor).
+  const bool inOrder = !elimination_.empty();
+  auto byOrder = [&](int a, int b) { return inOrder ? rank_[a] < rank_[b] : a < b; };
+  std::sort(freeList.begin(), freeList.end(), byOrder);
+
+  std::vector<int> slot(n, -1), touched, support, released;
+  std::vector<char> mark(n, 0);
+  Eigen::VectorXd qx = Eigen::VectorXd::Zero(n);
+  // qx = Q x over the columns in `cols`; `touched` lists the rows it wrote (the rest stay 0).
+  auto gradient = [&](const std::vector<int>& cols) {
+    for (int j : cols) {
+      const double xj = x[j];
+      if (xj == 0.0) continue;
+      for (SpMat::InnerIterator it(q_, j); it; ++it) {
+        const int r = static_cast<int>(it.row());
+        if (!mark[r]) {
+          mark[r] = 1;
+          touched.push_back(r);
+        }
+        qx[r] += it.value() * xj;
+      }
+    }
+  };
+  auto clearGradient = [&] {
+    for (int r : touched) {
+      qx[r] = 0.0;
+      mark[r] = 0;
+    }
+    touched.clear();
+  };
+  std::vector<std::pair<int, double>> column;
+  std::vector<int> outer, inner;
+  std::vector<double> value;
   for (; s.iterations < maxIterations; ++s.iterations) {
     if (keepGoing && !keepGoing()) {
       s.cancelled = true;
       break;
     }
     // Solve Q_ff x_f = -Q_fp x_p on the free set f (p: held and pinned; the pinned at 0 add nothing).
-    freeList.clear();
-    support.clear();
-    for (int i = 0; i < n; ++i) {
-      slot[i] = -1;
-      if (state[i] == kFree) {
-        if (elimination_.empty()) freeList.push_back(i);
-      } else if (x[i] != 0.0) {
-        support.push_back(i);
-      }
-    }
-    for (int i : elimination_)
-      if (state[i] == kFree) freeList.push_back(i);
     for (size_t k = 0; k < freeList.size(); ++k) slot[freeList[k]] = static_cast<int>(k);
     if (!freeList.empty()) {
       const int m = static_cast<int>(freeList.size());
-      qx.setZero();
-      addColumns(q_, x, support, qx);
+      support = fixedNonZero;
+      support.insert(support.end(), upper.begin(), upper.end());
+      gradient(support);
       Eigen::VectorXd rhs(m);
-      std::vector<Eigen::Triplet<double>> t;
+      for (int k = 0; k < m; ++k) rhs[k] = -qx[freeList[k]];
+      clearGradient();
+      // Q_ff's lower triangle, column by column (all the factorisation reads).
+      outer.assign(m + 1, 0);
+      inner.clear();
+      value.clear();
       for (int k = 0; k < m; ++k) {
-        const int j = freeList[k];
-        rhs[k] = -qx[j];
-        for (SpMat::InnerIterator it(q_, j); it; ++it)
-          if (slot[it.row()] >= 0) t.emplace_back(slot[it.row()], k, it.value());
+        column.clear();
+        for (SpMat::InnerIterator it(q_, freeList[k]); it; ++it)
+          if (const int r = slot[it.row()]; r >= k) column.emplace_back(r, it.value());
+        std::sort(column.begin(), column.end());
+        for (const auto& [r, v] : column) {
+          inner.push_back(r);
+          value.push_back(v);
+        }
+        outer[k + 1] = static_cast<int>(inner.size());
       }
-      SpMat qff(m, m);
-      qff.setFromTriplets(t.begin(), t.end());
+      SpMat lower(m, m);
+      lower.resizeNonZeros(static_cast<Eigen::Index>(inner.size()));
+      std::copy(outer.begin(), outer.end(), lower.outerIndexPtr());
+      std::copy(inner.begin(), inner.end(), lower.innerIndexPtr());
+      std::copy(value.begin(), value.end(), lower.valuePtr());
       Eigen::VectorXd xf;
-      if (!solveSparse(qff, rhs, !elimination_.empty(), xf)) {
+      if (!solveSparse(lower, rhs, inOrder, xf)) {
         s.failed = true;
         break;
       }
@@ -168,54 +211,61 @@ BoxQpSolution BoxQp::solve(const Eigen::VectorXd& values, const Eigen::VectorXd&
     }
     // Pin what left [0, 1] at the bound it crossed, and release pinned variables whose
     // multiplier points inward (moving into the box lowers the energy), judged at this solve's
-    // x; the gradient Q x is needed only there, and x is non-zero on its support alone. At
-    // first both sets change at once (a primal-dual active-set step: few iterations, but it can
-    // cycle on some meshes, measured on two of BrainStem's parts); after kCarefulAfter iterations
-    // releases wait until nothing is left to pin and then free only the worst variable, the
-    // cautious primal rule.
+    // x; the gradient Q x is needed only there, and it is non-zero only next to x's support.
+    // At first both sets change at once (a primal-dual active-set step: few iterations, but it
+    // can cycle on some meshes, measured on two of BrainStem's parts); after kCarefulAfter
+    // iterations releases wait until nothing is left to pin and then free only the worst
+    // variable, the cautious primal rule.
     const bool careful = s.iterations >= kCarefulAfter;
     bool changed = false;
     auto pin = [&] {
       for (int j : freeList)
         if (x[j] < 0.0 || x[j] > 1.0 || std::isnan(x[j])) {
           state[j] = x[j] > 1.0 ? kUpper : kLower;
+          if (state[j] == kUpper) upper.push_back(j);
           changed = true;
         }
     };
+    released.clear();
     if (careful) pin();
     if (!careful || !changed) {
-      support.clear();
-      for (int i = 0; i < n; ++i)
-        if (x[i] != 0.0) support.push_back(i);
-      qx.setZero();
-      addColumns(q_, x, support, qx);
+      support = fixedNonZero;
+      support.insert(support.end(), upper.begin(), upper.end());
+      support.insert(support.end(), freeList.begin(), freeList.end());
+      gradient(support);
       int worst = -1;
       double worstBy = 0;
-      for (int i = 0; i < n; ++i) {
+      for (int i : touched) {
         const double by = state[i] == kLower ? -qx[i] / diag_[i] : state[i] == kUpper ? qx[i] / diag_[i] : 0.0;
         if (by <= tolerance) continue;
         if (!careful) {
-          state[i] = kFree;
-          changed = true;
-        } else if (by > worstBy) {
+          released.push_back(i);
+        } else if (by > worstBy || (by == worstBy && i < worst)) {
           worstBy = by;
           worst = i;
         }
       }
-      if (worst >= 0) {
-        state[worst] = kFree;
-        changed = true;
-      }
+      clearGradient();
+      if (worst >= 0) released.push_back(worst);
+      for (int i : released) state[i] = kFree;
+      changed = changed || !released.empty();
     }
     if (!careful) pin();
     for (int j : freeList)
       if (state[j] == kLower) x[j] = 0.0;
       else if (state[j] == kUpper) x[j] = 1.0;
+    for (int j : freeList) slot[j] = -1;
     if (!changed) {
       s.converged = true;
       ++s.iterations;
       break;
     }
+    // The next free set: the free that stayed free, and the released, in elimination order.
+    freeList.erase(std::remove_if(freeList.begin(), freeList.end(), [&](int j) { return state[j] != kFree; }),
+                   freeList.end());
+    freeList.insert(freeList.end(), released.begin(), released.end());
+    std::sort(freeList.begin(), freeList.end(), byOrder);
+    upper.erase(std::remove_if(upper.begin(), upper.end(), [&](int j) { return state[j] != kUpper; }), upper.end());
   }
   return s;
 }

@@ -74,6 +74,7 @@ class BoxQp {
   int freeCount_ = 0;
   Eigen::VectorXd diag_;  // |Q_ii| (1 where 0)
   std::vector<int> elimination_;  // the variables not held, in the shared factorisation's order
+  std::vector<int> rank_;         // per variable: its place in elimination_ (-1 when held)
   std::unique_ptr<Factor> factor_;
 };
 
