@@ -71,7 +71,8 @@ Kkt checkKkt(const weights::BbwProblem& problem, size_t bone, const Eigen::Vecto
   return k;
 }
 
-void expectOptimal(const Primitive& prim, const std::vector<weights::Bone>& bones, size_t& pinnedSomewhere) {
+void expectOptimal(const Primitive& prim, const std::vector<weights::Bone>& bones, size_t& pinnedSomewhere,
+                   int& updatedSolves) {
   const weights::BbwProblem problem = weights::bbwProblem(prim, bones);
   const weights::BoxQp qp(problem.Q, problem.held());
   ASSERT_TRUE(qp.factored());
@@ -84,14 +85,18 @@ void expectOptimal(const Primitive& prim, const std::vector<weights::Bone>& bone
     EXPECT_LT(k.worstWrongSign, 10 * weights::kReleaseTolerance) << "bone " << b;
     EXPECT_GT(k.free, 0u) << "bone " << b;
     pinnedSomewhere += k.atLower + k.atUpper;
+    updatedSolves += s.updates;
   }
 }
 
 TEST(BbwKkt, EachBonesWeightIsTheMinimiserOnTheOvershootingStrip) {
   const Strip s = overshootingStrip();
   size_t pinned = 0;
-  expectOptimal(s.prim, s.bones, pinned);
+  int updates = 0;
+  expectOptimal(s.prim, s.bones, pinned, updates);
   EXPECT_GT(pinned, 0u);  // the bounds were active: the test checks multipliers, not just a solve
+  // Some iterations went through the update (box_qp.cpp), so its answers are among those checked.
+  EXPECT_GT(updates, 0);
   // The unconstrained minimiser of bone A does leave the box here (what makes the bounds bite).
   const weights::BbwProblem problem = weights::bbwProblem(s.prim, s.bones);
   const weights::BoxQp qp(problem.Q, problem.held());
@@ -101,7 +106,8 @@ TEST(BbwKkt, EachBonesWeightIsTheMinimiserOnTheOvershootingStrip) {
 TEST(BbwKkt, EachBonesWeightIsTheMinimiserOnTheCandyWrapper) {
   const Model m = makeCandyWrapperRig();
   size_t pinned = 0;
-  expectOptimal(m.meshes[0].primitives[0], weights::skinBones(m, m.skins[0]), pinned);
+  int updates = 0;
+  expectOptimal(m.meshes[0].primitives[0], weights::skinBones(m, m.skins[0]), pinned, updates);
 }
 
 TEST(BbwKkt, ThePublicWeightsAreTheMinimisersNormalised) {

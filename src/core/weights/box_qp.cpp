@@ -3,6 +3,8 @@
 #include <Eigen/SparseCholesky>
 #include <algorithm>
 #include <cmath>
+#include <unordered_map>
+#include <Eigen/Dense>
 
 namespace skin::weights {
 namespace {
@@ -14,6 +16,12 @@ enum State : char { kFree = 0, kHeld = 1, kLower = 2, kUpper = 3 };
 // Primal-dual steps before the cautious rule takes over (the most any bone of the humanoid
 // benchmark, Godette, Lumberjack or CesiumMan needs is 85; most need under 30).
 constexpr int kCarefulAfter = 100;
+
+// The most changed variables an iteration solves through the last factorisation (each costs a
+// back substitution, a factorisation about 30 of them on the humanoid's bones).
+// Measured on the humanoid benchmark, one core: 5.2 s for every bone with a factorisation per
+// iteration, 3.7-4.1 s with up to 32 (16: 3.7, 64: 4.1).
+constexpr int kMaxUpdate = 32;
 
 // y += x_j * Q(:, j) for every j with x_j != 0 listed in `support`: Q x when x is sparse, at the
 // cost of the columns it touches rather than of the whole matrix.
@@ -167,6 +175,74 @@ BoxQpSolution BoxQp::solve(const Eigen::VectorXd& values, const Eigen::VectorXd&
   std::vector<std::pair<int, double>> column;
   std::vector<int> outer, inner;
   std::vector<double> value;
+  // The last factorisation, of Q on the free set `base` (in elimination order), and what
+  // solving through it needs: a free set that differs from `base` by `added` (free now, not
+  // in base) and `dropped` (in base, pinned now) is solved as Q_bb plus a bordered correction,
+  // its Schur complement, with one back substitution per changed variable (kept in wCache for
+  // the next iterations) instead of a factorisation. Writing c_j for Q_bj (j added) or -e_j
+  // (j dropped, held at its bound by a multiplier), z = (x_added, multipliers) solves
+  //   (G - C^T Q_bb^-1 C) z = h - C^T Q_bb^-1 r_b,  G = [Q_aa 0; 0 0], h = (r_a, -x_dropped),
+  // and then x_b = Q_bb^-1 (r_b - C z).
+  Eigen::SimplicialLDLT<SpMat, Eigen::Lower, Eigen::NaturalOrdering<int>> baseLdlt;
+  std::vector<int> base, baseSlot(n, -1), added, dropped;
+  std::unordered_map<int, Eigen::VectorXd> wCache;
+  bool haveBase = false, exactNext = false;
+  auto solveByUpdate = [&]() -> bool {
+    const int nb = static_cast<int>(base.size()), na = static_cast<int>(added.size());
+    const int k = na + static_cast<int>(dropped.size());
+    support = fixedNonZero;
+    for (int j : upper)
+      if (baseSlot[j] < 0) support.push_back(j);  // the dropped at 1 are unknowns held by multipliers
+    gradient(support);
+    Eigen::VectorXd rb(nb), ra(na);
+    for (int i = 0; i < nb; ++i) rb[i] = -qx[base[i]];
+    for (int a = 0; a < na; ++a) ra[a] = -qx[added[a]];
+    clearGradient();
+    auto var = [&](int p) { return p < na ? added[p] : dropped[p - na]; };
+    // c_p^T v for a vector v over base.
+    auto cDot = [&](int p, const Eigen::VectorXd& v) {
+      const int j = var(p);
+      if (p >= na) return -v[baseSlot[j]];
+      double sum = 0;
+      for (SpMat::InnerIterator it(q_, j); it; ++it)
+        if (const int r = baseSlot[it.row()]; r >= 0) sum += it.value() * v[r];
+      return sum;
+    };
+    std::vector<const Eigen::VectorXd*> w(k);
+    for (int p = 0; p < k; ++p) {
+      const int j = var(p);
+      auto found = wCache.find(j);
+      if (found == wCache.end()) {
+        Eigen::VectorXd c = Eigen::VectorXd::Zero(nb);
+        if (p >= na) {
+          c[baseSlot[j]] = -1.0;
+        } else {
+          for (SpMat::InnerIterator it(q_, j); it; ++it)
+            if (const int r = baseSlot[it.row()]; r >= 0) c[r] = it.value();
+        }
+        found = wCache.emplace(j, baseLdlt.solve(c)).first;
+      }
+      w[p] = &found->second;
+    }
+    const Eigen::VectorXd t = baseLdlt.solve(rb);
+    Eigen::MatrixXd schur(k, k);
+    Eigen::VectorXd h(k);
+    for (int p = 0; p < k; ++p) {
+      for (int q = 0; q < k; ++q)
+        schur(p, q) = (p < na && q < na ? q_.coeff(added[p], added[q]) : 0.0) - cDot(p, *w[q]);
+      h[p] = (p < na ? ra[p] : -x[var(p)]) - cDot(p, t);
+    }
+    const Eigen::FullPivLU<Eigen::MatrixXd> lu(schur);
+    if (!lu.isInvertible()) return false;
+    const Eigen::VectorXd z = lu.solve(h);
+    if (!z.allFinite()) return false;
+    Eigen::VectorXd xb = t;
+    for (int q = 0; q < k; ++q) xb -= z[q] * *w[q];
+    for (int i = 0; i < nb; ++i)
+      if (state[base[i]] == kFree) x[base[i]] = xb[i];
+    for (int a = 0; a < na; ++a) x[added[a]] = z[a];
+    return true;
+  };
   for (; s.iterations < maxIterations; ++s.iterations) {
     if (keepGoing && !keepGoing()) {
       s.cancelled = true;
@@ -174,7 +250,19 @@ BoxQpSolution BoxQp::solve(const Eigen::VectorXd& values, const Eigen::VectorXd&
     }
     // Solve Q_ff x_f = -Q_fp x_p on the free set f (p: held and pinned; the pinned at 0 add nothing).
     for (size_t k = 0; k < freeList.size(); ++k) slot[freeList[k]] = static_cast<int>(k);
-    if (!freeList.empty()) {
+    bool updated = false;  // solved through the last factorisation and a small correction
+    if (!freeList.empty() && haveBase && !exactNext) {
+      added.clear();
+      dropped.clear();
+      for (int j : freeList)
+        if (baseSlot[j] < 0) added.push_back(j);
+      for (int j : base)
+        if (state[j] != kFree) dropped.push_back(j);
+      if (static_cast<int>(added.size() + dropped.size()) <= kMaxUpdate) updated = solveByUpdate();
+      s.updates += updated;
+    }
+    exactNext = false;
+    if (!freeList.empty() && !updated) {
       const int m = static_cast<int>(freeList.size());
       support = fixedNonZero;
       support.insert(support.end(), upper.begin(), upper.end());
@@ -203,7 +291,21 @@ BoxQpSolution BoxQp::solve(const Eigen::VectorXd& values, const Eigen::VectorXd&
       std::copy(inner.begin(), inner.end(), lower.innerIndexPtr());
       std::copy(value.begin(), value.end(), lower.valuePtr());
       Eigen::VectorXd xf;
-      if (!solveSparse(lower, rhs, inOrder, xf)) {
+      if (inOrder) {
+        // Kept: the next iterations' free sets differ from this one by a few variables.
+        for (int j : base) baseSlot[j] = -1;
+        haveBase = false;
+        wCache.clear();
+        baseLdlt.compute(lower);
+        if (baseLdlt.info() != Eigen::Success) {
+          s.failed = true;
+          break;
+        }
+        xf = baseLdlt.solve(rhs);
+        base = freeList;
+        for (int k = 0; k < m; ++k) baseSlot[base[k]] = k;
+        haveBase = true;
+      } else if (!solveSparse(lower, rhs, false, xf)) {
         s.failed = true;
         break;
       }
@@ -255,6 +357,10 @@ BoxQpSolution BoxQp::solve(const Eigen::VectorXd& values, const Eigen::VectorXd&
       if (state[j] == kLower) x[j] = 0.0;
       else if (state[j] == kUpper) x[j] = 1.0;
     for (int j : freeList) slot[j] = -1;
+    if (!changed && updated) {
+      exactNext = true;  // the answer comes from a factorisation of its own free set
+      continue;
+    }
     if (!changed) {
       s.converged = true;
       ++s.iterations;

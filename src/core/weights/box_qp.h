@@ -14,7 +14,11 @@
 //   support is: a bone's weight is 0 over most of a character), then in one primal-dual step
 //   pins the free ones that left [0, 1] at the bound they crossed and releases pinned ones
 //   whose Lagrange multiplier (the gradient there) has the wrong sign, until neither happens:
-//   the KKT conditions then hold. That step can cycle (two of BrainStem's parts): after 100
+//   the KKT conditions then hold. Late iterations change a few variables of thousands: while
+//   at most 32 differ from the last factored free set, an iteration solves through that
+//   factorisation and a small dense Schur complement instead (a back substitution per changed
+//   variable, about 1/30 of a factorisation each); the last iteration always factors its own
+//   free set, so the answer is what a factorisation per iteration gives. That step can cycle (two of BrainStem's parts): after 100
 //   iterations releases wait until nothing is left to pin and free only the worst variable.
 //   The answer is exactly in the box: the only values set by
 //   hand are the pinned ones, which are the bounds themselves.
@@ -36,6 +40,7 @@ namespace skin::weights {
 struct BoxQpSolution {
   Eigen::VectorXd x;         // every variable; the held ones at their values
   int iterations = 0;        // solves on the free set
+  int updates = 0;           // of them, solved through an earlier factorisation and a correction
   bool converged = false;    // the KKT conditions hold (false: the iteration limit, cancelled or a failed factorisation)
   bool cancelled = false;    // keepGoing said stop
   bool failed = false;       // a factorisation failed
