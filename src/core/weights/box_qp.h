@@ -14,15 +14,21 @@
 //   support is: a bone's weight is 0 over most of a character), then in one primal-dual step
 //   pins the free ones that left [0, 1] at the bound they crossed and releases pinned ones
 //   whose Lagrange multiplier (the gradient there) has the wrong sign, until neither happens:
-//   the KKT conditions then hold. That step can cycle (two of BrainStem's parts): after 100
+//   the KKT conditions then hold. Late iterations change a few variables of thousands: while
+//   at most 32 differ from the last factored free set, an iteration solves through that
+//   factorisation and a small dense Schur complement instead (a back substitution per changed
+//   variable, about 1/30 of a factorisation each); the last iteration always factors its own
+//   free set, so the answer is what a factorisation per iteration gives. That step can cycle (two of BrainStem's parts): after 100
 //   iterations releases wait until nothing is left to pin and free only the worst variable.
 //   The answer is exactly in the box: the only values set by
 //   hand are the pinned ones, which are the bounds themselves.
 //
 // The sign test allows a gradient of `tolerance` x Q_ii: releasing such a variable alone would
-// move it by less than `tolerance`, far below what a float weight holds. A zero tolerance lets
-// the support creep out by a few points per iteration for changes of 1e-12 (measured: dozens
-// of iterations more for nothing visible).
+// move it by less than `tolerance`, about one float ulp of a weight near 1 (bbw.h keeps only
+// weights above 1e-4). Smaller tolerances let the support creep out by a few points per
+// iteration for changes nothing can show: with 1e-9 the 67-joint humanoid benchmark needs 1593
+// iterations over all bones against 1058 with 1e-7, CesiumMan 359 against 244, for weights that
+// differ by at most 3e-5.
 #include <functional>
 #include <memory>
 #include <vector>
@@ -34,10 +40,13 @@ namespace skin::weights {
 struct BoxQpSolution {
   Eigen::VectorXd x;         // every variable; the held ones at their values
   int iterations = 0;        // solves on the free set
+  int updates = 0;           // of them, solved through an earlier factorisation and a correction
   bool converged = false;    // the KKT conditions hold (false: the iteration limit, cancelled or a failed factorisation)
   bool cancelled = false;    // keepGoing said stop
   bool failed = false;       // a factorisation failed
 };
+
+inline constexpr double kReleaseTolerance = 1e-7;
 
 class BoxQp {
  public:
@@ -60,7 +69,7 @@ class BoxQp {
   // keepGoing is asked between iterations; false stops (cancelled).
   BoxQpSolution solve(const Eigen::VectorXd& values, const Eigen::VectorXd& guess, double freeAbove = 1e-3,
                       const std::function<bool()>& keepGoing = {}, int maxIterations = 500,
-                      double tolerance = 1e-9) const;
+                      double tolerance = kReleaseTolerance) const;
 
  private:
   struct Factor;
@@ -70,6 +79,7 @@ class BoxQp {
   int freeCount_ = 0;
   Eigen::VectorXd diag_;  // |Q_ii| (1 where 0)
   std::vector<int> elimination_;  // the variables not held, in the shared factorisation's order
+  std::vector<int> rank_;         // per variable: its place in elimination_ (-1 when held)
   std::unique_ptr<Factor> factor_;
 };
 
