@@ -11,15 +11,24 @@ const AutoMethod AutoMethod::Bbw{*weights::findAutoWeightsMethod("bbw")};
 const char* autoMethodName(AutoMethod m) { return m->label.c_str(); }
 
 AutoWeightsJob::AutoWeightsJob(AutoMethod method, std::vector<weights::Bone> bones, std::map<Key, Primitive> primitives,
-                               int maxInfluences, std::vector<weights::Envelope> envelopes)
+                               int maxInfluences, std::vector<weights::Envelope> envelopes,
+                               paint::ComputedWeightsOptions apply)
     : method_(method), bones_(std::move(bones)), primitives_(std::move(primitives)), maxInfluences_(maxInfluences),
-      envelopes_(std::move(envelopes)) {
+      envelopes_(std::move(envelopes)), apply_(std::move(apply)) {
   thread_ = std::thread([this] { run(); });
 }
 
 AutoWeightsJob::~AutoWeightsJob() {
   cancel_.store(true);
   if (thread_.joinable()) thread_.join();
+}
+
+bool AutoWeightsJob::takeChanges(const Key& key, std::vector<paint::VertexChange>& out) {
+  auto it = changes_.find(key);
+  if (!done() || it == changes_.end()) return false;
+  out = std::move(it->second);
+  changes_.erase(it);
+  return true;
 }
 
 void AutoWeightsJob::run() {
@@ -35,6 +44,7 @@ void AutoWeightsJob::run() {
     for (const auto& note : r.notes)
       notes_.push_back("meshes[" + std::to_string(key.first) + "].primitives[" + std::to_string(key.second) + "]: " + note);
     if (cancel_.load()) break;
+    changes_[key] = paint::computedWeightChanges(prim, r.weights, apply_);
     result_[key] = std::move(r.weights);
     ++index;
     progress_.store(static_cast<float>(index) / static_cast<float>(count));

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "core/model.h"
+#include "core/paint/computed_weights.h"
 #include "core/paint/influences.h"
 #include "core/weights/envelope.h"
 #include "core/weights/methods.h"
@@ -37,8 +38,10 @@ class AutoWeightsJob {
  public:
   using Key = std::pair<int, int>;  // mesh, primitive
   // `envelopes` (per bone) for the envelope method; empty: the defaults for each primitive.
+  // `apply`: how the weights go onto the primitives; the job makes the changes (against its copy
+  // of them) on its thread, see takeChanges().
   AutoWeightsJob(AutoMethod method, std::vector<weights::Bone> bones, std::map<Key, Primitive> primitives, int maxInfluences,
-                 std::vector<weights::Envelope> envelopes = {});
+                 std::vector<weights::Envelope> envelopes = {}, paint::ComputedWeightsOptions apply = {});
   ~AutoWeightsJob();  // cancels and waits
   AutoWeightsJob(const AutoWeightsJob&) = delete;
   AutoWeightsJob& operator=(const AutoWeightsJob&) = delete;
@@ -49,6 +52,12 @@ class AutoWeightsJob {
   bool cancelled() const { return cancel_.load(); }
   // After done(): the weights per primitive and vertex, and what the methods had to say.
   const std::map<Key, std::vector<paint::Influences>>& result() const { return result_; }
+  // After done(): the changes that put result() on the primitives as they were when the job
+  // started, valid while their weights have not changed since (otherwise make them again with
+  // paint::computedWeightChanges against the current weights).
+  // Moves them out (false: none for `key`).
+  bool takeChanges(const Key& key, std::vector<paint::VertexChange>& out);
+  const paint::ComputedWeightsOptions& applyOptions() const { return apply_; }
   const std::vector<std::string>& notes() const { return notes_; }
   AutoMethod method() const { return method_; }
 
@@ -59,9 +68,11 @@ class AutoWeightsJob {
   std::map<Key, Primitive> primitives_;
   int maxInfluences_;
   std::vector<weights::Envelope> envelopes_;
+  paint::ComputedWeightsOptions apply_;
   std::atomic<float> progress_{0};
   std::atomic<bool> cancel_{false}, done_{false};
   std::map<Key, std::vector<paint::Influences>> result_;
+  std::map<Key, std::vector<paint::VertexChange>> changes_;
   std::vector<std::string> notes_;
   std::thread thread_;
 };

@@ -315,8 +315,14 @@ void PaintSession::startAutoWeights(ViewerState& s) {
   }
   autoNotes_.clear();
   const auto b = bones(s);
+  // How the result goes on: as the user asked when the job started (selection, locks).
+  paint::ComputedWeightsOptions apply;
+  apply.selectedOnly = jobSelectedOnly_;
+  apply.joint = jobJoint_;
+  apply.rules = s.paint.rules;
+  jobStartedAt_ = s.doc.changes.latest();
   job_ = std::make_shared<AutoWeightsJob>(s.paint.autoMethod, b, std::move(prims), s.paint.rules.maxInfluences,
-                                          envelopes(s, b));
+                                          envelopes(s, b), std::move(apply));
 }
 
 void PaintSession::poll(ViewerState& s) {
@@ -330,41 +336,17 @@ void PaintSession::poll(ViewerState& s) {
   }
   std::map<Key, std::vector<paint::VertexChange>> parts;
   size_t changed = 0;
+  const bool weightsMoved = s.doc.changes.since(Change::Weights, jobStartedAt_) || s.doc.changes.since(Change::Model, jobStartedAt_);
   for (const auto& [key, rows] : job->result()) {
     if (key.first >= static_cast<int>(s.doc.model.meshes.size()) ||
         key.second >= static_cast<int>(s.doc.model.meshes[key.first].primitives.size()))
       continue;  // another model was opened meanwhile
     Primitive& prim = s.doc.model.meshes[key.first].primitives[key.second];
     if (rows.size() != prim.vertexCount()) continue;
+    // The job made the changes against its copy of the weights; they hold while the weights
+    // have not changed since (a stroke, an undo meanwhile: made again against the current ones).
     std::vector<paint::VertexChange> c;
-    for (uint32_t v = 0; v < rows.size(); ++v) {
-      paint::VertexChange ch;
-      ch.vertex = v;
-      ch.before = paint::read(prim, v);
-      if (jobSelectedOnly_) {
-        ch.after = ch.before;
-        paint::setWeight(ch.after, jobJoint_, paint::weightOf(rows[v], jobJoint_), s.paint.rules);
-      } else if (s.paint.rules.locked.empty()) {
-        ch.after = rows[v];
-      } else {
-        // Locked joints keep their weights; the computed ones share what is left.
-        paint::Influences after;
-        float locked = 0;
-        for (const auto& in : ch.before)
-          if (s.paint.rules.locked.count(in.joint)) {
-            after.push_back(in);
-            locked += in.weight;
-          }
-        float rest = 0;
-        for (const auto& in : rows[v])
-          if (!s.paint.rules.locked.count(in.joint)) rest += in.weight;
-        for (const auto& in : rows[v])
-          if (!s.paint.rules.locked.count(in.joint) && rest > 0)
-            after.push_back({in.joint, in.weight * std::max(1.0f - locked, 0.0f) / rest});
-        ch.after = after.empty() ? ch.before : after;
-      }
-      if (ch.after != ch.before) c.push_back(std::move(ch));
-    }
+    if (weightsMoved || !job->takeChanges(key, c)) c = paint::computedWeightChanges(prim, rows, job->applyOptions());
     const int slotsBefore = prim.influences;
     paint::applyChanges(prim, c);
     touch(s.doc, key.first, key.second, c, slotsBefore);

@@ -154,6 +154,7 @@ class PaintSession {
   int jobSkin_ = -1;
   uint16_t jobJoint_ = 0;
   bool jobSelectedOnly_ = false;
+  uint64_t jobStartedAt_ = 0;  // the document's change serial when the job copied the weights
   std::vector<std::string> autoNotes_;
   std::vector<weights::Envelope> defaultEnvelopes_;
   uint64_t defaultsFor_ = 0;  // the change serial they were computed at (a new model: again)

@@ -1,5 +1,5 @@
-// Automatic weights on a worker thread: the result arrives whole, and a cancelled job hands
-// back nothing.
+// Automatic weights on a worker thread: the result arrives whole with the changes that apply it
+// (made on the job's thread, the same as made afterwards), and a cancelled job hands back nothing.
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -20,6 +20,28 @@ TEST(AutoWeightsJob, FinishesWithWeightsForEveryVertex) {
   ASSERT_EQ(job.result().count({0, 0}), 1u);
   EXPECT_EQ(job.result().at({0, 0}).size(), m.meshes[0].primitives[0].vertexCount());
   EXPECT_FLOAT_EQ(job.progress(), 1.0f);
+}
+
+TEST(AutoWeightsJob, MakesTheChangesThatApplyItsResult) {
+  Model m = makeCandyWrapperRig();
+  const Primitive& prim = m.meshes[0].primitives[0];
+  paint::ComputedWeightsOptions apply;
+  apply.rules.locked = {1};  // a locked joint keeps its weights: the changes are not the rows themselves
+  app::AutoWeightsJob job(app::AutoMethod::Envelope, weights::skinBones(m, m.skins[0]), {{{0, 0}, prim}}, 4, {}, apply);
+  for (int i = 0; i < 600 && !job.done(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  ASSERT_TRUE(job.done());
+  const auto expected = paint::computedWeightChanges(prim, job.result().at({0, 0}), apply);
+  ASSERT_FALSE(expected.empty());
+  std::vector<paint::VertexChange> made;
+  ASSERT_TRUE(job.takeChanges({0, 0}, made));
+  ASSERT_EQ(made.size(), expected.size());
+  for (size_t i = 0; i < made.size(); ++i) {
+    EXPECT_EQ(made[i].vertex, expected[i].vertex);
+    EXPECT_EQ(made[i].before, expected[i].before);
+    EXPECT_EQ(made[i].after, expected[i].after);
+    EXPECT_FLOAT_EQ(paint::weightOf(made[i].after, 1), paint::weightOf(made[i].before, 1)) << "locked joint 1 kept";
+  }
+  EXPECT_FALSE(job.takeChanges({0, 0}, made)) << "taken once";
 }
 
 TEST(AutoWeightsJob, CancelledHandsBackNothing) {

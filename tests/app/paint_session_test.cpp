@@ -147,6 +147,25 @@ TEST_F(Painting, EditedEnvelopesChangeTheComputedWeightsAndComputingIsOneStep) {
   for (uint32_t v = 0; v < prim().vertexCount(); ++v) EXPECT_NEAR(paint::sum(paint::read(prim(), v)), 1.0f, 1e-5f);
 }
 
+TEST_F(Painting, WeightsPaintedWhileTheJobRanAreWhatItsUndoRestores) {
+  // The job makes its changes against its copy of the weights; a stroke meanwhile makes them
+  // stale, so they are made again against the painted weights, and undo gives the stroke back.
+  s.paint.autoMethod = app::AutoMethod::Envelope;
+  s.painter->startAutoWeights(s);
+  const RayHit hit = pickCenter();
+  ASSERT_TRUE(hit.hit);
+  s.paint.brush.strength = 1.0f;
+  ASSERT_GT(s.painter->dab(s, hit, 0.3f, cam.eye()), 0u);
+  s.painter->endStroke(s);
+  const Primitive painted = prim();
+  for (int i = 0; i < 2000 && s.painter->job() && !s.painter->job()->done(); ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  s.painter->poll(s);
+  ASSERT_EQ(s.history.undoLabel(), "Envelope weights");
+  app::undo(s);
+  for (uint32_t v = 0; v < prim().vertexCount(); ++v) ASSERT_EQ(paint::read(prim(), v), paint::read(painted, v)) << v;
+}
+
 TEST_F(Painting, SaveAsWritesTheFileAndClearsTheFlag) {
   s.painter->dab(s, pickCenter(), 0.2f, cam.eye());
   s.painter->endStroke(s);
