@@ -331,6 +331,14 @@ void GpuModel::updateInfluences(const Model& model, const std::vector<SkinnedDra
                                 uint32_t first, uint32_t last) {
   const Primitive& prim = model.meshes[mesh].primitives[primitive];
   if (prim.influences == 0 || first > last || last >= prim.vertexCount()) return;
+  // Most of the mesh (automatic weights, an operation on everything): new storage for the whole
+  // buffer rather than a write into the storage the frame in flight still reads, which makes
+  // the driver wait for that frame (under llvmpipe at 1M vertices, a second of rasterising).
+  const bool whole = 2 * (size_t(last - first) + 1) >= prim.vertexCount();
+  if (whole) {
+    first = 0;
+    last = static_cast<uint32_t>(prim.vertexCount() - 1);
+  }
   const size_t count = size_t(last - first) + 1;
   for (GpuDraw& d : draws_) {
     if (d.skin < 0 || d.primitive != primitive || model.nodes[d.node].mesh != mesh) continue;
@@ -339,12 +347,13 @@ void GpuModel::updateInfluences(const Model& model, const std::vector<SkinnedDra
       if (s.node == d.node && s.primitive == d.primitive) joints = s.joints(model);
     const size_t k = static_cast<size_t>(prim.influences);
     PackedInfluences packed = packInfluences(joints + first * k, prim.weights.data() + first * k, count, prim.influences);
-    glBindBuffer(GL_ARRAY_BUFFER, d.joints.id());
-    glBufferSubData(GL_ARRAY_BUFFER, static_cast<GLintptr>(first * 16), static_cast<GLsizeiptr>(count * 16),
-                    packed.joints.data());
-    glBindBuffer(GL_ARRAY_BUFFER, d.weights.id());
-    glBufferSubData(GL_ARRAY_BUFFER, static_cast<GLintptr>(first * 32), static_cast<GLsizeiptr>(count * 32),
-                    packed.weights.data());
+    auto put = [&](GLuint buffer, size_t stride, const void* data) {
+      glBindBuffer(GL_ARRAY_BUFFER, buffer);
+      if (whole) glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(count * stride), data, GL_DYNAMIC_DRAW);
+      else glBufferSubData(GL_ARRAY_BUFFER, static_cast<GLintptr>(first * stride), static_cast<GLsizeiptr>(count * stride), data);
+    };
+    put(d.joints.id(), 16, packed.joints.data());
+    put(d.weights.id(), 32, packed.weights.data());
   }
   glBindBuffer(GL_ARRAY_BUFFER, 0);
 }
