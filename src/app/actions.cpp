@@ -247,7 +247,7 @@ std::vector<Action> makeActions() {
        true},
       {"discard-and-open", "PATH", "drop the unsaved edits (and their autosave) and open a model", false,
        [](C& c, A a) -> Status {
-         removeAutosaveOf(c.s.path);
+         removeAutosaveOf(c.s, c.s.path);
          c.host->openModel(a);
          return Ok{};
        },
@@ -295,7 +295,7 @@ std::vector<Action> makeActions() {
        true},
       {"discard-and-quit", "", "drop the unsaved edits (and their autosave) and quit", false,
        [](C& c, A) -> Status {
-         removeAutosaveOf(c.s.path);
+         removeAutosaveOf(c.s, c.s.path);
          c.host->quit();
          return Ok{};
        },

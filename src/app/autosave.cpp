@@ -30,21 +30,67 @@ std::string stemFor(const std::string& path) {
 
 std::string autosaveFolder() { return configFolder() + "/autosave"; }
 
-Status autosave(const ViewerState& s) {
+namespace {
+
+Status writeCopy(const Model& model, const std::string& path, const SourceFile* source) {
   std::error_code ec;
   fs::create_directories(autosaveFolder(), ec);
-  const std::string base = autosaveFolder() + "/" + stemFor(s.path);
+  const std::string base = autosaveFolder() + "/" + stemFor(path);
   // From the source as loaded: a file changed on disk since does not mix into the copy.
-  Status st = s.path.empty()  ? exportGltf(s.doc.model, base + ".glb")
-              : s.source      ? saveEdited(*s.source, s.doc.model, base + ".glb")
-                              : saveEdited(s.path, s.doc.model, base + ".glb");
+  Status st = path.empty() ? exportGltf(model, base + ".glb")
+              : source     ? saveEdited(*source, model, base + ".glb")
+                           : saveEdited(path, model, base + ".glb");
   if (!st) return st;
   const std::time_t now = std::time(nullptr);
   char when[64];
   std::strftime(when, sizeof when, "%Y-%m-%d %H:%M:%S", std::localtime(&now));
-  nlohmann::ordered_json note = {{"source", s.path.empty() ? "" : fs::absolute(s.path).lexically_normal().string()},
+  nlohmann::ordered_json note = {{"source", path.empty() ? "" : fs::absolute(path).lexically_normal().string()},
                                  {"saved", when}};
   return writeFileAtomic(base + ".json", note.dump(2) + "\n");
+}
+
+void noteOutcome(ViewerState& s, const Status& st) {
+  s.autosaveNote = st ? "autosaved" : "autosave failed: " + st.error().message;
+}
+
+}  // namespace
+
+Status autosave(ViewerState& s) {
+  finishAutosave(s);  // the newer copy is the one that stays
+  return writeCopy(s.doc.model, s.path, s.source.get());
+}
+
+AutosaveJob::AutosaveJob(std::shared_ptr<const Model> model, std::string path, std::shared_ptr<const SourceFile> source)
+    : model_(std::move(model)), path_(std::move(path)), source_(std::move(source)) {
+  thread_ = std::thread([this] {
+    status_ = writeCopy(*model_, path_, source_.get());
+    done_.store(true);
+  });
+}
+
+AutosaveJob::~AutosaveJob() { wait(); }
+
+void AutosaveJob::wait() {
+  if (thread_.joinable()) thread_.join();
+}
+
+void startAutosave(ViewerState& s) {
+  pollAutosave(s);
+  if (s.autosaveJob) return;  // one at a time: the next is due in a minute
+  s.autosaveJob = std::make_shared<AutosaveJob>(sharedModel(s), s.path, s.source);
+}
+
+void pollAutosave(ViewerState& s) {
+  if (!s.autosaveJob || !s.autosaveJob->done()) return;
+  s.autosaveJob->wait();
+  noteOutcome(s, s.autosaveJob->status());
+  s.autosaveJob.reset();
+}
+
+void finishAutosave(ViewerState& s) {
+  if (!s.autosaveJob) return;
+  s.autosaveJob->wait();
+  pollAutosave(s);
 }
 
 std::vector<Recovery> findRecoveries() {
@@ -72,7 +118,8 @@ void removeRecovery(const Recovery& r) {
   fs::remove(note, ec);
 }
 
-void removeAutosaveOf(const std::string& path) {
+void removeAutosaveOf(ViewerState& s, const std::string& path) {
+  finishAutosave(s);
   const std::string base = autosaveFolder() + "/" + stemFor(path);
   removeRecovery({base + ".glb", "", ""});
 }

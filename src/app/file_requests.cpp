@@ -24,7 +24,7 @@ bool askFirst(ViewerState& s, UiState& ui, const std::string& path, bool saveAs)
 
 void writeOwnFile(ViewerState& s) {
   if (Status st = saveModel(s, s.path); !st) s.error = st.error().message;
-  else removeAutosaveOf(s.path);
+  else removeAutosaveOf(s, s.path);
 }
 
 void writeAs(ViewerState& s, const std::string& path) {
@@ -33,7 +33,7 @@ void writeAs(ViewerState& s, const std::string& path) {
     s.error = st.error().message;
     return;
   }
-  removeAutosaveOf(before);
+  removeAutosaveOf(s, before);
   // A recovered copy, now saved where it belongs, is not offered again.
   if (before.rfind(autosaveFolder(), 0) == 0) removeRecovery({before, "", ""});
   std::error_code ec;

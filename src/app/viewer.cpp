@@ -119,7 +119,7 @@ class Viewer final : public ViewerHost {
 };
 
 bool Viewer::jobRunning() const {
-  return s_.painter->job() || s_.bindJob || s_.sweepJob || s_.methodJob || s_.comparisonJob;
+  return s_.painter->job() || s_.bindJob || s_.sweepJob || s_.methodJob || s_.comparisonJob || s_.autosaveJob;
 }
 
 double Viewer::redrawEvery() const {
@@ -401,6 +401,7 @@ void Viewer::frame(float dt) {
   pollBind(s_);          // a binding that finished on its thread
   pollSweep(s_);         // a sweep that finished on its thread
   gpuMirror_.remakeIfRestructured(s_, gpu_);  // a mesh bound, or unbound by undo
+  pollAutosave(s_);
   autosaveIfDue(false);
   ui::recoveryPopup(s_, ui_, recoveries_, [&](const std::string& copy) { open(copy); });
   gpuMirror_.sync(s_, *gpu_);
@@ -452,7 +453,12 @@ void Viewer::autosaveIfDue(bool now) {
   const double t = glfwGetTime();
   if (!s_.weightsModified || s_.painter->stroking() || (!now && t - lastAutosave_ < 60.0)) return;
   lastAutosave_ = t;
-  // A note of its own in the status bar: the last message (say, what automatic weights did) stays.
+  // A note of its own in the status bar: the last message (say, what automatic weights did)
+  // stays. Asked for (a script, the action): written now; due: on the autosave's own thread.
+  if (!now) {
+    startAutosave(s_);
+    return;
+  }
   if (Status st = autosave(s_); !st) s_.autosaveNote = "autosave failed: " + st.error().message;
   else s_.autosaveNote = "autosaved";
 }

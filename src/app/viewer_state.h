@@ -31,6 +31,8 @@
 
 namespace skin::app {
 
+class AutosaveJob;
+
 enum class DragTool { Rotate, Ik };
 
 // The rotate gizmo around the selected joint, as in Blender: drag the ring to turn about the
@@ -129,6 +131,7 @@ struct ModelState {
   std::shared_ptr<PaintSession> painter = std::make_shared<PaintSession>();
   bool weightsModified = false;   // weight edits since the model was opened or saved
   bool poseEditsUnsaved = false;  // pose edits since the last Save Pose
+  std::shared_ptr<AutosaveJob> autosaveJob;  // an autosave writing on its thread (app/autosave.h)
   std::string autosaveNote;       // the last autosave's outcome, beside the message
   RayHit hover;                   // the surface under the pointer (paint mode)
   int hoverViewport = -1;
