@@ -75,11 +75,21 @@ void touch(Document& doc, int mesh, int primitive, const std::vector<paint::Vert
   vertices.reserve(changes.size());
   for (const auto& c : changes) vertices.push_back(c.vertex);
   std::sort(vertices.begin(), vertices.end());
-  const bool layoutChanged = doc.model.meshes[mesh].primitives[primitive].influences != slotsBefore;
+  const Primitive& prim = doc.model.meshes[mesh].primitives[primitive];
+  const bool layoutChanged = prim.influences != slotsBefore;
   WeightTouch t;
   t.mesh = mesh;
   t.primitive = primitive;
   t.layoutChanged = layoutChanged;
+  // Most of the primitive (automatic weights, an operation on everything): one range over all
+  // of it, which the GPU side uploads into new storage at once rather than cluster by cluster.
+  if (2 * vertices.size() >= prim.vertexCount()) {
+    t.first = 0;
+    t.last = static_cast<uint32_t>(prim.vertexCount() - 1);
+    doc.touched.push_back(t);
+    doc.changes.mark(Change::Weights);
+    return;
+  }
   t.first = t.last = vertices.front();
   for (uint32_t v : vertices) {
     if (v > t.last + kGap) {
