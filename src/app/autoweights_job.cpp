@@ -18,6 +18,14 @@ AutoWeightsJob::AutoWeightsJob(AutoMethod method, std::vector<weights::Bone> bon
   thread_ = std::thread([this] { run(); });
 }
 
+AutoWeightsJob::AutoWeightsJob(AutoMethod method, std::vector<weights::Bone> bones, std::shared_ptr<const Model> model,
+                               std::vector<Key> keys, int maxInfluences, std::vector<weights::Envelope> envelopes,
+                               EnvelopeMaker makeEnvelopes, paint::ComputedWeightsOptions apply)
+    : method_(method), bones_(std::move(bones)), model_(std::move(model)), keys_(std::move(keys)), maxInfluences_(maxInfluences),
+      envelopes_(std::move(envelopes)), makeEnvelopes_(std::move(makeEnvelopes)), apply_(std::move(apply)) {
+  thread_ = std::thread([this] { run(); });
+}
+
 AutoWeightsJob::~AutoWeightsJob() {
   cancel_.store(true);
   if (thread_.joinable()) thread_.join();
@@ -32,9 +40,17 @@ bool AutoWeightsJob::takeChanges(const Key& key, std::vector<paint::VertexChange
 }
 
 void AutoWeightsJob::run() {
+  if (makeEnvelopes_) envelopes_ = makeEnvelopes_();
+  std::vector<std::pair<Key, const Primitive*>> parts;
+  for (const auto& [key, prim] : primitives_) parts.push_back({key, &prim});
+  for (const Key& key : keys_)
+    if (model_ && key.first >= 0 && key.first < static_cast<int>(model_->meshes.size()) && key.second >= 0 &&
+        key.second < static_cast<int>(model_->meshes[key.first].primitives.size()))
+      parts.push_back({key, &model_->meshes[key.first].primitives[key.second]});
   size_t index = 0;
-  const size_t count = primitives_.size();
-  for (auto& [key, prim] : primitives_) {
+  const size_t count = parts.size();
+  for (const auto& [key, primPtr] : parts) {
+    const Primitive& prim = *primPtr;
     auto progress = [&](float share) {
       progress_.store((static_cast<float>(index) + share) / static_cast<float>(count));
       return !cancel_.load();

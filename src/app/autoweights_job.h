@@ -3,6 +3,7 @@
 // and its primitives), reports progress, can be cancelled, and hands back per-vertex weights
 // that the viewer applies as one undo step (for every joint, or only the selected one).
 #include <atomic>
+#include <functional>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -42,6 +43,14 @@ class AutoWeightsJob {
   // of them) on its thread, see takeChanges().
   AutoWeightsJob(AutoMethod method, std::vector<weights::Bone> bones, std::map<Key, Primitive> primitives, int maxInfluences,
                  std::vector<weights::Envelope> envelopes = {}, paint::ComputedWeightsOptions apply = {});
+  // The same on the document's shared snapshot (no copy of the primitives: 100 MB at 1M
+  // vertices), its primitives named by `keys`, with the envelopes made first on the job's
+  // thread when `makeEnvelopes` is given (the skin's defaults measure every vertex against
+  // every bone: a third of a second at 1M vertices).
+  using EnvelopeMaker = std::function<std::vector<weights::Envelope>()>;
+  AutoWeightsJob(AutoMethod method, std::vector<weights::Bone> bones, std::shared_ptr<const Model> model,
+                 std::vector<Key> keys, int maxInfluences, std::vector<weights::Envelope> envelopes,
+                 EnvelopeMaker makeEnvelopes, paint::ComputedWeightsOptions apply);
   ~AutoWeightsJob();  // cancels and waits
   AutoWeightsJob(const AutoWeightsJob&) = delete;
   AutoWeightsJob& operator=(const AutoWeightsJob&) = delete;
@@ -65,9 +74,12 @@ class AutoWeightsJob {
   void run();
   AutoMethod method_;
   std::vector<weights::Bone> bones_;
-  std::map<Key, Primitive> primitives_;
+  std::map<Key, Primitive> primitives_;   // copies, or
+  std::shared_ptr<const Model> model_;   // the snapshot's, at keys_
+  std::vector<Key> keys_;
   int maxInfluences_;
   std::vector<weights::Envelope> envelopes_;
+  EnvelopeMaker makeEnvelopes_;
   paint::ComputedWeightsOptions apply_;
   std::atomic<float> progress_{0};
   std::atomic<bool> cancel_{false}, done_{false};

@@ -288,8 +288,12 @@ std::vector<weights::Bone> PaintSession::bones(const ViewerState& s) const {
   return weights::skinBones(s.doc.model, s.doc.model.skins[skin], bo);
 }
 
+bool PaintSession::defaultsCurrent(const ViewerState& s, const std::vector<weights::Bone>& bones) const {
+  return defaultsFor_ != 0 && !s.doc.changes.since(Change::Model, defaultsFor_) && defaultEnvelopes_.size() == bones.size();
+}
+
 std::vector<weights::Envelope> PaintSession::envelopes(const ViewerState& s, const std::vector<weights::Bone>& bones) {
-  if (defaultsFor_ == 0 || s.doc.changes.since(Change::Model, defaultsFor_) || defaultEnvelopes_.size() != bones.size()) {
+  if (!defaultsCurrent(s, bones)) {
     defaultEnvelopes_ = weights::skinDefaultEnvelopes(s.doc.model, activeSkin(s), bones);
     defaultsFor_ = s.doc.changes.latest();
   }
@@ -303,9 +307,12 @@ void PaintSession::startAutoWeights(ViewerState& s) {
   if (job_ && !job_->done()) return;  // one at a time
   const int skin = activeSkin(s);
   if (skin < 0) return;
-  std::map<AutoWeightsJob::Key, Primitive> prims;
+  // The job reads the primitives from the document's shared snapshot (made once per weight
+  // change, shared with the comparison and precomputation jobs): nothing copied here.
+  const std::shared_ptr<const Model> snapshot = sharedModel(s);
+  std::vector<AutoWeightsJob::Key> keys;
   for (const auto& d : s.draws)
-    if (d.skin == skin) prims.emplace(keyOf(s.doc.model, d), s.doc.model.meshes[s.doc.model.nodes[d.node].mesh].primitives[d.primitive]);
+    if (d.skin == skin && std::find(keys.begin(), keys.end(), keyOf(s.doc.model, d)) == keys.end()) keys.push_back(keyOf(s.doc.model, d));
   jobSkin_ = skin;
   jobSelectedOnly_ = s.paint.autoSelectedOnly && s.selected >= 0;
   if (jobSelectedOnly_) {
@@ -321,8 +328,18 @@ void PaintSession::startAutoWeights(ViewerState& s) {
   apply.joint = jobJoint_;
   apply.rules = s.paint.rules;
   jobStartedAt_ = s.doc.changes.latest();
-  job_ = std::make_shared<AutoWeightsJob>(s.paint.autoMethod, b, std::move(prims), s.paint.rules.maxInfluences,
-                                          envelopes(s, b), std::move(apply));
+  // The skin's default envelopes, when not made yet, are made by the job from the snapshot.
+  AutoWeightsJob::EnvelopeMaker make;
+  if (!defaultsCurrent(s, b))
+    make = [snapshot, skin, b, overrides = s.paint.envelopes] {
+      std::vector<weights::Envelope> out = weights::skinDefaultEnvelopes(*snapshot, skin, b);
+      for (const auto& [joint, e] : overrides)
+        if (joint >= 0 && joint < static_cast<int>(out.size())) out[joint] = e;
+      return out;
+    };
+  job_ = std::make_shared<AutoWeightsJob>(s.paint.autoMethod, b, snapshot, std::move(keys), s.paint.rules.maxInfluences,
+                                          make ? std::vector<weights::Envelope>{} : envelopes(s, b), std::move(make),
+                                          std::move(apply));
 }
 
 void PaintSession::poll(ViewerState& s) {

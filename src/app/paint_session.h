@@ -106,6 +106,8 @@ class PaintSession {
   // with the user's edits on top), for the panel and the capsules drawn in the viewport.
   std::vector<weights::Bone> bones(const ViewerState& s) const;
   std::vector<weights::Envelope> envelopes(const ViewerState& s, const std::vector<weights::Bone>& bones);
+  // The skin's default envelopes are made and still fit the model (envelopes() then costs nothing).
+  bool defaultsCurrent(const ViewerState& s, const std::vector<weights::Bone>& bones) const;
 
   // X-mirror: the axis detected from the active skin's bind pose goes into s.paint.mirrorAxis
   // when a skin is first painted (or shown in the panel) for this model, unless the user chose
