@@ -292,15 +292,23 @@ bool PaintSession::defaultsCurrent(const ViewerState& s, const std::vector<weigh
   return defaultsFor_ != 0 && !s.doc.changes.since(Change::Model, defaultsFor_) && defaultEnvelopes_.size() == bones.size();
 }
 
+namespace {
+
+// The skin's default envelopes with the ones the user edited in their place.
+std::vector<weights::Envelope> withEdits(std::vector<weights::Envelope> defaults, const std::map<int, weights::Envelope>& edited) {
+  for (const auto& [joint, e] : edited)
+    if (joint >= 0 && joint < static_cast<int>(defaults.size())) defaults[joint] = e;
+  return defaults;
+}
+
+}  // namespace
+
 std::vector<weights::Envelope> PaintSession::envelopes(const ViewerState& s, const std::vector<weights::Bone>& bones) {
   if (!defaultsCurrent(s, bones)) {
     defaultEnvelopes_ = weights::skinDefaultEnvelopes(s.doc.model, activeSkin(s), bones);
     defaultsFor_ = s.doc.changes.latest();
   }
-  std::vector<weights::Envelope> out = defaultEnvelopes_;
-  for (const auto& [joint, e] : s.paint.envelopes)
-    if (joint >= 0 && joint < static_cast<int>(out.size())) out[joint] = e;
-  return out;
+  return withEdits(defaultEnvelopes_, s.paint.envelopes);
 }
 
 void PaintSession::startAutoWeights(ViewerState& s) {
@@ -331,11 +339,8 @@ void PaintSession::startAutoWeights(ViewerState& s) {
   // The skin's default envelopes, when not made yet, are made by the job from the snapshot.
   AutoWeightsJob::EnvelopeMaker make;
   if (!defaultsCurrent(s, b))
-    make = [snapshot, skin, b, overrides = s.paint.envelopes] {
-      std::vector<weights::Envelope> out = weights::skinDefaultEnvelopes(*snapshot, skin, b);
-      for (const auto& [joint, e] : overrides)
-        if (joint >= 0 && joint < static_cast<int>(out.size())) out[joint] = e;
-      return out;
+    make = [snapshot, skin, b, edited = s.paint.envelopes] {
+      return withEdits(weights::skinDefaultEnvelopes(*snapshot, skin, b), edited);
     };
   job_ = std::make_shared<AutoWeightsJob>(s.paint.autoMethod, b, snapshot, std::move(keys), s.paint.rules.maxInfluences,
                                           make ? std::vector<weights::Envelope>{} : envelopes(s, b), std::move(make),

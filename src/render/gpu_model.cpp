@@ -331,14 +331,10 @@ void GpuModel::updateInfluences(const Model& model, const std::vector<SkinnedDra
                                 uint32_t first, uint32_t last) {
   const Primitive& prim = model.meshes[mesh].primitives[primitive];
   if (prim.influences == 0 || first > last || last >= prim.vertexCount()) return;
-  // Most of the mesh (automatic weights, an operation on everything): new storage for the whole
-  // buffer rather than a write into the storage the frame in flight still reads, which makes
+  // The whole mesh (touch() sends one range over all of it when most changed): new storage for
+  // the buffer rather than a write into the storage the frame in flight still reads, which makes
   // the driver wait for that frame (under llvmpipe at 1M vertices, a second of rasterising).
-  const bool whole = 2 * (size_t(last - first) + 1) >= prim.vertexCount();
-  if (whole) {
-    first = 0;
-    last = static_cast<uint32_t>(prim.vertexCount() - 1);
-  }
+  const bool whole = first == 0 && last + 1 == prim.vertexCount();
   const size_t count = size_t(last - first) + 1;
   for (GpuDraw& d : draws_) {
     if (d.skin < 0 || d.primitive != primitive || model.nodes[d.node].mesh != mesh) continue;

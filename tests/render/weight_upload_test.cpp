@@ -58,7 +58,7 @@ TEST(WeightUpload, RangesAndWholeBuffersReachTheShaders) {
   // Most of the mesh (the whole-buffer path) given wholly to joint 1.
   for (uint32_t v = 0; v + 5 < n; ++v) paint::write(prim, v, {{1, 1.0f}});
   EXPECT_GT(worstGap(model, **gpu, *capture, pose), 1e-3f);
-  (*gpu)->updateInfluences(model, draws, 0, 0, 0, n - 6);
+  (*gpu)->updateInfluences(model, draws, 0, 0, 0, n - 1);  // the range touch() sends for most of a mesh
   EXPECT_LT(worstGap(model, **gpu, *capture, pose), 1e-4f);
 }
 

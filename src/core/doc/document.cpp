@@ -71,25 +71,24 @@ void touch(Document& doc, int mesh, int primitive, const std::vector<paint::Vert
   // One range per cluster of changed vertices, split where a gap is wider than kGap: a mirrored
   // dab (two sides far apart in the vertex order) uploads its two patches, not what lies between.
   constexpr uint32_t kGap = 256;
+  const Primitive& prim = doc.model.meshes[mesh].primitives[primitive];
+  WeightTouch t;
+  t.mesh = mesh;
+  t.primitive = primitive;
+  t.layoutChanged = prim.influences != slotsBefore;
+  doc.changes.mark(Change::Weights);
+  // Most of the primitive (automatic weights, an operation on everything): one range over all
+  // of it, which the GPU side uploads into new storage at once rather than cluster by cluster.
+  if (2 * changes.size() >= prim.vertexCount()) {
+    t.first = 0;
+    t.last = static_cast<uint32_t>(prim.vertexCount() - 1);
+    doc.touched.push_back(t);
+    return;
+  }
   std::vector<uint32_t> vertices;
   vertices.reserve(changes.size());
   for (const auto& c : changes) vertices.push_back(c.vertex);
   std::sort(vertices.begin(), vertices.end());
-  const Primitive& prim = doc.model.meshes[mesh].primitives[primitive];
-  const bool layoutChanged = prim.influences != slotsBefore;
-  WeightTouch t;
-  t.mesh = mesh;
-  t.primitive = primitive;
-  t.layoutChanged = layoutChanged;
-  // Most of the primitive (automatic weights, an operation on everything): one range over all
-  // of it, which the GPU side uploads into new storage at once rather than cluster by cluster.
-  if (2 * vertices.size() >= prim.vertexCount()) {
-    t.first = 0;
-    t.last = static_cast<uint32_t>(prim.vertexCount() - 1);
-    doc.touched.push_back(t);
-    doc.changes.mark(Change::Weights);
-    return;
-  }
   t.first = t.last = vertices.front();
   for (uint32_t v : vertices) {
     if (v > t.last + kGap) {
@@ -99,7 +98,6 @@ void touch(Document& doc, int mesh, int primitive, const std::vector<paint::Vert
     t.last = v;
   }
   doc.touched.push_back(t);
-  doc.changes.mark(Change::Weights);
 }
 
 void History::record(std::unique_ptr<Edit> edit) {

@@ -45,8 +45,8 @@ float falloff(float t, Falloff f) {
 namespace {
 
 // Footprint points in ascending order, as the callers (and the undo records) expect them. Each
-// (point, factor) pair is sorted as one 64-bit key, point in the high half: no index array and
-// no indirection through it (a dab at 1M vertices sorts ten thousand points).
+// (point, factor) pair travels as one 64-bit key, point in the high half, radix-sorted on the
+// point: no index array and no indirection (a dab at 1M vertices sorts ten thousand points).
 Footprint sortedByPoint(Footprint fp) {
   std::vector<uint64_t> keys(fp.points.size());
   for (size_t i = 0; i < keys.size(); ++i) {
