@@ -62,7 +62,7 @@ if(SKINLAB_TESTS)
   set(smoke_skinlab_bvh_bench "")
   set(smoke_skinlab_retarget_bench --benchmark_filter=CesiumMan)
   # The 10k rig only, bone heat left out (seconds under ASan).
-  set(smoke_skinlab_scale_bench "--benchmark_filter=^Scale/(import|upload|pose|frame|frame_nomsaa|pick|dab40|dab200|stroke20|compare|memcpy)/10000/")
+  set(smoke_skinlab_scale_bench "--benchmark_filter=^Scale/(import|upload|pose|frame|frame_nomsaa|pick|prepare|dab40|dab200|stroke20|compare|memcpy)/10000/")
   foreach(bench skinlab_bench skinlab_render_bench skinlab_viewer_bench skinlab_paint_bench skinlab_autoweights_bench
           skinlab_cor_bench skinlab_method_data_bench skinlab_ddm_bench skinlab_bvh_bench skinlab_retarget_bench
           skinlab_scale_bench)

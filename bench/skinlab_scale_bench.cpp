@@ -12,6 +12,8 @@
 //   frame         one 1280x800 frame as the viewer draws it (joint upload, 4x MSAA target, copy to
 //                 the window's framebuffer), glFinish; frame_nomsaa the same with 1 sample
 //   pick          PaintSession::pick at the middle of the view, the posed surface ready
+//   prepare       the brush's surface made from nothing, as paint mode makes it on its thread the
+//                 first time (app/paint_surface_job.h): posed, triangle trees, welded topology
 //   refit, lbs    the triangle tree refitted to a pose; one LBS pass over the mesh (one thread each)
 //   dab40/dab200  one dab (pick, radiusAt, dab, the upload of doc.touched, glFinish) with a 40 or 200
 //                 pixel brush at low strength; counter vertices_per_dab
@@ -35,6 +37,7 @@
 #include <map>
 #include <memory>
 
+#include "app/paint_surface_job.h"
 #include "app/viewer_state.h"
 #include "app/viewport_input.h"
 #include "core/gltf/export.h"
@@ -348,6 +351,19 @@ void DabFixedFootprint(benchmark::State& state, Fixture& f) {
   if (touched == 0) state.SkipWithError("the dabs touched nothing");
 }
 
+void PrepareSurface(benchmark::State& state, Fixture& f) {
+  const auto model = app::sharedModel(f.s);
+  for (auto _ : state) {
+    app::PaintSurfaceJob job(model, f.s.draws, f.s.doc.pose, f.s.view.methods[0], f.s.doc.changes.latest());
+    job.wait();
+    app::PaintSurface surface = job.take();
+    benchmark::DoNotOptimize(surface.trees.data());
+    state.PauseTiming();  // freeing it is not part of making it
+    surface = app::PaintSurface{};
+    state.ResumeTiming();
+  }
+}
+
 using Operation = void (*)(benchmark::State&, Fixture&);
 
 struct Row {
@@ -362,6 +378,7 @@ const Row kRows[] = {
     {"frame", [](benchmark::State& s, Fixture& f) { Frame(s, f, 4); }},
     {"frame_nomsaa", [](benchmark::State& s, Fixture& f) { Frame(s, f, 1); }},
     {"pick", Pick},
+    {"prepare", PrepareSurface},
     {"refit", Refit},
     {"lbs", Lbs},
     {"dab40", [](benchmark::State& s, Fixture& f) { Dab(s, f, 40); }},

@@ -24,6 +24,7 @@ add_library(skin_app STATIC
   script_input.cpp
   joint_picking.cpp
   joint_drag.cpp
+  gizmo.cpp
   animation_player.cpp
   file_listing.cpp
   view_options.cpp
@@ -35,6 +36,8 @@ add_library(skin_app STATIC
   queries.cpp
   viewer_state.cpp
   paint_session.cpp
+  paint_surface_job.cpp
+  off_thread_release.cpp
   autosave.cpp
   autoweights_job.cpp
   method_data_job.cpp
@@ -68,6 +71,7 @@ add_library(skin_app STATIC
   panels/status_bar.cpp
   panels/file_browser.cpp
   panels/overlays.cpp
+  panels/gizmo_overlay.cpp
 )
 # script.cpp and settings.cpp are skin_app_formats (top level), GL-free for the fuzzers.
 target_link_libraries(skin_app PUBLIC skin_render skin_app_formats PkgConfig::IMGUI PRIVATE nlohmann_json::nlohmann_json)

@@ -44,8 +44,21 @@ std::vector<Action> makeActions() {
          select(c.s, node);
          return Ok{};
        }},
-      {"tool", "rotate|ik", "the drag tool", false,
-       [](C& c, A a) { return choose<DragTool>({{"rotate", DragTool::Rotate}, {"ik", DragTool::Ik}}, a, "tool", c.s.tool); }},
+      {"tool", "rotate|translate|scale|ik", "the drag tool", false,
+       [](C& c, A a) {
+         return choose<DragTool>({{"rotate", DragTool::Rotate}, {"translate", DragTool::Translate}, {"scale", DragTool::Scale},
+                                  {"ik", DragTool::Ik}},
+                                 a, "tool", c.s.tool);
+       }},
+      {"gizmo-space", "[local|world]", "the axes the rotate and move handles follow (no argument: the other)", false,
+       [](C& c, A a) -> Status {
+         if (a.empty()) {
+           c.s.gizmoSpace = c.s.gizmoSpace == GizmoSpace::Local ? GizmoSpace::World : GizmoSpace::Local;
+           c.s.info = std::string("Gizmo axes: ") + gizmoSpaceName(c.s.gizmoSpace);
+           return Ok{};
+         }
+         return choose<GizmoSpace>({{"local", GizmoSpace::Local}, {"world", GizmoSpace::World}}, a, "gizmo-space", c.s.gizmoSpace);
+       }},
       {"rotate-mode", "view|trackball", "how a drag inside the gizmo turns the joint", false,
        [](C& c, A a) {
          return choose<RotateMode>({{"view", RotateMode::View}, {"trackball", RotateMode::Trackball}}, a, "rotate-mode",

@@ -84,7 +84,7 @@ void pollAutosave(ViewerState& s) {
   if (!s.autosaveJob || !s.autosaveJob->done()) return;
   s.autosaveJob->wait();
   noteOutcome(s, s.autosaveJob->status());
-  s.autosaveJob.reset();
+  s.offThread.release(std::move(s.autosaveJob));  // it may hold the last copy of an old snapshot
 }
 
 void finishAutosave(ViewerState& s) {

@@ -68,7 +68,7 @@ RotateGesture::RotateGesture(const Model& model, const Pose& pose, int node, con
   jointPixel_ = projectToPixel(camera, size, jointPosition_);
 }
 
-Pose RotateGesture::update(glm::vec2 cursor, RotateMode mode) {
+Pose RotateGesture::update(glm::vec2 cursor, RotateMode mode, float snapDegrees, std::optional<float> typedDegrees) {
   // The swept angle needs a lever: from (almost) the joint itself, horizontal motion turns.
   if (glm::length(startCursor_ - jointPixel_) < lever_) angle_ = -(cursor.x - startCursor_.x) * 0.01f;
   else angle_ += sweptAngle(jointPixel_, lastCursor_, cursor);
@@ -76,9 +76,14 @@ Pose RotateGesture::update(glm::vec2 cursor, RotateMode mode) {
   mode_ = mode;
   const glm::vec3 toViewer = glm::normalize(camera_.eye() - jointPosition_);
   glm::quat delta(1, 0, 0, 0);
-  shown_ = angle_;
+  // The cursor's angle keeps accumulating underneath, so letting go of Ctrl or clearing the
+  // typed value goes back to where the cursor is.
+  float angle = angle_;
+  if (snapDegrees > 0) angle = glm::radians(snapDegrees) * std::round(angle / glm::radians(snapDegrees));
+  if (typedDegrees) angle = glm::radians(*typedDegrees);
+  shown_ = angle;
   if (mode == RotateMode::View) {
-    delta = glm::angleAxis(angle_, toViewer);
+    delta = glm::angleAxis(angle, toViewer);
   } else if (mode == RotateMode::Trackball) {
     // Drag right turns the front toward the right (about the view's up), drag down turns it
     // down (about the view's right): about 0.6 degrees per pixel. The axes come from the view
@@ -88,14 +93,14 @@ Pose RotateGesture::update(glm::vec2 cursor, RotateMode mode) {
     const glm::vec2 d = cursor - startCursor_;
     const float length = glm::length(d);
     shown_ = length * 0.01f;
+    if (snapDegrees > 0) shown_ = glm::radians(snapDegrees) * std::round(shown_ / glm::radians(snapDegrees));
     if (length > 1e-3f) delta = glm::angleAxis(shown_, glm::normalize(up * d.x + right * d.y));
   } else {
-    const int i = mode == RotateMode::AxisX ? 0 : mode == RotateMode::AxisY ? 1 : 2;
-    glm::vec3 e(0.0f);
-    e[i] = 1.0f;
-    const glm::vec3 axis = glm::normalize(jointWorld_ * e);
-    // Seen from behind the axis, a counter-clockwise sweep is a negative turn about it.
-    delta = glm::angleAxis(glm::dot(axis, toViewer) >= 0 ? angle_ : -angle_, axis);
+    const glm::vec3 a = axis(mode);
+    // Seen from behind the axis, a counter-clockwise sweep is a negative turn about it; a typed
+    // angle is about the axis as it is (right-handed), whichever way it faces.
+    const float sign = typedDegrees || glm::dot(a, toViewer) >= 0 ? 1.0f : -1.0f;
+    delta = glm::angleAxis(sign * angle, a);
   }
   Pose p = start_;
   setRotation(p, node_, rotateInWorld(parentWorld_, start_.local[node_].rotation, delta));
@@ -106,7 +111,7 @@ glm::vec3 RotateGesture::axis(RotateMode mode) const {
   if (mode == RotateMode::AxisX || mode == RotateMode::AxisY || mode == RotateMode::AxisZ) {
     glm::vec3 e(0.0f);
     e[mode == RotateMode::AxisX ? 0 : mode == RotateMode::AxisY ? 1 : 2] = 1.0f;
-    return glm::normalize(jointWorld_ * e);
+    return worldAxes_ ? e : glm::normalize(jointWorld_ * e);
   }
   return glm::normalize(camera_.eye() - jointPosition_);
 }
@@ -124,6 +129,93 @@ Pose IkGesture::update(const Model& model, glm::vec2 cursor, int chainLength, Ik
   const glm::vec3 target = cursorOnViewPlane(camera_, size_, cursor, jointPosition_);
   IkResult r = solveCcd(model, p, node_, target, o);
   if (result) *result = r;
+  return p;
+}
+
+namespace {
+
+float snapped(float value, float step) { return step > 0 ? step * std::round(value / step) : value; }
+
+}  // namespace
+
+TranslateGesture::TranslateGesture(const Model& model, const Pose& pose, int node, const render::Camera& camera,
+                                   glm::vec2 size, glm::vec2 cursor, TranslateConstraint constraint, int axis,
+                                   const glm::quat& frame)
+    : start_(pose), node_(node), camera_(camera), size_(size), constraint_(constraint), axis_(axis),
+      frame_(glm::mat3_cast(frame)) {
+  const auto world = worldTransforms(model, pose);
+  jointPosition_ = glm::vec3(world[node][3]);
+  const int parent = model.nodes[node].parent;
+  if (parent >= 0) {
+    const glm::mat3 parentWorld(world[parent]);
+    // A parent scaled to nothing has no inverse: the joint cannot be moved through it.
+    if (std::abs(glm::determinant(parentWorld)) > 1e-12f) worldToParent_ = glm::inverse(parentWorld);
+    else worldToParent_ = glm::mat3(0.0f);
+  }
+  pressed_ = grab(cursor);
+}
+
+std::optional<glm::vec3> TranslateGesture::grab(glm::vec2 cursor) const {
+  const Ray r = cursorRay(camera_, size_, cursor);
+  if (constraint_ == TranslateConstraint::View) return cursorOnViewPlane(camera_, size_, cursor, jointPosition_);
+  const glm::vec3 a = frame_[std::clamp(axis_, 0, 2)];
+  if (constraint_ == TranslateConstraint::Axis) {
+    // The point of the axis line nearest the ray (the two lines' common perpendicular).
+    const glm::vec3 w = jointPosition_ - r.origin;
+    const float b = glm::dot(a, r.direction);
+    const float denom = 1.0f - b * b;
+    if (denom < 1e-6f) return std::nullopt;  // the axis along the line of sight
+    const float t = (b * glm::dot(r.direction, w) - glm::dot(a, w)) / denom;
+    return jointPosition_ + t * a;
+  }
+  const float facing = glm::dot(r.direction, a);
+  if (std::abs(facing) < 1e-6f) return std::nullopt;  // the plane seen edge-on
+  const float s = glm::dot(jointPosition_ - r.origin, a) / facing;
+  if (s < 0) return std::nullopt;  // behind the eye
+  return r.origin + s * r.direction;
+}
+
+Pose TranslateGesture::update(glm::vec2 cursor, float snap, std::optional<float> typed) {
+  const std::optional<glm::vec3> now = grab(cursor);
+  glm::vec3 offset = pressed_ && now ? *now - *pressed_ : offset_;
+  // In the frame's axes, where snapping and typing are meant.
+  glm::vec3 inFrame = glm::transpose(frame_) * offset;
+  if (constraint_ == TranslateConstraint::View) inFrame = offset;  // the view plane snaps to the world grid
+  for (int i = 0; i < 3; ++i) inFrame[i] = snapped(inFrame[i], snap);
+  if (typed && constraint_ == TranslateConstraint::Axis) inFrame = glm::vec3(0.0f), inFrame[axis_] = *typed;
+  offset_ = constraint_ == TranslateConstraint::View ? inFrame : frame_ * inFrame;
+  Pose p = start_;
+  Trs t = p.local[node_];
+  t.translation = start_.local[node_].translation + worldToParent_ * offset_;
+  setLocal(p, node_, t);
+  return p;
+}
+
+ScaleGesture::ScaleGesture(const Model& model, const Pose& pose, int node, const render::Camera& camera, glm::vec2 size,
+                           glm::vec2 cursor, int axis, float handlePixels)
+    : start_(pose), node_(node), axis_(axis), pressed_(cursor), length_(std::max(handlePixels, 1.0f)) {
+  if (axis < 0 || axis > 2) return;  // uniform: horizontal motion
+  const auto world = worldTransforms(model, pose);
+  const glm::vec3 p(world[node][3]);
+  glm::vec3 e(0.0f);
+  e[axis] = 1.0f;
+  const glm::vec3 a = glm::normalize(decompose(world[node]).rotation * e);
+  const glm::vec2 from = projectToPixel(camera, size, p);
+  const glm::vec2 along = projectToPixel(camera, size, p + a * (0.1f * glm::length(camera.eye() - p))) - from;
+  if (glm::length(along) > 1e-3f) direction_ = glm::normalize(along);
+}
+
+Pose ScaleGesture::update(glm::vec2 cursor, float snap, std::optional<float> typed) {
+  float f = 1.0f + glm::dot(cursor - pressed_, direction_) / length_;
+  f = snapped(f, snap);
+  if (typed) f = *typed;
+  // Never through zero: a joint scaled to nothing (or inside out) cannot be scaled back.
+  factor_ = std::max(f, 0.01f);
+  Pose p = start_;
+  Trs t = p.local[node_];
+  if (axis_ >= 0 && axis_ <= 2) t.scale[axis_] *= factor_;
+  else t.scale *= factor_;
+  setLocal(p, node_, t);
   return p;
 }
 

@@ -18,7 +18,7 @@ void pumpMethodData(ViewerState& s) {
     for (const auto& r : s.methodJob->requests()) outdated = outdated || !current(r);
   if (s.methodJob && outdated) s.methodJob->cancel();  // its copy has the old weights: restart later
   if (s.methodJob && s.methodJob->done()) {
-    auto job = std::move(s.methodJob);
+    Releasing job(s.offThread, std::move(s.methodJob));
     if (!job->cancelled() && !outdated) {
       for (const auto& r : job->results())
         if (r.data) s.methodData.put(r.request.method, r.request.draw, r.request.values, r.data, r.vertexCount);

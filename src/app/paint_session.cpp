@@ -52,6 +52,47 @@ void PaintSession::fitTrees(const ViewerState& s) {
   treesFitted_ = true;
 }
 
+void PaintSession::prepare(ViewerState& s) {
+  if (surfaceJob_) {
+    if (!surfaceJob_->done()) return;
+    land(s);
+    s.hoverViewport = -1;  // the pointer's hit, unknown while preparing, is picked again
+    return;
+  }
+  const bool made = triangles_.size() == s.draws.size() && trees_.size() == s.draws.size();
+  if (made || s.paint.referencePaths || surfaceTriangles(s.doc.model, s.draws) < s.paint.backgroundFrom) return;
+  surfaceJob_ = std::make_shared<PaintSurfaceJob>(sharedModel(s), s.draws, s.doc.pose, s.view.methods[0], s.doc.changes.latest());
+}
+
+void PaintSession::awaitSurface(const ViewerState& s) {
+  if (!surfaceJob_) return;
+  surfaceJob_->wait();
+  land(s);
+}
+
+bool PaintSession::land(const ViewerState& s) {
+  Releasing job(s.offThread, std::move(surfaceJob_));
+  // Another mesh since (a binding, an undo of one): made from geometry that is gone.
+  if (s.doc.changes.since(Change::Model, job->serial())) return false;
+  PaintSurface surface = job->take();
+  if (surface.trees.size() != s.draws.size()) return false;  // cancelled
+  triangles_ = std::move(surface.triangles);
+  trees_ = std::move(surface.trees);
+  for (auto& [key, topo] : surface.topology) topology_.try_emplace(key, std::move(topo));
+  for (auto& [key, points] : surface.loose) loose_.try_emplace(key, std::move(points));
+  if (!s.doc.changes.since(Change::Pose, job->serial()) && !s.doc.changes.since(Change::Weights, job->serial()) &&
+      job->method() == s.view.methods[0]) {
+    posed_ = std::move(surface.posed);
+    posedMethod_ = job->method();
+    posedSeen_ = job->serial();
+    treesFitted_ = true;
+  } else {
+    posedSeen_ = 0;  // posed again at the next pick, and the trees refitted to it
+    treesFitted_ = false;
+  }
+  return true;
+}
+
 paint::PointLocator PaintSession::locator(const ViewerState& s, size_t draw) {
   const Key key = keyOf(s.doc.model, s.draws[draw]);
   auto it = loose_.find(key);
@@ -133,6 +174,10 @@ int PaintSession::jointSlot(const ViewerState& s, size_t draw) {
 }
 
 RayHit PaintSession::pick(const ViewerState& s, const render::Camera& camera, glm::vec2 size, glm::vec2 cursor) {
+  if (surfaceJob_) {
+    if (!surfaceJob_->done()) return RayHit{};  // not ready: no hit rather than a frozen frame
+    land(s);
+  }
   refresh(s);
   if (!s.paint.referencePaths) fitTrees(s);
   std::vector<RayPart> parts;
@@ -167,6 +212,7 @@ VertexProbe PaintSession::probe(const ViewerState& s, const RayHit& hit) const {
 }
 
 size_t PaintSession::dab(ViewerState& s, const RayHit& hit, float radius, const glm::vec3& eye) {
+  awaitSurface(s);
   refresh(s);
   const bool reference = s.paint.referencePaths;
   if (!reference) fitTrees(s);
@@ -311,6 +357,27 @@ std::vector<weights::Envelope> PaintSession::envelopes(const ViewerState& s, con
   return withEdits(defaultEnvelopes_, s.paint.envelopes);
 }
 
+std::vector<weights::Envelope> PaintSession::envelopesIfReady(ViewerState& s, const std::vector<weights::Bone>& bones) {
+  if (defaultsJob_ && defaultsJob_->done()) {
+    auto made = defaultsJob_->take();
+    defaultsJob_.reset();
+    // Made for the skin as it was: kept unless the meshes or the skeleton changed since.
+    if (!s.doc.changes.since(Change::Model, defaultsJobAt_) && made.size() == bones.size()) {
+      defaultEnvelopes_ = std::move(made);
+      defaultsFor_ = defaultsJobAt_;
+    }
+  }
+  if (defaultsCurrent(s, bones)) return withEdits(defaultEnvelopes_, s.paint.envelopes);
+  if (surfaceTriangles(s.doc.model, s.draws) < s.paint.backgroundFrom) return envelopes(s, bones);
+  if (!defaultsJob_) {
+    // Every vertex against every bone: a third of a second at 1M vertices.
+    defaultsJobAt_ = s.doc.changes.latest();
+    defaultsJob_ = std::make_unique<BackgroundValue<std::vector<weights::Envelope>>>(
+        [snapshot = sharedModel(s), skin = activeSkin(s), bones] { return weights::skinDefaultEnvelopes(*snapshot, skin, bones); });
+  }
+  return {};
+}
+
 void PaintSession::startAutoWeights(ViewerState& s) {
   if (job_ && !job_->done()) return;  // one at a time
   const int skin = activeSkin(s);
@@ -350,7 +417,7 @@ void PaintSession::startAutoWeights(ViewerState& s) {
 void PaintSession::poll(ViewerState& s) {
   // Not in the middle of a stroke: the two undo steps would interleave.
   if (!job_ || !job_->done() || stroking_) return;
-  auto job = std::move(job_);
+  Releasing job(s.offThread, std::move(job_));  // its weights: 70 MB at 1M vertices
   autoNotes_ = job->notes();
   if (job->cancelled()) {
     s.info = "Computing weights cancelled: nothing changed";
@@ -382,6 +449,7 @@ void PaintSession::poll(ViewerState& s) {
 }
 
 size_t PaintSession::applyToAll(ViewerState& s, Operation op) {
+  awaitSurface(s);  // its topology, rather than welding the mesh again here
   std::map<Key, std::vector<paint::VertexChange>> parts;
   size_t changed = 0;
   for (const auto& d : s.draws) {
@@ -410,6 +478,7 @@ size_t PaintSession::applyToAll(ViewerState& s, Operation op) {
 }
 
 size_t PaintSession::floodFill(ViewerState& s, const RayHit* island, float value) {
+  awaitSurface(s);
   refresh(s);
   std::map<Key, std::vector<paint::VertexChange>> parts;
   size_t changed = 0;

@@ -11,6 +11,8 @@
 #include <vector>
 
 #include "app/autoweights_job.h"
+#include "app/background_value.h"
+#include "app/paint_surface_job.h"
 #include "core/mesh/raycast.h"
 #include "core/paint/brush.h"
 #include "core/paint/mesh_ops.h"
@@ -42,6 +44,10 @@ struct PaintSettings {
   std::map<int, weights::Envelope> envelopes;
   int smoothIterations = 3;
   int limitTo = 4;
+  // From this many triangles the brush's surface (trees, welded topology) and the skin's default
+  // envelopes are made on a thread when first wanted (PaintSession::prepare,
+  // envelopesIfReady); below, at once (a few ms).
+  size_t backgroundFrom = 100000;
   // Picking and footprints test every triangle and point, and every dab skins the whole mesh
   // again: the reference the triangle tree and the per-dab re-skinning are checked against
   // (the results are the same; only the cost grows with the mesh).
@@ -62,6 +68,8 @@ class PaintSession {
   void invalidate() { posedSeen_ = 0; }
   // The model's meshes changed (a binding baked one): everything made from the geometry goes.
   void forgetGeometry() {
+    surfaceJob_.reset();  // made from the old meshes
+    defaultsJob_.reset();
     posedSeen_ = 0;
     triangles_.clear();
     trees_.clear();
@@ -69,6 +77,17 @@ class PaintSession {
     topology_.clear();
     mirror_.clear();
   }
+
+  // Each frame in paint mode: on a large mesh, starts preparing the brush's surface on a thread
+  // (and lands it when ready), so that entering paint mode does not block. Small meshes make it
+  // on first use, as every entry point below does when nothing was prepared.
+  void prepare(ViewerState& s);
+  // The surface is being prepared: picking finds nothing meanwhile; a dab or fill waits for it.
+  bool preparing() const { return surfaceJob_ != nullptr; }
+  size_t preparingTriangles() const { return surfaceJob_ ? surfaceJob_->triangles() : 0; }
+  // Waits for a preparation in progress and lands it (a press in the viewport: the stroke
+  // starts where it was pressed).
+  void awaitSurface(const ViewerState& s);
 
   // The surface under `cursor` (viewport pixels) of a viewport of `size` pixels.
   RayHit pick(const ViewerState& s, const render::Camera& camera, glm::vec2 size, glm::vec2 cursor);
@@ -106,6 +125,10 @@ class PaintSession {
   // with the user's edits on top), for the panel and the capsules drawn in the viewport.
   std::vector<weights::Bone> bones(const ViewerState& s) const;
   std::vector<weights::Envelope> envelopes(const ViewerState& s, const std::vector<weights::Bone>& bones);
+  // The same without blocking, for what is drawn each frame: on a large mesh, empty while the
+  // defaults are being made on a thread (started here; `measuringEnvelopes` says so).
+  std::vector<weights::Envelope> envelopesIfReady(ViewerState& s, const std::vector<weights::Bone>& bones);
+  bool measuringEnvelopes() const { return defaultsJob_ != nullptr; }
   // The skin's default envelopes are made and still fit the model (envelopes() then costs nothing).
   bool defaultsCurrent(const ViewerState& s, const std::vector<weights::Bone>& bones) const;
 
@@ -125,6 +148,8 @@ class PaintSession {
   // The triangle trees over the posed surface, per draw: built once for the draws' triangles,
   // refitted to each new pose, updated where a dab moved vertices.
   void fitTrees(const ViewerState& s);
+  // Takes a finished preparation's surface if it still fits the model (false: it does not).
+  bool land(const ViewerState& s);
   paint::PointLocator locator(const ViewerState& s, size_t draw);
   // After a dab changed `vertices` of some primitives: the posed surface and the trees follow
   // at those vertices alone (false: the method needs the whole mesh; refresh() redoes it).
@@ -152,6 +177,7 @@ class PaintSession {
   std::vector<glm::vec3> path_;
   float pathRadius_ = 0;
   std::string strokeJoint_;
+  std::shared_ptr<PaintSurfaceJob> surfaceJob_;
   std::shared_ptr<AutoWeightsJob> job_;
   int jobSkin_ = -1;
   uint16_t jobJoint_ = 0;
@@ -159,6 +185,8 @@ class PaintSession {
   uint64_t jobStartedAt_ = 0;  // the document's change serial when the job copied the weights
   std::vector<std::string> autoNotes_;
   std::vector<weights::Envelope> defaultEnvelopes_;
+  std::unique_ptr<BackgroundValue<std::vector<weights::Envelope>>> defaultsJob_;
+  uint64_t defaultsJobAt_ = 0;  // the change serial of the snapshot it measures
   uint64_t defaultsFor_ = 0;  // the change serial they were computed at (a new model: again)
 };
 

@@ -164,7 +164,9 @@ std::vector<Query> makeQueries() {
       {"model", "the model's display name", [](C& c, A) { return c.s.displayName; }},
       {"error", "the error shown, or none", [](C& c, A) { return c.s.error.empty() ? std::string("none") : c.s.error; }},
       {"has_error", "an error is shown", [](C& c, A) { return yesNo(!c.s.error.empty()); }},
-      {"tool", "the drag tool", [](C& c, A) { return std::string(c.s.tool == DragTool::Rotate ? "rotate" : "ik"); }},
+      {"tool", "the drag tool", [](C& c, A) { return std::string(dragToolName(c.s.tool)); }},
+      {"gizmo_space", "local or world", [](C& c, A) { return std::string(gizmoSpaceName(c.s.gizmoSpace)); }},
+      {"typed", "the value typed during the drag in progress", [](C& c, A) { return c.s.gesture.typed; }},
       {"joints", "nodes used as joints", [](C& c, A) { return std::to_string(c.s.joints.size()); }},
       {"closed", "the skinned meshes are closed surfaces", [](C& c, A) { return yesNo(c.s.comparison.closed); }},
       {"differs", "the difference pair differs at this pose",
@@ -186,6 +188,7 @@ std::vector<Query> makeQueries() {
        }},
       {"paint", "weight paint mode", [](C& c, A) { return onOff(c.s.paintMode); }},
       {"autoweights", "running or idle", [](C& c, A) { return std::string(c.s.painter->job() ? "running" : "idle"); }},
+      {"paint_surface", "preparing (the brush's surface on its thread) or idle", [](C& c, A) { return std::string(c.s.painter->preparing() ? "preparing" : "idle"); }},
       {"bind", "a binding is running or idle", [](C& c, A) { return std::string(c.s.bindJob ? "running" : "idle"); }},
       {"skin_of", "skin_of:NODE, the skin a node's mesh is bound to, or none",
        [](C& c, A a) {

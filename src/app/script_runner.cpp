@@ -52,7 +52,9 @@ bool ScriptRunner::resolve(const ScriptHooks& hooks, const ScriptStep& st, const
   if (joint.empty()) return true;
   auto at = hooks.jointPixel ? hooks.jointPixel(joint) : std::nullopt;
   if (!at) {
-    fail(st, joint.rfind("ui:", 0) == 0 ? "no widget '" + joint.substr(3) + "' drawn" : "no joint '" + joint + "' on screen");
+    fail(st, joint.rfind("ui:", 0) == 0      ? "no widget '" + joint.substr(3) + "' drawn"
+             : joint.rfind("gizmo:", 0) == 0 ? "no gizmo handle '" + joint.substr(6) + "' on screen"
+                                             : "no joint '" + joint + "' on screen");
     return false;
   }
   p = *at;

@@ -110,6 +110,7 @@ class Viewer final : public ViewerHost {
   std::string lastRenderError_;
   std::vector<Recovery> recoveries_;  // autosaved weights from an earlier run
   double lastAutosave_ = 0;
+  uint64_t frameStartedAt_ = 0;  // the document's change serial as the frame began
   void autosaveIfDue(bool now);
   int letterAt_[512] = {};  // the letter a physical key gives in the user's layout (0: itself)
   std::vector<double> frameTimes_;
@@ -119,7 +120,7 @@ class Viewer final : public ViewerHost {
 };
 
 bool Viewer::jobRunning() const {
-  return s_.painter->job() || s_.bindJob || s_.sweepJob || s_.methodJob || s_.comparisonJob || s_.autosaveJob;
+  return s_.painter->job() || s_.painter->preparing() || s_.painter->measuringEnvelopes() || s_.bindJob || s_.sweepJob || s_.methodJob || s_.comparisonJob || s_.autosaveJob;
 }
 
 double Viewer::redrawEvery() const {
@@ -330,6 +331,7 @@ int Viewer::run() {
 }
 
 void Viewer::frame(float dt) {
+  frameStartedAt_ = s_.doc.changes.latest();
   // Nothing this frame precomputes a method on the UI thread (panels, scripts, framing).
   s_.methodData.setDeferred(true);
   if (script_) {
@@ -339,6 +341,12 @@ void Viewer::frame(float dt) {
         auto it = ui_.widgets.find(name.substr(3));
         if (it == ui_.widgets.end()) return std::nullopt;
         return it->second;
+      }
+      if (name.rfind("gizmo:", 0) == 0) {  // a handle of the selected joint's gizmo, in the first viewport
+        const auto part = gizmoPartNamed(name.substr(6));
+        const auto shape = viewports_.empty() ? std::nullopt : selectedGizmo(s_, viewports_[0]);
+        if (!part || !shape) return std::nullopt;
+        return gizmoAnchor(*shape, *part);
       }
       const int node = findNode(s_, name);
       if (node < 0 || viewports_.empty()) return std::nullopt;
@@ -370,6 +378,7 @@ void Viewer::frame(float dt) {
   }
   ImGui::NewFrame();
   viewports_ = ui::drawPanels(s_, ui_);
+  if (s_.paintMode) s_.painter->prepare(s_);  // a large mesh's brush surface, on a thread
   handleViewportMouse(s_, viewports_);
   handleShortcuts(s_, ui_);
 
@@ -452,6 +461,9 @@ void Viewer::autosaveIfDue(bool now) {
   // Every minute while weight edits are unsaved (and not mid-stroke: the copy would be half a stroke).
   const double t = glfwGetTime();
   if (!s_.weightsModified || s_.painter->stroking() || (!now && t - lastAutosave_ < 60.0)) return;
+  // Not in the frame a weight change landed (automatic weights at 1M vertices: applying and
+  // uploading them is this frame's work already); the snapshot is taken the next frame.
+  if (!now && s_.doc.changes.since(Change::Weights, frameStartedAt_)) return;
   lastAutosave_ = t;
   // A note of its own in the status bar: the last message (say, what automatic weights did)
   // stays. Asked for (a script, the action): written now; due: on the autosave's own thread.

@@ -153,6 +153,16 @@ void applyPose(ViewerState& s, const std::string& label, const Pose& target) {
   if (recordPose(s, label, target)) userEdited(s);
 }
 
+const char* dragToolName(DragTool t) {
+  switch (t) {
+    case DragTool::Rotate: return "rotate";
+    case DragTool::Translate: return "translate";
+    case DragTool::Scale: return "scale";
+    case DragTool::Ik: return "ik";
+  }
+  return "";
+}
+
 bool gestureActive(const ViewerState& s) { return s.gesture.kind != Gesture::Kind::None || s.panelGesture; }
 
 void recordGesture(ViewerState& s, const std::string& label, const Pose& start) {
@@ -396,7 +406,7 @@ double steadySeconds() {
 // A finished job's figures become the ones shown, even when the pose moved on meanwhile: newer
 // than what was shown, and marked stale until the next job measures the newest request.
 void landComparison(ViewerState& s, double now) {
-  auto job = std::move(s.comparisonJob);
+  Releasing job(s.offThread, std::move(s.comparisonJob));
   const uint64_t serial = job->key().serial;
   // Another mesh (a binding, its undo): the figures are per vertex of the old one.
   if (job->cancelled() || s.doc.changes.since(Change::Model, serial)) return;
@@ -428,6 +438,7 @@ void startComparison(ViewerState& s, const ComparisonJob::Key& key) {
 std::shared_ptr<const Model> sharedModel(ViewerState& s) {
   if (!s.modelSnapshot || s.doc.changes.since(Change::Weights, s.modelSnapshotSeen) ||
       s.doc.changes.since(Change::Model, s.modelSnapshotSeen)) {
+    s.offThread.release(std::move(s.modelSnapshot));  // freeing 1M vertices' copy: 20-50 ms
     s.modelSnapshot = std::make_shared<const Model>(s.doc.model);
     s.modelSnapshotSeen = s.doc.changes.latest();
   }

@@ -12,10 +12,12 @@
 #include "app/animation_player.h"
 #include "app/bind_job.h"
 #include "app/comparison_job.h"
+#include "app/gizmo.h"
 #include "app/joint_drag.h"
 #include "app/method_data_job.h"
 #include "app/motion_import.h"
 #include "app/orbit_controller.h"
+#include "app/off_thread_release.h"
 #include "app/paint_session.h"
 #include "app/settings.h"
 #include "app/sweep_job.h"
@@ -33,12 +35,13 @@ namespace skin::app {
 
 class AutosaveJob;
 
-enum class DragTool { Rotate, Ik };
+// The drag tools; the first three show their gizmo around the selected joint (app/gizmo.h).
+enum class DragTool { Rotate, Translate, Scale, Ik };
+const char* dragToolName(DragTool t);
 
-// The rotate gizmo around the selected joint, as in Blender: drag the ring to turn about the
-// view axis, drag inside it for a trackball. Radius in pixels before the UI scale.
+// The rotate gizmo's view ring, as in Blender: drag the ring to turn about the view axis, drag
+// inside it for a trackball. Radius in pixels before the UI scale.
 constexpr float kGizmoRadius = 70.0f;
-constexpr float kGizmoRingHalfWidth = 9.0f;
 
 // A loaded model, ready to become the document: import happens off to the side so a file
 // that fails leaves the open one as it was.
@@ -57,15 +60,20 @@ LoadedModel builtInCandyWrapper();
 
 // The drag in progress in the viewport, from press to release.
 struct Gesture {
-  enum class Kind { None, Orbit, Pan, Rotate, Ik, Click, Paint } kind = Kind::None;
+  enum class Kind { None, Orbit, Pan, Rotate, Translate, Scale, Ik, Click, Paint } kind = Kind::None;
   std::optional<RotateGesture> rotate;
+  std::optional<TranslateGesture> translate;
+  std::optional<ScaleGesture> scale;
   std::optional<IkGesture> ik;
+  GizmoPart part = GizmoPart::None;  // the gizmo handle pressed
+  std::string typed;                 // a value typed while dragging (Blender's numeric input)
   glm::vec2 pressAt{0.0f}, last{0.0f};
   int viewport = 0;
   int pressedJoint = -1;  // the joint under the cursor at press
   int button = 0;         // ImGui's: 0 left, 2 middle
   RotateMode startMode = RotateMode::View;  // from where the press hit the gizmo
   RotateMode lastMode = RotateMode::View;
+  float lastSnap = 0;    // the snapping step of the last update (Ctrl held: not 0)
   bool updated = false;  // the drag has posed the joint at least once
   bool moved = false;
 };
@@ -159,7 +167,11 @@ struct ModelState {
 };
 
 struct ViewerState : ModelState {
+  // Drops finished jobs and old snapshots off the UI thread (first: it outlives what it frees).
+  // Mutable: handing something over changes nothing the viewer shows.
+  mutable OffThreadRelease offThread;
   DragTool tool = DragTool::Rotate;
+  GizmoSpace gizmoSpace = GizmoSpace::Local;  // the axes the rotate and translate handles follow
   RotateMode rotateMode = RotateMode::View;  // X/Y/Z held during a drag override it
   int ikChain = 2;
 

@@ -3,6 +3,8 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <cmath>
+#include <cstdlib>
 
 #include "app/joint_picking.h"
 #include "app/actions.h"
@@ -26,13 +28,33 @@ RotateMode rotateModeNow(const ViewerState& s) {
   return s.gesture.startMode;
 }
 
+// The pose at the press of a drag that poses, and the joint it poses.
+const Pose* startPoseOf(const Gesture& g) {
+  if (g.rotate) return &g.rotate->startPose();
+  if (g.translate) return &g.translate->startPose();
+  if (g.scale) return &g.scale->startPose();
+  if (g.ik) return &g.ik->startPose();
+  return nullptr;
+}
+
+int posedNodeOf(const Gesture& g) {
+  return g.rotate ? g.rotate->node() : g.translate ? g.translate->node() : g.scale ? g.scale->node() : g.ik ? g.ik->node() : -1;
+}
+
+const char* gestureLabel(Gesture::Kind k) {
+  switch (k) {
+    case Gesture::Kind::Translate: return "Move ";
+    case Gesture::Kind::Scale: return "Scale ";
+    case Gesture::Kind::Ik: return "IK drag ";
+    default: return "Rotate ";
+  }
+}
+
 void finishGesture(ViewerState& s) {
   Gesture& g = s.gesture;
-  const Pose* start = g.rotate ? &g.rotate->startPose() : g.ik ? &g.ik->startPose() : nullptr;
-  if (start) {
-    const std::string what = g.kind == Gesture::Kind::Ik ? "IK drag " : "Rotate ";
+  if (const Pose* start = startPoseOf(g)) {
     const Pose startPose = *start;
-    const std::string label = what + nodeName(s.doc.model, g.rotate ? g.rotate->node() : g.ik->node());
+    const std::string label = gestureLabel(g.kind) + nodeName(s.doc.model, posedNodeOf(g));
     g = Gesture{};  // ended before recording, so the step counts as a finished gesture
     recordGesture(s, label, startPose);
     return;
@@ -40,6 +62,74 @@ void finishGesture(ViewerState& s) {
     select(s, -1);  // a click on empty space clears the selection, as in Blender
   }
   g = Gesture{};
+}
+
+RotateMode rotateModeOf(GizmoPart part, RotateMode otherwise) {
+  switch (part) {
+    case GizmoPart::ViewRing: return RotateMode::View;
+    case GizmoPart::Trackball: return RotateMode::Trackball;
+    case GizmoPart::RingX: return RotateMode::AxisX;
+    case GizmoPart::RingY: return RotateMode::AxisY;
+    case GizmoPart::RingZ: return RotateMode::AxisZ;
+    default: return otherwise;
+  }
+}
+
+// Numeric input while dragging, as in Blender: digits, a sign and a point build the value that
+// replaces the cursor's; Backspace takes one back. True when the text changed.
+bool readTyped(std::string& typed) {
+  const ImGuiIO& io = ImGui::GetIO();
+  const std::string before = typed;
+  for (int i = 0; i < io.InputQueueCharacters.Size; ++i) {
+    const ImWchar c = io.InputQueueCharacters[i];
+    if ((c >= '0' && c <= '9') || c == '.') typed += static_cast<char>(c);
+    else if (c == '-') typed = typed.rfind('-', 0) == 0 ? typed.substr(1) : "-" + typed;  // toggles the sign
+  }
+  if (keyPressed(keys::kBackspace) && !typed.empty()) typed.pop_back();
+  return typed != before;
+}
+
+std::optional<float> typedValue(const std::string& typed) {
+  if (typed.empty() || typed == "-" || typed == "." || typed == "-.") return std::nullopt;
+  return std::strtof(typed.c_str(), nullptr);
+}
+
+// The drag that starts when a press on a joint (or its gizmo handle) moves.
+void startPosing(ViewerState& s, const ui::ViewportRect& v) {
+  Gesture& g = s.gesture;
+  const glm::vec2 at = g.pressAt - v.pos;
+  const int joint = g.pressedJoint;
+  const auto world = worldTransforms(s.doc.model, s.doc.pose);
+  const glm::quat frame = s.gizmoSpace == GizmoSpace::Local ? decompose(world[joint]).rotation : glm::quat(1, 0, 0, 0);
+  const int axis = gizmoAxis(g.part);
+  switch (s.tool) {
+    case DragTool::Rotate:
+      g.kind = Gesture::Kind::Rotate;
+      g.rotate.emplace(s.doc.model, s.doc.pose, joint, s.camera.camera(), v.size, at, 12.0f * g_gizmoScale);
+      g.rotate->useWorldAxes(s.gizmoSpace == GizmoSpace::World);
+      break;
+    case DragTool::Translate: {
+      const bool arrow = g.part >= GizmoPart::ArrowX && g.part <= GizmoPart::ArrowZ;
+      const bool plane = g.part >= GizmoPart::PlaneYZ && g.part <= GizmoPart::PlaneXY;
+      const TranslateConstraint c = arrow ? TranslateConstraint::Axis : plane ? TranslateConstraint::Plane : TranslateConstraint::View;
+      g.kind = Gesture::Kind::Translate;
+      g.translate.emplace(s.doc.model, s.doc.pose, joint, s.camera.camera(), v.size, at, c, std::max(axis, 0), frame);
+      break;
+    }
+    case DragTool::Scale: {
+      // Dragging the axis handle its own length on screen doubles the scale.
+      float handle = kGizmoRadius * g_gizmoScale;
+      if (const auto shape = selectedGizmo(s, v); shape && axis >= 0) handle = glm::length(shape->axisEnd[axis] - shape->centre);
+      g.kind = Gesture::Kind::Scale;
+      g.scale.emplace(s.doc.model, s.doc.pose, joint, s.camera.camera(), v.size, at, g.part == GizmoPart::ScaleUniform ? -1 : axis,
+                      handle);
+      break;
+    }
+    case DragTool::Ik:
+      g.kind = Gesture::Kind::Ik;
+      g.ik.emplace(s.doc.model, s.doc.pose, joint, s.camera.camera(), v.size);
+      break;
+  }
 }
 
 }  // namespace
@@ -56,15 +146,32 @@ std::optional<glm::vec2> jointWindowPixel(const ViewerState& s, const ui::Viewpo
 float gizmoScale() { return g_gizmoScale; }
 void setGizmoScale(float scale) { g_gizmoScale = scale; }
 
-GizmoHit gizmoHit(const ViewerState& s, const ui::ViewportRect& v, glm::vec2 cursor) {
-  if (s.tool != DragTool::Rotate || !isPosable(s, s.selected) || s.paintMode) return GizmoHit::None;
-  auto center = jointWindowPixel(s, v, s.selected);
-  if (!center) return GizmoHit::None;
-  const float d = glm::length(cursor - *center);
-  const float r = kGizmoRadius * gizmoScale(), half = kGizmoRingHalfWidth * gizmoScale();
-  if (std::abs(d - r) <= half) return GizmoHit::Ring;
-  if (d < r - half) return GizmoHit::Inside;
-  return GizmoHit::None;
+std::optional<GizmoShape> selectedGizmo(const ViewerState& s, const ui::ViewportRect& v) {
+  if (s.tool == DragTool::Ik || !isPosable(s, s.selected) || s.paintMode) return std::nullopt;
+  if (!jointWindowPixel(s, v, s.selected)) return std::nullopt;  // behind the camera
+  const glm::mat4 world = worldTransforms(s.doc.model, s.doc.pose)[s.selected];
+  const GizmoTool tool = s.tool == DragTool::Rotate ? GizmoTool::Rotate
+                         : s.tool == DragTool::Translate ? GizmoTool::Translate
+                                                         : GizmoTool::Scale;
+  // Scale is in the joint's own axes whatever the space: a TRS has no other scale.
+  const bool local = s.gizmoSpace == GizmoSpace::Local || tool == GizmoTool::Scale;
+  const glm::quat frame = local ? decompose(world).rotation : glm::quat(1, 0, 0, 0);
+  GizmoStyle style;
+  style.radius = kGizmoRadius;
+  return gizmoShape(tool, s.camera.camera(), v.pos, v.size, glm::vec3(world[3]), frame, g_gizmoScale, style);
+}
+
+GizmoPart gizmoPartUnder(const ViewerState& s, const ui::ViewportRect& v, glm::vec2 cursor) {
+  const auto shape = selectedGizmo(s, v);
+  return shape ? gizmoPartAt(*shape, cursor) : GizmoPart::None;
+}
+
+float snapStep(const ViewerState& s, DragTool tool) {
+  switch (tool) {
+    case DragTool::Rotate: return 15.0f;
+    case DragTool::Scale: return 0.1f;
+    default: return std::pow(10.0f, std::round(std::log10(std::max(s.modelSize, 1e-6f) / 20.0f)));
+  }
 }
 
 int jointUnderCursor(const ViewerState& s, const ui::ViewportRect& v, glm::vec2 cursor) {
@@ -145,7 +252,12 @@ void handleViewportMouse(ViewerState& s, const std::vector<ui::ViewportRect>& vi
       return;
     }
     if (s.paintMode && !io.KeyCtrl) {
-      // Left paints (or fills the island under the cursor); Ctrl+left still picks joints.
+      // Left paints (or fills the island under the cursor); Ctrl+left still picks joints. A
+      // press while the brush's surface is being prepared waits for it: the stroke starts there.
+      if (s.painter->preparing()) {
+        s.painter->awaitSurface(s);
+        s.hoverViewport = -1;
+      }
       updateHover(s, v, over, cursor);
       if (s.paint.fillTool) {
         if (s.hover.hit) s.painter->floodFill(s, &s.hover, s.paint.brush.value);
@@ -160,11 +272,12 @@ void handleViewportMouse(ViewerState& s, const std::vector<ui::ViewportRect>& vi
     }
     g.kind = Gesture::Kind::Click;
     g.pressedJoint = jointUnderCursor(s, v, cursor);
-    // On the selected joint's gizmo (and not on another joint): the drag rotates it.
-    if (s.tool == DragTool::Rotate && s.selected >= 0 && (g.pressedJoint < 0 || g.pressedJoint == s.selected)) {
-      if (auto ring = gizmoHit(s, v, cursor); ring != GizmoHit::None) {
+    // On a handle of the selected joint's gizmo (and not on another joint): the drag uses it.
+    if (s.selected >= 0 && (g.pressedJoint < 0 || g.pressedJoint == s.selected)) {
+      if (const GizmoPart part = gizmoPartUnder(s, v, cursor); part != GizmoPart::None) {
         g.pressedJoint = s.selected;
-        g.startMode = ring == GizmoHit::Ring ? RotateMode::View : RotateMode::Trackball;
+        g.part = part;
+        g.startMode = rotateModeOf(part, s.rotateMode);
         return;
       }
     }
@@ -193,9 +306,9 @@ void handleViewportMouse(ViewerState& s, const std::vector<ui::ViewportRect>& vi
     g.last = cursor;
     return;
   }
-  if (keyPressed(keys::kEscape) && (g.rotate || g.ik)) {
+  if (keyPressed(keys::kEscape) && startPoseOf(g)) {
     // Cancel: back to the pose at the press, nothing recorded.
-    s.doc.pose = g.rotate ? g.rotate->startPose() : g.ik->startPose();
+    s.doc.pose = *startPoseOf(g);
     poseChanged(s);
     g = Gesture{};
     return;
@@ -208,24 +321,33 @@ void handleViewportMouse(ViewerState& s, const std::vector<ui::ViewportRect>& vi
       if (g.pressedJoint < 0) {
         g.kind = Gesture::Kind::Orbit;
         s.camera.orbit(cursor - g.pressAt);
-      } else if (s.tool == DragTool::Rotate) {
-        g.kind = Gesture::Kind::Rotate;
-        g.rotate.emplace(s.doc.model, s.doc.pose, g.pressedJoint, s.camera.camera(), v.size, g.pressAt - v.pos,
-                         12.0f * g_gizmoScale);
       } else {
-        g.kind = Gesture::Kind::Ik;
-        g.ik.emplace(s.doc.model, s.doc.pose, g.pressedJoint, s.camera.camera(), v.size);
+        startPosing(s, v);
       }
       break;
     case Gesture::Kind::Orbit: s.camera.orbit(delta); break;
     case Gesture::Kind::Pan: s.camera.pan(delta, v.size); break;
     default: break;
   }
-  // On motion, and when the mode changes (pressing X mid-drag switches the axis at once).
+  // On motion, and when the mode, the snapping or the typed value changes (pressing X
+  // mid-drag switches the axis at once).
   const RotateMode mode = rotateModeNow(s);
-  const bool changed = delta != glm::vec2(0.0f) || mode != g.lastMode || !g.updated;
+  const bool posing = g.rotate || g.translate || g.scale;
+  const bool typedChanged = posing && readTyped(g.typed);
+  const float snap = ImGui::GetIO().KeyCtrl ? snapStep(s, s.tool) : 0.0f;
+  const bool changed = delta != glm::vec2(0.0f) || mode != g.lastMode || !g.updated || typedChanged || snap != g.lastSnap;
+  g.lastSnap = snap;
+  const std::optional<float> typed = typedValue(g.typed);
   if (g.kind == Gesture::Kind::Rotate && g.rotate && changed) {
-    s.doc.pose = g.rotate->update(local, mode);
+    s.doc.pose = g.rotate->update(local, mode, snap, typed);
+    poseChanged(s);
+    g.updated = true;
+  } else if (g.kind == Gesture::Kind::Translate && g.translate && changed) {
+    s.doc.pose = g.translate->update(local, snap, typed);
+    poseChanged(s);
+    g.updated = true;
+  } else if (g.kind == Gesture::Kind::Scale && g.scale && changed) {
+    s.doc.pose = g.scale->update(local, snap, typed);
     poseChanged(s);
     g.updated = true;
   } else if (g.kind == Gesture::Kind::Ik && g.ik && changed) {
@@ -235,7 +357,8 @@ void handleViewportMouse(ViewerState& s, const std::vector<ui::ViewportRect>& vi
   }
   g.lastMode = mode;
   g.last = cursor;
-  if (!held) finishGesture(s);
+  // Enter takes the drag as it is (the typed value), as releasing the button does.
+  if (!held || (posing && keyPressed(keys::kEnter))) finishGesture(s);
 }
 
 void handleShortcuts(ViewerState& s, UiState& ui) {

@@ -21,9 +21,14 @@ void handleShortcuts(ViewerState& s, UiState& ui);
 
 // The window pixel of a joint in a viewport; nullopt when behind the camera.
 std::optional<glm::vec2> jointWindowPixel(const ViewerState& s, const ui::ViewportRect& v, int node);
-// Where the cursor is on the selected joint's rotate gizmo.
-enum class GizmoHit { None, Ring, Inside };
-GizmoHit gizmoHit(const ViewerState& s, const ui::ViewportRect& v, glm::vec2 cursor);
+// The selected joint's gizmo for the drag tool in a viewport (window pixels); none for the IK
+// tool, in paint mode, for a joint that moves nothing drawn, or behind the camera.
+std::optional<GizmoShape> selectedGizmo(const ViewerState& s, const ui::ViewportRect& v);
+// The gizmo handle under the cursor, or None.
+GizmoPart gizmoPartUnder(const ViewerState& s, const ui::ViewportRect& v, glm::vec2 cursor);
+// The snapping step of a Ctrl+drag: 15 degrees, a tenth of the scale, or a translation grid
+// step (a power of ten near a twentieth of the model).
+float snapStep(const ViewerState& s, DragTool tool);
 // The gizmo's size factor (the UI scale, set by the viewer for HiDPI screens).
 float gizmoScale();
 void setGizmoScale(float scale);

@@ -327,6 +327,33 @@ GLuint GpuModel::texture(int t) const {
   return im >= 0 && im < static_cast<int>(images_.size()) ? images_[im].id() : 0;
 }
 
+namespace {
+
+// New storage for a buffer of `bytes`, mapped for writing (null when the driver refuses).
+void* mapNewStorage(GLuint buffer, size_t bytes) {
+  glBindBuffer(GL_ARRAY_BUFFER, buffer);
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(bytes), nullptr, GL_DYNAMIC_DRAW);
+  return glMapBufferRange(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(bytes), GL_MAP_WRITE_BIT | GL_MAP_INVALIDATE_BUFFER_BIT);
+}
+
+}  // namespace
+
+bool GpuModel::mapWhole(GpuDraw& d, size_t count, const uint16_t* joints, const float* weights, int influences) {
+  // Packed straight into the buffers' new storage: at 1M vertices, 48 MB written once rather
+  // than packed into memory of our own and copied (half the upload's time after automatic weights).
+  void* j = mapNewStorage(d.joints.id(), count * 16);
+  void* w = j ? mapNewStorage(d.weights.id(), count * 32) : nullptr;
+  if (j && w) packInfluencesInto(joints, weights, count, influences, static_cast<uint16_t*>(j), static_cast<float*>(w));
+  bool ok = true;
+  if (w) ok = glUnmapBuffer(GL_ARRAY_BUFFER) == GL_TRUE && ok;  // the weights buffer is bound
+  if (j) {
+    glBindBuffer(GL_ARRAY_BUFFER, d.joints.id());
+    ok = glUnmapBuffer(GL_ARRAY_BUFFER) == GL_TRUE && ok;
+  }
+  // Unmapping can fail (the storage was lost): the caller uploads the ordinary way.
+  return j && w && ok;
+}
+
 void GpuModel::updateInfluences(const Model& model, const std::vector<SkinnedDraw>& draws, int mesh, int primitive,
                                 uint32_t first, uint32_t last) {
   const Primitive& prim = model.meshes[mesh].primitives[primitive];
@@ -342,6 +369,7 @@ void GpuModel::updateInfluences(const Model& model, const std::vector<SkinnedDra
     for (const SkinnedDraw& s : draws)
       if (s.node == d.node && s.primitive == d.primitive) joints = s.joints(model);
     const size_t k = static_cast<size_t>(prim.influences);
+    if (whole && mapWhole(d, count, joints, prim.weights.data(), prim.influences)) continue;
     PackedInfluences packed = packInfluences(joints + first * k, prim.weights.data() + first * k, count, prim.influences);
     auto put = [&](GLuint buffer, size_t stride, const void* data) {
       glBindBuffer(GL_ARRAY_BUFFER, buffer);

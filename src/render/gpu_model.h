@@ -73,6 +73,9 @@ class GpuModel {
   GLuint texture(int textureIndex) const;  // 0 when the texture has no decodable image
 
  private:
+  // A whole primitive's influences packed into new, mapped storage of `d`'s buffers (false:
+  // mapping failed, nothing uploaded).
+  bool mapWhole(GpuDraw& d, size_t count, const uint16_t* joints, const float* weights, int influences);
   struct MethodBuffer {
     gl::Buffer buffer;
     gl::Texture texture;

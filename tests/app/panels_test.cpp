@@ -348,5 +348,154 @@ TEST_F(ViewportMouse, ShortcutsToggleViews) {
   EXPECT_EQ(s.doc.model.animations.back().channels.size(), 3u);  // Tip alone
 }
 
+
+// The gizmos through the viewport's input: each handle's drag, typed values, snapping, Escape.
+class GizmoDrag : public ViewportMouse {
+ protected:
+  glm::vec2 anchor(app::GizmoPart part) {
+    v = imgui.frame(s, ui);
+    const auto shape = app::selectedGizmo(s, v[0]);
+    EXPECT_TRUE(shape);
+    const auto at = shape ? app::gizmoAnchor(*shape, part) : std::nullopt;
+    EXPECT_TRUE(at) << app::gizmoPartName(part);
+    return at.value_or(glm::vec2(0.0f));
+  }
+  glm::vec3 tipPosition() { return glm::vec3(worldTransforms(s.doc.model, s.doc.pose)[tip][3]); }
+  glm::quat tipRotation() { return decompose(worldTransforms(s.doc.model, s.doc.pose)[tip]).rotation; }
+  void press(glm::vec2 at) {
+    imgui.mouse(at, false);
+    imgui.frame(s, ui);
+    imgui.mouse(at, true);
+    imgui.frame(s, ui);
+  }
+  void type(const char* text) {
+    for (const char* c = text; *c; ++c) ImGui::GetIO().AddInputCharacter(static_cast<unsigned>(*c));
+  }
+};
+
+TEST_F(GizmoDrag, AnArrowMovesTheJointAlongItsAxisOnly) {
+  app::select(s, tip);
+  s.tool = app::DragTool::Translate;
+  for (auto space : {app::GizmoSpace::World, app::GizmoSpace::Local})
+    for (int axis = 0; axis < 3; ++axis) {
+      s.gizmoSpace = space;
+      const glm::vec3 before = tipPosition();
+      const glm::vec3 along = space == app::GizmoSpace::World ? glm::vec3(axis == 0, axis == 1, axis == 2)
+                                                               : tipRotation() * glm::vec3(axis == 0, axis == 1, axis == 2);
+      const glm::vec2 at = anchor(static_cast<app::GizmoPart>(static_cast<int>(app::GizmoPart::ArrowX) + axis));
+      drag(at, at + glm::vec2(30, -20));
+      const glm::vec3 d = tipPosition() - before;
+      EXPECT_GT(glm::length(d), 1e-3f) << "axis " << axis;
+      EXPECT_LT(glm::length(d - glm::dot(d, along) * along), 1e-4f) << "axis " << axis;
+      EXPECT_EQ(s.history.undoLabel(), "Move Tip");
+      ASSERT_TRUE(app::undo(s));
+      EXPECT_LT(glm::length(tipPosition() - before), 1e-6f);
+    }
+}
+
+TEST_F(GizmoDrag, AnAxisRingTurnsAboutThatAxis) {
+  app::select(s, tip);
+  s.tool = app::DragTool::Rotate;
+  s.gizmoSpace = app::GizmoSpace::Local;
+  for (int axis = 0; axis < 3; ++axis) {
+    const glm::quat before = tipRotation();
+    const glm::vec3 own = before * glm::vec3(axis == 0, axis == 1, axis == 2);
+    const glm::vec2 at = anchor(static_cast<app::GizmoPart>(static_cast<int>(app::GizmoPart::RingX) + axis));
+    // A quarter of the way round the joint from the handle.
+    const glm::vec2 c = pixelOf(tip), r = at - c;
+    const float a = glm::radians(35.0f);
+    drag(at, c + glm::vec2(r.x * std::cos(a) + r.y * std::sin(a), -r.x * std::sin(a) + r.y * std::cos(a)));
+    const glm::quat delta = tipRotation() * glm::inverse(before);
+    EXPECT_GT(glm::degrees(glm::angle(delta)), 5.0f) << "axis " << axis;
+    EXPECT_GT(std::abs(glm::dot(glm::axis(delta), own)), 0.999f) << "axis " << axis;
+    EXPECT_EQ(s.history.undoLabel(), "Rotate Tip");
+    ASSERT_TRUE(app::undo(s));
+  }
+}
+
+TEST_F(GizmoDrag, AScaleBoxScalesThatAxisAndTheCentreAll) {
+  app::select(s, tip);
+  s.tool = app::DragTool::Scale;
+  const glm::vec3 start = s.doc.pose.local[tip].scale;
+  const glm::vec2 at = anchor(app::GizmoPart::ScaleX);
+  const glm::vec2 out = glm::normalize(at - pixelOf(tip));
+  drag(at, at + 25.0f * out);
+  const glm::vec3 scaled = s.doc.pose.local[tip].scale;
+  EXPECT_GT(scaled.x, start.x * 1.2f);
+  EXPECT_EQ(scaled.y, start.y);
+  EXPECT_EQ(scaled.z, start.z);
+  EXPECT_EQ(s.history.undoLabel(), "Scale Tip");
+  app::undo(s);
+  const glm::vec2 centre = anchor(app::GizmoPart::ScaleUniform);
+  drag(centre, centre + glm::vec2(-35, 0));
+  EXPECT_NEAR(s.doc.pose.local[tip].scale.x / start.x, s.doc.pose.local[tip].scale.z / start.z, 1e-5f);
+  EXPECT_LT(s.doc.pose.local[tip].scale.y, start.y * 0.8f);
+}
+
+TEST_F(GizmoDrag, ATypedDistanceAndEnterFinishTheMove) {
+  app::select(s, tip);
+  s.tool = app::DragTool::Translate;
+  s.gizmoSpace = app::GizmoSpace::World;
+  const glm::vec3 before = tipPosition();
+  const glm::vec2 at = anchor(app::GizmoPart::ArrowY);
+  press(at);
+  imgui.mouse(at + glm::vec2(5, -40), true);
+  imgui.frame(s, ui);
+  type("-0.25");
+  imgui.frame(s, ui);
+  EXPECT_EQ(s.gesture.typed, "-0.25");
+  EXPECT_NEAR(tipPosition().y - before.y, -0.25f, 1e-5f);
+  ImGui::GetIO().KeysDown[app::keys::kBackspace] = true;
+  imgui.frame(s, ui);
+  EXPECT_EQ(s.gesture.typed, "-0.2");
+  EXPECT_NEAR(tipPosition().y - before.y, -0.2f, 1e-5f);
+  ImGui::GetIO().KeysDown[app::keys::kEnter] = true;
+  imgui.frame(s, ui);
+  EXPECT_EQ(s.gesture.kind, app::Gesture::Kind::None) << "Enter ends the drag";
+  EXPECT_EQ(s.history.undoLabel(), "Move Tip");
+  EXPECT_EQ(s.history.undoCount(), 1u);
+  imgui.mouse(at + glm::vec2(60, 60), false);  // the release afterwards changes nothing
+  imgui.frame(s, ui);
+  EXPECT_NEAR(tipPosition().y - before.y, -0.2f, 1e-5f);
+  EXPECT_NEAR(tipPosition().x, before.x, 1e-5f);
+  EXPECT_EQ(s.history.undoCount(), 1u);
+}
+
+TEST_F(GizmoDrag, CtrlSnapsARotationAndEscapeCancelsAMove) {
+  app::select(s, tip);
+  s.tool = app::DragTool::Rotate;
+  const glm::quat before = tipRotation();
+  const glm::vec2 at = anchor(app::GizmoPart::ViewRing);
+  press(at);
+  const glm::vec2 c = pixelOf(tip);
+  for (int k = 1; k <= 8; ++k) {
+    const float a = glm::radians(5.0f * k);  // 40 degrees in the end
+    const glm::vec2 r = at - c;
+    imgui.mouse(c + glm::vec2(r.x * std::cos(a) + r.y * std::sin(a), -r.x * std::sin(a) + r.y * std::cos(a)), true);
+    ImGui::GetIO().KeyCtrl = true;
+    imgui.frame(s, ui);
+  }
+  imgui.mouse(glm::vec2(ImGui::GetIO().MousePos.x, ImGui::GetIO().MousePos.y), false);
+  ImGui::GetIO().KeyCtrl = true;  // still held as the button goes up
+  imgui.frame(s, ui);
+  const float turned = glm::degrees(glm::angle(tipRotation() * glm::inverse(before)));
+  EXPECT_NEAR(turned, 45.0f, 0.05f) << "40 degrees snapped to 15-degree steps";
+  s.tool = app::DragTool::Translate;
+  const glm::vec3 position = tipPosition();
+  const size_t steps = s.history.undoCount();
+  const glm::vec2 arrow = anchor(app::GizmoPart::ArrowX);
+  press(arrow);
+  imgui.mouse(arrow + glm::vec2(40, 0), true);
+  imgui.frame(s, ui);
+  EXPECT_GT(glm::length(tipPosition() - position), 1e-3f);
+  ImGui::GetIO().KeysDown[app::keys::kEscape] = true;
+  imgui.mouse(arrow + glm::vec2(40, 0), true);
+  imgui.frame(s, ui);
+  imgui.mouse(arrow + glm::vec2(40, 0), false);
+  imgui.frame(s, ui);
+  EXPECT_LT(glm::length(tipPosition() - position), 1e-7f);
+  EXPECT_EQ(s.history.undoCount(), steps);
+}
+
 }  // namespace
 }  // namespace skin

@@ -96,16 +96,40 @@ void jointSection(ViewerState& s, UiState& ui) {
 void toolSection(ViewerState& s, UiState& ui) {
   int tool = static_cast<int>(s.tool);
   ImGui::BeginDisabled(s.paintMode);  // the brush has the viewport in paint mode
-  ImGui::RadioButton("Rotate (R)", &tool, 0);
+  // Two columns of two, so the row fits the inspector at any UI scale.
+  const float column = ImGui::GetCursorPosX() + ImGui::GetContentRegionAvail().x * 0.5f;
+  ImGui::RadioButton("Rotate (R)", &tool, static_cast<int>(DragTool::Rotate));
   rememberWidget(ui, "tool-rotate");
   if (ImGui::IsItemHovered())
-    ImGui::SetTooltip("Drag the ring around the selected joint to turn it about the view axis, inside the ring\n"
-                      "for a trackball. Hold X, Y or Z while dragging to turn about the joint's own axis.");
-  ImGui::SameLine();
-  ImGui::RadioButton("IK drag (I)", &tool, 1);
+    ImGui::SetTooltip("Drag the outer ring around the selected joint to turn it about the view axis, a coloured\n"
+                      "ring about that axis, inside for a trackball. Hold X, Y or Z while dragging for an axis.");
+  ImGui::SameLine(column);
+  ImGui::RadioButton("Move (G)", &tool, static_cast<int>(DragTool::Translate));
+  rememberWidget(ui, "tool-translate");
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("Drag an arrow to move the joint along that axis, a square to move it in that plane, the\n"
+                      "centre to move it in the view plane. L switches between the joint's axes and the world's.");
+  ImGui::RadioButton("Scale (E)", &tool, static_cast<int>(DragTool::Scale));
+  rememberWidget(ui, "tool-scale");
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("Drag a box to scale along the joint's own axis, the centre to scale uniformly.");
+  ImGui::SameLine(column);
+  ImGui::RadioButton("IK drag (I)", &tool, static_cast<int>(DragTool::Ik));
   rememberWidget(ui, "tool-ik");
   ImGui::EndDisabled();
   s.tool = static_cast<DragTool>(tool);
+  ImGui::BeginDisabled(s.tool == DragTool::Scale || s.tool == DragTool::Ik || s.paintMode);
+  int space = static_cast<int>(s.gizmoSpace);
+  ImGui::TextUnformatted("Axes (L):");
+  ImGui::SameLine();
+  ImGui::RadioButton("Local", &space, static_cast<int>(GizmoSpace::Local));
+  ImGui::SameLine();
+  ImGui::RadioButton("World", &space, static_cast<int>(GizmoSpace::World));
+  s.gizmoSpace = static_cast<GizmoSpace>(space);
+  ImGui::EndDisabled();
+  ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+  ImGui::TextWrapped("Ctrl+drag snaps; type a number while dragging to enter it.");
+  ImGui::PopStyleColor();
   // Always one row below, whichever tool: switching tools moves nothing.
   ImGui::BeginDisabled(s.tool != DragTool::Ik || s.paintMode);
   ImGui::SliderInt("IK chain", &s.ikChain, 1, 12);

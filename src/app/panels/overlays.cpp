@@ -64,25 +64,7 @@ void viewportOverlays(ViewerState& s, const std::vector<ViewportRect>& viewports
     if (s.view.difference) legend(s, dl, v);
   }
   if (viewports.empty()) return;
-  // The rotate gizmo of the selected joint: a ring (view axis) around a trackball disc.
-  if (s.tool == DragTool::Rotate && isPosable(s, s.selected) && !s.paintMode) {
-    const glm::vec2 mouse(ImGui::GetIO().MousePos.x, ImGui::GetIO().MousePos.y);
-    for (const auto& vp : viewports) {
-      auto c = jointWindowPixel(s, vp, s.selected);
-      if (!c || !vp.contains(*c)) continue;
-      const bool active = s.gesture.kind == Gesture::Kind::Rotate;
-      const GizmoHit hover = s.gesture.kind == Gesture::Kind::None ? gizmoHit(s, vp, mouse) : GizmoHit::None;
-      const float r = kGizmoRadius * gizmoScale();
-      const bool ringHot = hover == GizmoHit::Ring || (active && s.gesture.startMode == RotateMode::View);
-      const bool discHot = hover == GizmoHit::Inside || (active && s.gesture.startMode == RotateMode::Trackball);
-      dl->PushClipRect(ImVec2(vp.pos.x, vp.pos.y), ImVec2(vp.pos.x + vp.size.x, vp.pos.y + vp.size.y), true);
-      dl->AddCircleFilled(ImVec2(c->x, c->y), r - kGizmoRingHalfWidth * gizmoScale(),
-                          discHot ? IM_COL32(255, 255, 255, 40) : IM_COL32(255, 255, 255, 14), 48);
-      dl->AddCircle(ImVec2(c->x, c->y), r, ringHot ? IM_COL32(255, 230, 120, 255) : IM_COL32(235, 235, 235, 170), 64,
-                    (ringHot ? 3.0f : 2.0f) * gizmoScale());
-      dl->PopClipRect();
-    }
-  }
+  gizmoOverlay(s, viewports);
   // The name of the joint under the pointer, so picking among close joints is not guesswork.
   // (In paint mode only with Ctrl, which picks joints there; else the vertex inspector is shown.)
   if (s.gesture.kind == Gesture::Kind::None && !ImGui::GetIO().WantCaptureMouse &&
@@ -130,10 +112,10 @@ void viewportOverlays(ViewerState& s, const std::vector<ViewportRect>& viewports
   if (s.paintMode && s.paint.autoMethod->usesEnvelopes && s.selected >= 0) {
     const int skin = activeSkin(s);
     const int j = skin >= 0 ? skinSlotOf(s.doc.model.skins[skin], s.selected) : -1;
-    if (j >= 0) {
+    const auto bones = j >= 0 ? s.painter->bones(s) : std::vector<weights::Bone>{};
+    const auto env = j >= 0 ? s.painter->envelopesIfReady(s, bones) : std::vector<weights::Envelope>{};
+    if (j >= 0 && j < static_cast<int>(env.size())) {
       const auto& joints = s.doc.model.skins[skin].joints;
-      const auto bones = s.painter->bones(s);
-      const auto env = s.painter->envelopes(s, bones);
       const auto world = worldTransforms(s.doc.model, s.doc.pose);
       const glm::mat4 skinning = world[joints[j]] * s.doc.model.skins[skin].inverseBind[j];
       const glm::vec3 head(skinning * glm::vec4(bones[j].head, 1.0f)), tail(skinning * glm::vec4(bones[j].tail, 1.0f));
@@ -166,16 +148,12 @@ void viewportOverlays(ViewerState& s, const std::vector<ViewportRect>& viewports
     }
   }
   const ViewportRect& v = viewports[std::min<size_t>(s.gesture.viewport, viewports.size() - 1)];
-  char hint[256] = {};
-  if (s.gesture.kind == Gesture::Kind::Rotate && s.gesture.rotate) {
-    std::snprintf(hint, sizeof hint, "Rotate %s: %.1f deg about the %s   (Esc cancels)",
-                  nodeName(s.doc.model, s.gesture.rotate->node()).c_str(), s.gesture.rotate->angleDegrees(),
-                  rotateModeName(s.gesture.rotate->lastMode()));
-  } else if (s.gesture.kind == Gesture::Kind::Ik && s.gesture.ik) {
-    std::snprintf(hint, sizeof hint, "IK drag %s, chain %d   (Esc cancels)",
-                  nodeName(s.doc.model, s.gesture.ik->node()).c_str(), s.ikChain);
+  // The drag's readout, inside the viewport dragged in (clipped, never over the panels).
+  if (const std::string hint = gestureReadout(s); !hint.empty()) {
+    dl->PushClipRect(ImVec2(v.pos.x, v.pos.y), ImVec2(v.pos.x + v.size.x, v.pos.y + v.size.y), true);
+    outlinedText(dl, ImVec2(v.pos.x + 10, v.pos.y + 28), IM_COL32(140, 220, 255, 255), hint.c_str());
+    dl->PopClipRect();
   }
-  if (hint[0]) outlinedText(dl, ImVec2(v.pos.x + 10, v.pos.y + 28), IM_COL32(140, 220, 255, 255), hint);
   // Turning about one of the joint's axes: that axis through the joint, in its colour.
   if (s.gesture.kind == Gesture::Kind::Rotate && s.gesture.rotate) {
     const RotateMode m = s.gesture.rotate->lastMode();

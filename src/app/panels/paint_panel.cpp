@@ -23,6 +23,10 @@ void paintSection(ViewerState& s, UiState& ui) {
                          std::count(s.doc.model.skins[skin].joints.begin(), s.doc.model.skins[skin].joints.end(), s.selected);
   if (!paintable) ImGui::TextColored(ImVec4(1, 0.75f, 0.4f, 1), "Select a joint of the skin to paint it.");
   else ImGui::Text("Painting %s", nodeName(s.doc.model, s.selected).c_str());
+  // Replaces no row (the lines below keep their places): the brush finds nothing until it lands.
+  if (s.painter->preparing())
+    ImGui::TextColored(ImVec4(1, 0.75f, 0.4f, 1), "Preparing the brush for %zuk triangles...",
+                       (s.painter->preparingTriangles() + 500) / 1000);
   int view = p.showWeights ? 0 : 1;
   ImGui::RadioButton("Heat map", &view, 0);
   ImGui::SameLine();
@@ -155,7 +159,8 @@ void paintSection(ViewerState& s, UiState& ui) {
       }
       if (p.autoMethod->usesEnvelopes) {
         const auto b = s.painter->bones(s);
-        auto env = s.painter->envelopes(s, b);
+        auto env = s.painter->envelopesIfReady(s, b);
+        if (s.painter->measuringEnvelopes()) ImGui::TextDisabled("Measuring the default envelopes...");
         if (j < static_cast<int>(env.size())) {
           weights::Envelope e = env[j];
           const float step = std::max(s.modelSize * 0.001f, 1e-6f);

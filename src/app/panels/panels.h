@@ -45,6 +45,10 @@ void messagePopups(ViewerState& s, UiState& ui);
 // "<file> changed on disk since it was loaded": Overwrite it / Save As... / Cancel.
 void sourceChangedPopup(ViewerState& s, UiState& ui);
 void viewportOverlays(ViewerState& s, const std::vector<ViewportRect>& viewports);
+// The selected joint's gizmo in each viewport, and the drag in progress as a line of text
+// (gizmo_overlay.cpp).
+void gizmoOverlay(ViewerState& s, const std::vector<ViewportRect>& viewports);
+std::string gestureReadout(const ViewerState& s);
 // Autosaved weights from an earlier run: `open` opens a copy as the document.
 void recoveryPopup(ViewerState& s, UiState& ui, std::vector<Recovery>& recoveries,
                    const std::function<void(const std::string&)>& open);

@@ -5,17 +5,29 @@
 
 namespace skin {
 
+namespace {
+constexpr int kSlots = 8;
+}  // namespace
+
 PackedInfluences packInfluences(const uint16_t* joints, const float* weights, size_t n, int k) {
-  constexpr int kSlots = 8;
   PackedInfluences out;
-  out.joints.assign(n * kSlots, 0);
-  out.weights.assign(n * kSlots, 0.0f);
+  out.joints.resize(n * kSlots);
+  out.weights.resize(n * kSlots);
+  out.reducedVertices = packInfluencesInto(joints, weights, n, k, out.joints.data(), out.weights.data());
+  return out;
+}
+
+size_t packInfluencesInto(const uint16_t* joints, const float* weights, size_t n, int k, uint16_t* outJoints,
+                          float* outWeights) {
+  size_t reduced = 0;
   std::vector<int> order(static_cast<size_t>(std::max(k, 0)));
   for (size_t v = 0; v < n; ++v) {
     const uint16_t* j = joints + v * k;
     const float* w = weights + v * k;
-    uint16_t* oj = &out.joints[v * kSlots];
-    float* ow = &out.weights[v * kSlots];
+    uint16_t* oj = outJoints + v * kSlots;
+    float* ow = outWeights + v * kSlots;
+    std::fill(oj, oj + kSlots, uint16_t{0});
+    std::fill(ow, ow + kSlots, 0.0f);
     int nonZero = 0;
     for (int i = 0; i < k; ++i) nonZero += w[i] != 0.0f;
     if (nonZero <= kSlots) {
@@ -27,7 +39,7 @@ PackedInfluences packInfluences(const uint16_t* joints, const float* weights, si
         }
       continue;
     }
-    ++out.reducedVertices;
+    ++reduced;
     std::iota(order.begin(), order.end(), 0);
     // Largest first; equal weights keep their file order so the result is deterministic.
     std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return w[a] > w[b]; });
@@ -39,7 +51,7 @@ PackedInfluences packInfluences(const uint16_t* joints, const float* weights, si
       ow[s] = w[order[s]] / sum;
     }
   }
-  return out;
+  return reduced;
 }
 
 }  // namespace skin

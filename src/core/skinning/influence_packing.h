@@ -15,5 +15,9 @@ struct PackedInfluences {
 
 // joints/weights: vertexCount rows of `influences` slots.
 PackedInfluences packInfluences(const uint16_t* joints, const float* weights, size_t vertexCount, int influences);
+// The same into memory of the caller's (vertexCount * 8 of each: a mapped GPU buffer, so a
+// whole mesh's upload is written once, not packed and then copied); returns reducedVertices.
+size_t packInfluencesInto(const uint16_t* joints, const float* weights, size_t vertexCount, int influences,
+                          uint16_t* outJoints, float* outWeights);
 
 }  // namespace skin
