@@ -80,6 +80,8 @@ add_library(skin_core STATIC
   src/core/rig/pose.cpp
   src/core/rig/facing.cpp
   src/core/rig/ik.cpp
+  src/core/rig/joint_limits.cpp
+  src/core/rig/two_bone_ik.cpp
   src/core/rig/pose_file.cpp
   src/core/doc/document.cpp
   src/core/paint/influences.cpp
