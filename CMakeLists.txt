@@ -82,6 +82,7 @@ add_library(skin_core STATIC
   src/core/rig/ik.cpp
   src/core/rig/joint_limits.cpp
   src/core/rig/two_bone_ik.cpp
+  src/core/rig/limb_limits.cpp
   src/core/rig/pose_file.cpp
   src/core/doc/document.cpp
   src/core/paint/influences.cpp
@@ -107,6 +108,7 @@ add_library(skin_core STATIC
   src/core/motion/bvh_units.cpp
   src/core/motion/bvh_model.cpp
   src/core/motion/humanoid.cpp
+  src/core/motion/humanoid_limits.cpp
   src/core/motion/joint_map.cpp
   src/core/motion/retarget.cpp
   src/core/motion/retarget_pairing.cpp

@@ -78,6 +78,12 @@ TEST(HumanoidNames, Conventions) {
   EXPECT_EQ(best("ball_l"), "leftToes");
   EXPECT_EQ(best("upperarm_r"), "rightUpperArm");
   EXPECT_EQ(best("hand_l"), "leftHand");
+  // Sketchfab's conversions number every node after the side (Lumberjack's rigify bones); a
+  // rigify segment (".001") stays no bone.
+  EXPECT_EQ(best("DEF-thigh.L_023"), "leftUpperLeg");
+  EXPECT_EQ(best("DEF-forearm.R_039"), "rightLowerArm");
+  EXPECT_EQ(best("DEF-thigh.L.001_024"), "");
+  EXPECT_EQ(best("Hand_L_2"), "leftHand");
   // RobotExpressive.
   EXPECT_EQ(best("UpperLeg.L"), "leftUpperLeg");
   EXPECT_EQ(best("LowerLeg.R"), "rightLowerLeg");

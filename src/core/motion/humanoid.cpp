@@ -185,6 +185,12 @@ std::vector<NormalisedName> normaliseBoneName(const std::string& name) {
   std::vector<std::string> w = words(s);
   while (!w.empty() && isNoiseWord(w.front())) w.erase(w.begin());
   while (!w.empty() && isNoiseWord(w.back())) w.pop_back();
+  // An exporter's node counter after the side ("DEF-thigh.L_023": Sketchfab's FBX conversion
+  // numbers every node) says nothing about the bone.
+  auto allDigits = [](const std::string& x) {
+    return !x.empty() && std::all_of(x.begin(), x.end(), [](unsigned char c) { return std::isdigit(c); });
+  };
+  if (w.size() > 2 && allDigits(w.back()) && sideWord(w[w.size() - 2]) != Side::Center) w.pop_back();
   NormalisedName literal;
   if (w.size() > 1) {
     if (Side side = sideWord(w.front()); side != Side::Center) {

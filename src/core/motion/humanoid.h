@@ -32,7 +32,8 @@ int humanoidBoneIndex(const std::string& name);
 bool isLimbBone(const std::string& bone);
 
 // What a joint name says, conventions removed: lower case, no separators, no namespace
-// ("mixamorig:", "Armature|"), no rig prefixes ("Bip01 ", "DEF-"), and the side apart.
+// ("mixamorig:", "Armature|"), no rig prefixes ("Bip01 ", "DEF-"), no exporter's counter after
+// the side ("DEF-thigh.L_023"), and the side apart.
 // "mixamorig:LeftUpLeg" -> {Left, "upleg"}, "upper_arm.L" -> {Left, "upperarm"}.
 struct NormalisedName {
   Side side = Side::Center;
