@@ -10,6 +10,7 @@
 #include "core/gltf/import.h"
 #include "core/motion/humanoid.h"
 #include "core/motion/humanoid_limits.h"
+#include "core/rig/generate.h"
 #include "core/rig/large_rig.h"
 #include "core/rig/two_bone_ik.h"
 #include "test_paths.h"
@@ -151,6 +152,9 @@ TEST(HumanoidLimits, TheLargeRig) {
   expectHinges(m, h, "large rig", 0.8f);
   EXPECT_NE(find(h, "leftHand"), nullptr);
   EXPECT_NE(find(h, "rightUpperLeg"), nullptr);
+  // The other generated rigs are no humanoids: nothing to limit.
+  EXPECT_TRUE(inferHumanoidLimits(makeCandyWrapperRig()).limits.empty());
+  EXPECT_TRUE(inferHumanoidLimits(makeEightInfluenceRig()).limits.empty());
 }
 
 Model load(const std::string& path) {
