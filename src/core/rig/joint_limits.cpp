@@ -125,12 +125,6 @@ const JointLimit* JointLimits::find(int node) const {
   return it == byNode_.end() ? nullptr : &it->second;
 }
 
-glm::quat JointLimits::clamp(const Model& model, const Pose& pose, int node) const {
-  const glm::quat& local = pose.local[node].rotation;
-  const JointLimit* l = find(node);
-  return l ? clampToLimit(*l, model.nodes[node].rest.rotation, local) : local;
-}
-
 void JointLimits::clampPose(const Model& model, Pose& pose) const {
   for (const auto& [node, limit] : byNode_)
     if (node >= 0 && node < static_cast<int>(pose.local.size()) && node < static_cast<int>(model.nodes.size()))

@@ -73,10 +73,8 @@ class JointLimits {
   size_t size() const { return byNode_.size(); }
   const std::map<int, JointLimit>& entries() const { return byNode_; }
 
-  // The rotation of `node` in `pose` clamped to its limit (its own rotation when free); rest
-  // rotations are the model's.
-  glm::quat clamp(const Model& model, const Pose& pose, int node) const;
-  // Clamps every limited node of `pose` in place.
+  // Clamps every limited node of `pose` in place (rest rotations are the model's); nodes inside
+  // their limits keep their rotations bit for bit.
   void clampPose(const Model& model, Pose& pose) const;
 
  private:

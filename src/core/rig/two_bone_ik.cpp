@@ -229,8 +229,24 @@ Result<TwoBoneResult> solveTwoBone(const Model& model, Pose& pose, int effector,
   const int middle = model.nodes[effector].parent, root = middle >= 0 ? model.nodes[middle].parent : -1;
   if (root < 0)
     return Error{"two-bone IK: " + model.nodes[effector].name + " (node " + std::to_string(effector) +
-                 ") has no grandparent to form a two-bone chain"};
+                 ") has no grandparent: no two-bone chain ends there"};
   const Chain ch{root, middle, effector};
+  const std::string chainName = (model.nodes[effector].name.empty() ? "" : model.nodes[effector].name + " ") + "(node " +
+                                std::to_string(effector) + ")";
+  std::vector<glm::mat4> world = worldTransforms(model, pose);
+  auto at = [&](int n) { return glm::vec3(world[n][3]); };
+  const float upper = glm::length(at(middle) - at(root)), lower = glm::length(at(effector) - at(middle));
+  if (!(upper > 0) || !(lower > 0) || !std::isfinite(upper + lower))
+    return Error{"two-bone IK: a bone of the chain ending at " + chainName + " has zero length"};
+  const int above = model.nodes[root].parent;
+  const glm::mat3 parentLinear = above >= 0 ? glm::mat3(world[above]) : glm::mat3(1.0f);
+  // The frames the turns are worked out in (see solve) must be invertible.
+  auto invertible = [](const glm::mat3& m) {
+    const float det = glm::determinant(m);
+    return det != 0 && std::isfinite(det) && std::isfinite(1 / det);
+  };
+  if (!invertible(parentLinear) || !invertible(glm::mat3(world[root])))
+    return Error{"two-bone IK: the chain ending at " + chainName + " sits under a zero scale"};
   TwoBoneResult r;
   r.root = root;
   r.middle = middle;
@@ -238,23 +254,11 @@ Result<TwoBoneResult> solveTwoBone(const Model& model, Pose& pose, int effector,
   // A middle joint outside its limit comes inside first: the solve measures the hinge from there.
   if (limit) {
     const glm::quat q = clampToLimit(*limit, model.nodes[middle].rest.rotation, pose.local[middle].rotation);
-    if (q != pose.local[middle].rotation) setRotation(pose, middle, q);
+    if (q != pose.local[middle].rotation) {
+      setRotation(pose, middle, q);
+      updateSubtree(model, pose, middle, world);
+    }
   }
-  std::vector<glm::mat4> world = worldTransforms(model, pose);
-  auto at = [&](int n) { return glm::vec3(world[n][3]); };
-  const float upper = glm::length(at(middle) - at(root)), lower = glm::length(at(effector) - at(middle));
-  if (!(upper > 0) || !(lower > 0) || !std::isfinite(upper + lower))
-    return Error{"two-bone IK: a bone of the chain ending at " + model.nodes[effector].name + " has zero length"};
-  const int above = model.nodes[root].parent;
-  const glm::mat3 parentLinear = above >= 0 ? glm::mat3(world[above]) : glm::mat3(1.0f);
-  const glm::mat3 rootLinear(world[root]);
-  // The frames the turns are worked out in (see solve) must be invertible.
-  auto invertible = [](const glm::mat3& m) {
-    const float det = glm::determinant(m);
-    return det != 0 && std::isfinite(det) && std::isfinite(1 / det);
-  };
-  if (!invertible(parentLinear) || !invertible(rootLinear))
-    return Error{"two-bone IK: the chain ending at " + model.nodes[effector].name + " sits under a zero scale"};
   const Outcome p = solve(model, pose, world, ch, target, opt, limit, glm::inverse(parentLinear));
   r.distance = p.distance;
   r.reachable = p.reachable;

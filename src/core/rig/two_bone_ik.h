@@ -13,7 +13,9 @@
 //
 // Each joint's turn is worked out in its parent's frame (the frame its local rotation turns in),
 // not from a decomposition of the world matrices as CCD does: exact under any scale the ancestors
-// carry, non-uniform and sheared included, and under the root's own non-uniform scale.
+// carry, non-uniform and sheared included. Under the root's own non-uniform scale the bend is no
+// law of cosines any more and is solved numerically; the limb's reach then also depends on the
+// plane it bends in, which a hinge fixes (without one, the current plane is kept, not searched).
 #include <optional>
 
 #include <glm/glm.hpp>
@@ -43,7 +45,8 @@ struct TwoBoneResult {
 
 // Turns the parent and grandparent of `effector` (a node) in `pose` so that the effector reaches
 // `target` (world space), or comes as close as the limb and the middle joint's limit allow. An
-// error when the effector has no grandparent or a bone of the chain has zero length.
+// error, with the pose untouched, when the effector has no grandparent, a bone of the chain has
+// zero length or the chain sits under a zero scale.
 Result<TwoBoneResult> solveTwoBone(const Model& model, Pose& pose, int effector, const glm::vec3& target,
                                    const TwoBoneOptions& options = {});
 
