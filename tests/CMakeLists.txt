@@ -75,7 +75,8 @@ add_test(NAME cli_errors COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/errors.sh $<TAR
 set_tests_properties(cli_errors PROPERTIES TIMEOUT 120)
 
 # The real window under Xvfb, driven by scripts of input events (tests/ui).
-foreach(ui candy_wrapper shared_model ik_and_files paint autoweights grid_views bind methods sweep keyframes)
+foreach(ui candy_wrapper shared_model ik_and_files paint autoweights grid_views bind methods sweep keyframes
+        gizmo_translate gizmo_axis gizmo_views)
   set(dir ${CMAKE_CURRENT_BINARY_DIR}/ui/${ui})
   file(MAKE_DIRECTORY ${dir})
   set(model "")
@@ -90,6 +91,22 @@ foreach(ui candy_wrapper shared_model ik_and_files paint autoweights grid_views 
     WORKING_DIRECTORY ${dir})
   set_tests_properties(ui_${ui} PROPERTIES TIMEOUT 300)
 endforeach()
+# The gizmos' pictures again at UI scale 2 (HiDPI): handles, highlights and readout scale with it.
+set(dir ${CMAKE_CURRENT_BINARY_DIR}/ui/gizmo_views_scale2)
+file(MAKE_DIRECTORY ${dir})
+add_test(NAME ui_gizmo_views_scale2
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/ui/run_script.sh $<TARGET_FILE:skinlab> ${CMAKE_CURRENT_SOURCE_DIR}/ui/gizmo_views.txt
+          --ui-scale 2
+  WORKING_DIRECTORY ${dir})
+set_tests_properties(ui_gizmo_views_scale2 PROPERTIES TIMEOUT 300)
+# IK on a VRM avatar (real-world file): a pole target and the inferred elbow hinge.
+set(dir ${CMAKE_CURRENT_BINARY_DIR}/ui/ik_pole_limit)
+file(MAKE_DIRECTORY ${dir})
+add_test(NAME ui_ik_pole_limit
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/ui/run_script.sh $<TARGET_FILE:skinlab> ${CMAKE_CURRENT_SOURCE_DIR}/ui/ik_pole_limit.txt
+          ${SKINLAB_SHARED}/real-world/Godette/Godette_vrm_v4.vrm
+  WORKING_DIRECTORY ${dir})
+set_tests_properties(ui_ik_pole_limit PROPERTIES TIMEOUT 300 RESOURCE_LOCK xvfb)
 # A VRM avatar (real-world file): opened from its front, humanoid bones in the joint tree.
 set(dir ${CMAKE_CURRENT_BINARY_DIR}/ui/vrm)
 file(MAKE_DIRECTORY ${dir})
@@ -163,7 +180,8 @@ set_tests_properties(ui_idle_cpu PROPERTIES TIMEOUT 300)
 # once: the window tests take turns.
 set_tests_properties(ui_candy_wrapper ui_shared_model ui_ik_and_files ui_file_browser ui_real_input
                      ui_layout_persists ui_paint ui_recovery ui_autoweights ui_grid_views ui_source_changed ui_sweep
-                     ui_idle_cpu PROPERTIES RESOURCE_LOCK xvfb)
+                     ui_idle_cpu ui_gizmo_translate ui_gizmo_axis ui_gizmo_views ui_gizmo_views_scale2
+                     PROPERTIES RESOURCE_LOCK xvfb)
 
 # The WebP texture test encodes its image with libwebp itself.
 find_package(PkgConfig REQUIRED)

@@ -24,6 +24,7 @@ add_library(skin_app STATIC
   script_input.cpp
   joint_picking.cpp
   joint_drag.cpp
+  ik_poles.cpp
   gizmo.cpp
   animation_player.cpp
   file_listing.cpp
@@ -72,6 +73,7 @@ add_library(skin_app STATIC
   panels/file_browser.cpp
   panels/overlays.cpp
   panels/gizmo_overlay.cpp
+  panels/ik_section.cpp
 )
 # script.cpp and settings.cpp are skin_app_formats (top level), GL-free for the fuzzers.
 target_link_libraries(skin_app PUBLIC skin_render skin_app_formats PkgConfig::IMGUI PRIVATE nlohmann_json::nlohmann_json)

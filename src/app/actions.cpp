@@ -9,6 +9,8 @@
 #include <sstream>
 
 #include "app/action_arguments.h"
+#include "app/ik_poles.h"
+#include "core/motion/humanoid_limits.h"
 #include "app/autosave.h"
 #include "app/file_requests.h"
 #include "app/viewport_input.h"
@@ -49,6 +51,44 @@ std::vector<Action> makeActions() {
          return choose<DragTool>({{"rotate", DragTool::Rotate}, {"translate", DragTool::Translate}, {"scale", DragTool::Scale},
                                   {"ik", DragTool::Ik}},
                                  a, "tool", c.s.tool);
+       }},
+      {"pole", "[auto|off|flip|X Y Z]", "the selected joint's pole target (auto: where its limb bends now; flip: to the limb's other side)", false,
+       [](C& c, A a) -> Status {
+         const int joint = c.s.selected;
+         if (joint < 0) return Error{"select the joint a limb's IK drag moves (a wrist, an ankle)"};
+         if (a == "off") {
+           c.s.ik.poles.erase(joint);
+           return Ok{};
+         }
+         if (a == "flip") {  // to the other side of the limb: a knee or elbow bent the other way
+           const auto pole = c.s.ik.poles.find(joint);
+           const auto limb = limbOf(c.s.doc.model, joint);
+           if (pole == c.s.ik.poles.end() || !limb) return Error{"no pole to flip"};
+           const auto world = worldTransforms(c.s.doc.model, c.s.doc.pose);
+           const glm::vec3 root(world[limb->root][3]), end(world[limb->effector][3]);
+           const glm::vec3 u = glm::length(end - root) > 0 ? glm::normalize(end - root) : glm::vec3(0, 1, 0);
+           const glm::vec3 d = pole->second - root;
+           pole->second = root + 2.0f * glm::dot(d, u) * u - d;  // mirrored through the root-effector line
+           return Ok{};
+         }
+         glm::vec3 p(0.0f);
+         if (a.empty() || a == "auto") {
+           const auto made = defaultPole(c.s, joint);
+           if (!made) return Error{nodeName(c.s.doc.model, joint) + " has no limb above it (a parent and grandparent)"};
+           p = *made;
+         } else if (std::sscanf(a.c_str(), "%f %f %f", &p.x, &p.y, &p.z) != 3) {
+           return Error{"pole needs auto, off or X Y Z"};
+         }
+         c.s.ik.poles[joint] = p;
+         return Ok{};
+       }},
+      {"limits", "infer|clear", "the joints' IK limits: inferred from the humanoid bones, or none", false,
+       [](C& c, A a) -> Status {
+         if (a == "clear") c.s.ik.limits = JointLimits{};
+         else if (a == "infer") c.s.ik.limits = inferHumanoidLimits(c.s.doc.model).limits;
+         else return Error{"limits needs infer or clear"};
+         c.s.info = std::to_string(c.s.ik.limits.size()) + " joint limits";
+         return Ok{};
        }},
       {"gizmo-space", "[local|world]", "the axes the rotate and move handles follow (no argument: the other)", false,
        [](C& c, A a) -> Status {

@@ -22,11 +22,15 @@ bool GpuMirror::remakeIfRestructured(ViewerState& s, std::unique_ptr<render::Gpu
   return true;
 }
 
-void GpuMirror::sync(ViewerState& s, render::GpuModel& gpu) {
+void GpuMirror::sync(ViewerState& s, render::GpuModel& gpu, bool deferLarge) {
+  size_t touched = 0;
+  for (const WeightTouch& t : s.doc.touched) touched += size_t(t.last - t.first) + 1;
   // Painted vertices: only the ranges that changed.
-  for (const WeightTouch& t : s.doc.touched)
-    gpu.updateInfluences(s.doc.model, s.draws, t.mesh, t.primitive, t.first, t.last);
-  s.doc.touched.clear();
+  if (!deferLarge || touched <= kLargeUpload) {
+    for (const WeightTouch& t : s.doc.touched)
+      gpu.updateInfluences(s.doc.model, s.draws, t.mesh, t.primitive, t.first, t.last);
+    s.doc.touched.clear();
+  }
   // The precomputations come from the viewer's deferred cache, made by a background job.
   pumpMethodData(s);
   gpu.shareMethodData(&s.methodData);

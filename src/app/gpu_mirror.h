@@ -16,7 +16,10 @@ class GpuMirror {
   void reset() { seen_ = 0; }
   // Uploads the model again when its structure changed; false (and s.error set) when it failed.
   bool remakeIfRestructured(ViewerState& s, std::unique_ptr<render::GpuModel>& gpu);
-  void sync(ViewerState& s, render::GpuModel& gpu);
+  // `deferLarge`: painted ranges of more than kLargeUpload vertices in all stay in
+  // s.doc.touched for the next call (the frame that landed them has done enough).
+  void sync(ViewerState& s, render::GpuModel& gpu, bool deferLarge = false);
+  static constexpr size_t kLargeUpload = 200000;
 
  private:
   uint64_t seen_ = 0;         // the document's change serial the GPU model was updated at

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "core/rig/two_bone_ik.h"
+
 namespace skin::app {
 namespace {
 
@@ -116,17 +118,34 @@ glm::vec3 RotateGesture::axis(RotateMode mode) const {
   return glm::normalize(camera_.eye() - jointPosition_);
 }
 
-IkGesture::IkGesture(const Model& model, const Pose& pose, int node, const render::Camera& camera, glm::vec2 size)
-    : start_(pose), node_(node), camera_(camera), size_(size) {
+IkGesture::IkGesture(const Model& model, const Pose& pose, int node, const render::Camera& camera, glm::vec2 size,
+                     const IkSetup* ik)
+    : start_(pose), node_(node), camera_(camera), size_(size), ik_(ik) {
   jointPosition_ = glm::vec3(worldTransforms(model, pose)[node][3]);
 }
 
 Pose IkGesture::update(const Model& model, glm::vec2 cursor, int chainLength, IkResult* result) {
+  const glm::vec3 target = cursorOnViewPlane(camera_, size_, cursor, jointPosition_);
+  if (chainLength == 2 && ik_) {
+    // A limb: placed in one step, the elbow toward its pole (or in its current plane).
+    Pose p = start_;
+    TwoBoneOptions o;
+    o.limits = &ik_->limits;
+    if (auto pole = ik_->poles.find(node_); pole != ik_->poles.end()) o.pole = pole->second;
+    if (auto solved = solveTwoBone(model, p, node_, target, o)) {
+      // The solver keeps the middle joint's limit; the root turns freely to aim, so its own
+      // limit (a shoulder's cone) is applied after, short of the target if need be.
+      ik_->limits.clampPose(model, p);
+      if (result) *result = IkResult{glm::length(glm::vec3(worldTransforms(model, p)[node_][3]) - target), 1, 2};
+      return p;
+    }
+    // No grandparent, a bone of no length: CCD, which takes what chain there is.
+  }
   Pose p = start_;
   IkOptions o;
   o.chainLength = chainLength;
   o.iterations = 24;
-  const glm::vec3 target = cursorOnViewPlane(camera_, size_, cursor, jointPosition_);
+  if (ik_) o.limits = &ik_->limits;
   IkResult r = solveCcd(model, p, node_, target, o);
   if (result) *result = r;
   return p;

@@ -10,6 +10,7 @@
 
 #include "core/model.h"
 #include "core/rig/ik.h"
+#include "core/rig/ik_setup.h"
 #include "core/rig/pose.h"
 #include "render/camera.h"
 
@@ -127,9 +128,12 @@ class ScaleGesture {
 
 // Dragging a joint as an end effector: its ancestors follow by CCD inverse kinematics toward
 // the point under the cursor on the view plane through the joint.
+// With `ik`, the joints' limits hold and a chain of two (a limb) is placed by the analytic
+// solver toward the effector's pole, when it has one (rig/two_bone_ik.h).
 class IkGesture {
  public:
-  IkGesture(const Model& model, const Pose& pose, int node, const render::Camera& camera, glm::vec2 size);
+  IkGesture(const Model& model, const Pose& pose, int node, const render::Camera& camera, glm::vec2 size,
+            const IkSetup* ik = nullptr);
   Pose update(const Model& model, glm::vec2 cursor, int chainLength, IkResult* result = nullptr);
   const Pose& startPose() const { return start_; }
   int node() const { return node_; }
@@ -140,6 +144,7 @@ class IkGesture {
   render::Camera camera_;
   glm::vec2 size_;
   glm::vec3 jointPosition_;
+  const IkSetup* ik_ = nullptr;  // the viewer's, which outlives the drag
 };
 
 // local' such that the node's world rotation becomes worldDelta * (its world rotation):

@@ -8,6 +8,7 @@
 #include "app/actions.h"
 #include "core/util/text.h"
 #include "app/autosave.h"
+#include "app/ik_poles.h"
 #include "app/method_data.h"
 #include "app/panels/panels.h"
 
@@ -43,6 +44,47 @@ bool samePose(const Pose& a, const Pose& b, float modelSize) {
         glm::length(a.local[i].scale - b.local[i].scale) > 1e-6f)
       return false;
   return true;
+}
+
+// How a joint moved since `command mark`, in the world's axes or its own (as marked): the
+// axes whose component changed by more than a millionth of the model ("xz"), "none".
+enum class Frame { World, Own };
+std::string changedAxes(glm::vec3 d, float threshold) {
+  std::string out;
+  for (int i = 0; i < 3; ++i)
+    if (std::abs(d[i]) > threshold) out += "xyz"[i];
+  return out.empty() ? "none" : out;
+}
+
+// "JOINT" or "JOINT:own": the node and the frame asked for (-1: no such node).
+std::pair<int, Frame> jointAndFrame(ActionContext& c, const std::string& a) {
+  const bool own = a.size() > 4 && a.compare(a.size() - 4, 4, ":own") == 0;
+  return {findNode(c.s, own ? a.substr(0, a.size() - 4) : a), own ? Frame::Own : Frame::World};
+}
+
+std::string movedAlong(ActionContext& c, const std::string& a) {
+  const auto [node, frame] = jointAndFrame(c, a);
+  if (node < 0 || c.ui.marks.pose.local.size() != c.s.doc.pose.local.size()) return "no mark";
+  const glm::mat4 was = worldTransforms(c.s.doc.model, c.ui.marks.pose)[node];
+  const glm::vec3 d = glm::vec3(worldTransforms(c.s.doc.model, c.s.doc.pose)[node][3]) - glm::vec3(was[3]);
+  const glm::vec3 in = frame == Frame::Own ? glm::inverse(decompose(was).rotation) * d : d;
+  return changedAxes(in, 1e-6f * std::max(c.s.modelSize, 1e-6f));
+}
+
+// The axis a joint turned about since the mark: "x", "y", "z" when within half a degree of one,
+// "other", or "none".
+std::string turnedAbout(ActionContext& c, const std::string& a) {
+  const auto [node, frame] = jointAndFrame(c, a);
+  if (node < 0 || c.ui.marks.pose.local.size() != c.s.doc.pose.local.size()) return "no mark";
+  const glm::quat was = decompose(worldTransforms(c.s.doc.model, c.ui.marks.pose)[node]).rotation;
+  const glm::quat now = decompose(worldTransforms(c.s.doc.model, c.s.doc.pose)[node]).rotation;
+  const glm::quat delta = now * glm::inverse(was);
+  if (glm::degrees(glm::angle(delta)) < 0.1f) return "none";
+  glm::vec3 axis = glm::axis(delta);
+  if (frame == Frame::Own) axis = glm::inverse(was) * axis;
+  for (int i = 0; i < 3; ++i)
+    if (std::abs(axis[i]) > std::cos(glm::radians(0.5f))) return std::string(1, "xyz"[i]);
+  return "other";
 }
 
 // Weights compared with `mark-weights`: how many vertices changed, and how many of those lie
@@ -95,6 +137,30 @@ std::vector<Query> makeQueries() {
       {"pose_at_mark", "the pose equals the one `command mark` remembered",
        [](C& c, A) { return yesNo(samePose(c.ui.marks.pose, c.s.doc.pose, c.s.modelSize)); }},
       {"pose_modified", "the pose differs from rest", [](C& c, A) { return yesNo(poseModified(c.s)); }},
+      {"moved_along", "moved_along:JOINT[:own]: the axes (world, or the joint's own) its position changed along since the mark",
+       movedAlong},
+      {"turned_about", "turned_about:JOINT[:own]: the axis it turned about since the mark (x, y, z, other, none)", turnedAbout},
+      {"pole_side", "pole_side:JOINT: the middle joint of its limb is on its pole's side (true, false, no pole)",
+       [](C& c, A a) -> std::string {
+         const auto side = middleOnPoleSide(c.s, findNode(c.s, a));
+         return side ? yesNo(*side) : std::string("no pole");
+       }},
+      {"within_limits", "every limited joint is within its IK limit", [](C& c, A) {
+         for (const auto& [node, limit] : c.s.ik.limits.entries())
+           if (!withinLimit(limit, c.s.doc.model.nodes[node].rest.rotation, c.s.doc.pose.local[node].rotation, 1e-3f))
+             return std::string("false: ") + nodeName(c.s.doc.model, node);
+         return std::string("true");
+       }},
+      {"limit", "limit:JOINT: its IK limit (hinge, cone, none)", [](C& c, A a) -> std::string {
+         const JointLimit* l = c.s.ik.limits.find(findNode(c.s, a));
+         return !l ? "none" : l->kind == LimitKind::Hinge ? "hinge" : "cone";
+       }},
+      {"scaled_along", "scaled_along:JOINT: the axes of its own scale that changed since the mark",
+       [](C& c, A a) -> std::string {
+         const int node = findNode(c.s, a);
+         if (node < 0 || c.ui.marks.pose.local.size() != c.s.doc.pose.local.size()) return "no mark";
+         return changedAxes(c.s.doc.pose.local[node].scale - c.ui.marks.pose.local[node].scale, 1e-6f);
+       }},
       {"undo", "steps that can be undone", [](C& c, A) { return std::to_string(c.s.history.undoCount()); }},
       {"redo", "steps that can be redone", [](C& c, A) { return std::to_string(c.s.history.redoCount()); }},
       {"undo_label", "what Edit > Undo would undo", [](C& c, A) { return c.s.history.undoLabel(); }},

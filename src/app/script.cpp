@@ -78,7 +78,19 @@ Result<std::vector<ScriptStep>> parseScript(const std::string& text, const std::
       y = xy[1];
       return 2;
     };
-    if (cmd == "move") {
+    if (cmd == "move" && w.size() >= 2 && w[1] == "by") {
+      // From where the pointer is, over STEPS frames, the buttons as they are (a drag held
+      // across other steps: typing, screenshots).
+      const Error usage{where + "move by needs DX DY [STEPS]"};
+      float d[2];
+      if ((w.size() != 4 && w.size() != 5) || !numbers(2, 2, d)) return usage;
+      st.kind = ScriptStep::Kind::Move;
+      st.relative = true;
+      st.x1 = d[0];
+      st.y1 = d[1];
+      st.count = 1;
+      if (w.size() == 5 && (!count(4, st.count) || st.count < 1)) return usage;
+    } else if (cmd == "move") {
       st.kind = ScriptStep::Kind::Move;
       if (position(1, st.x, st.y, st.joint) != w.size() - 1 || w.size() < 2) return Error{where + "move needs X Y or @JOINT"};
     } else if (cmd == "press" || cmd == "release") {

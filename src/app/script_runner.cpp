@@ -92,7 +92,7 @@ void ScriptRunner::beginFrame(const ScriptHooks& hooks) {
       ++dragFrame_;
     } else {
       input_.mouse = dragTo_;
-      input_.buttons[buttonIndex(st.button)] = false;
+      if (st.kind == ScriptStep::Kind::Drag) input_.buttons[buttonIndex(st.button)] = false;  // `move by` keeps them
       dragFrame_ = -1;
     }
     return;
@@ -118,6 +118,12 @@ void ScriptRunner::beginFrame(const ScriptHooks& hooks) {
     using K = ScriptStep::Kind;
     switch (st.kind) {
       case K::Move: {
+        if (st.relative) {  // glides there, frame by frame, like a drag without press or release
+          dragFrom_ = input_.mouse;
+          dragTo_ = input_.mouse + glm::vec2(st.x1, st.y1);
+          dragFrame_ = 1;
+          return;
+        }
         glm::vec2 p(st.x, st.y);
         if (!resolve(hooks, st, st.joint, p)) return;
         input_.mouse = p;

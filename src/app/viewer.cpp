@@ -19,6 +19,7 @@
 #include "app/actions.h"
 #include "app/binding.h"
 #include "app/frame_stats.h"
+#include "app/ik_poles.h"
 #include "app/imgui_setup.h"
 #include "app/window_events.h"
 #include "app/sweeping.h"
@@ -125,6 +126,7 @@ bool Viewer::jobRunning() const {
 
 double Viewer::redrawEvery() const {
   if (s_.player.playing() && !s_.scrubbing) return 0;
+  if (!s_.doc.touched.empty()) return 0;  // an upload left for the next frame
   const bool comparisonPending = (s_.comparisonWanted || s_.view.difference) && !comparisonCurrent(s_) &&
                                  !s_.painter->stroking();
   if (jobRunning() || comparisonPending) return 1.0 / 30;
@@ -342,6 +344,8 @@ void Viewer::frame(float dt) {
         if (it == ui_.widgets.end()) return std::nullopt;
         return it->second;
       }
+      if (name == "gizmo:pole")  // the selected joint's pole target (the IK tool)
+        return viewports_.empty() ? std::nullopt : selectedPolePixel(s_, viewports_[0]);
       if (name.rfind("gizmo:", 0) == 0) {  // a handle of the selected joint's gizmo, in the first viewport
         const auto part = gizmoPartNamed(name.substr(6));
         const auto shape = viewports_.empty() ? std::nullopt : selectedGizmo(s_, viewports_[0]);
@@ -413,7 +417,9 @@ void Viewer::frame(float dt) {
   pollAutosave(s_);
   autosaveIfDue(false);
   ui::recoveryPopup(s_, ui_, recoveries_, [&](const std::string& copy) { open(copy); });
-  gpuMirror_.sync(s_, *gpu_);
+  // Automatic weights or a fill at 1M vertices landed this frame (applying them is this
+  // frame's work): their upload waits for the next frame, which the touched ranges ask for.
+  gpuMirror_.sync(s_, *gpu_, s_.doc.changes.since(Change::Weights, frameStartedAt_) && !s_.painter->stroking());
   if (s_.comparisonWanted || s_.view.difference) refreshComparison(s_);
 
   // From here the frame draws: under llvmpipe that is the rasteriser's time, which a GPU takes

@@ -14,6 +14,7 @@
 #include "core/gltf/export.h"
 #include "core/gltf/file_types.h"
 #include "core/motion/bvh_model.h"
+#include "core/motion/humanoid_limits.h"
 #include "core/gltf/import.h"
 #include "core/gltf/save_edited.h"
 #include "core/mesh/obj_writer.h"
@@ -97,6 +98,9 @@ void adoptModel(ViewerState& s, LoadedModel loaded, const std::string& path) {
   }
   s.modelSize = std::max(s.restBounds.diagonal(), 1e-6f);
   s.facing = facingOf(facingInputOf(s.doc.model));
+  s.ik = IkSetup{};
+  s.ik.limits = inferHumanoidLimits(s.doc.model).limits;
+  s.inferredLimits = s.ik.limits.entries().size();
   for (int n : s.doc.model.sceneNodes())
     if (int mesh = s.doc.model.nodes[n].mesh; mesh >= 0)
       for (const auto& p : s.doc.model.meshes[mesh].primitives) s.vertexCount += p.positions.size();
@@ -362,7 +366,7 @@ Status savePoseFile(ViewerState& s, const std::string& path, bool overwrite) {
   std::error_code ec;
   if (!overwrite && std::filesystem::exists(path, ec))
     return Error{path + ": the file exists; confirm to replace it"};
-  if (Status st = savePose(s.doc.model, s.doc.pose, path); !st) return st;
+  if (Status st = savePose(s.doc.model, s.doc.pose, s.ik, path); !st) return st;
   s.history.markSaved();
   s.history.markSaved(EditKind::Pose);
   s.poseEditsUnsaved = false;
@@ -372,8 +376,10 @@ Status savePoseFile(ViewerState& s, const std::string& path, bool overwrite) {
 
 Status loadPoseFile(ViewerState& s, const std::string& path) {
   Pose p = s.doc.pose;
+  IkSetup ik = s.ik;  // the file's limits and poles go over the current ones, joint by joint
   Warnings w;
-  if (Status st = loadPose(s.doc.model, path, p, w); !st) return st;
+  if (Status st = loadPose(s.doc.model, path, p, ik, w); !st) return st;
+  s.ik = std::move(ik);
   applyPose(s, "Load pose " + std::filesystem::path(path).filename().string(), p);
   s.info = w.empty() ? "Loaded pose " + path : w.items.front() + (w.items.size() > 1 ? " (and more)" : "");
   return Ok{};

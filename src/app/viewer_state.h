@@ -27,6 +27,7 @@
 #include "core/gltf/source_file.h"
 #include "core/mesh/bounds.h"
 #include "core/rig/facing.h"
+#include "core/rig/ik_setup.h"
 #include "core/skinning/compare.h"
 #include "core/skinning/skin_model.h"
 #include "render/renderer.h"
@@ -60,7 +61,7 @@ LoadedModel builtInCandyWrapper();
 
 // The drag in progress in the viewport, from press to release.
 struct Gesture {
-  enum class Kind { None, Orbit, Pan, Rotate, Translate, Scale, Ik, Click, Paint } kind = Kind::None;
+  enum class Kind { None, Orbit, Pan, Rotate, Translate, Scale, Ik, Pole, Click, Paint } kind = Kind::None;
   std::optional<RotateGesture> rotate;
   std::optional<TranslateGesture> translate;
   std::optional<ScaleGesture> scale;
@@ -97,6 +98,10 @@ struct ModelState {
   float modelSize = 1.0f;
   Facing facing;  // which way the model faces: the default camera looks at its front
   size_t vertexCount = 0;
+  // Joint limits (inferred for humanoid elbows, knees, shoulders, hips, wrists when the model
+  // opens; edited in the inspector) and pole targets, which IK drags honour and pose files keep.
+  IkSetup ik;
+  size_t inferredLimits = 0;  // how many the model opened with
 
   int selected = -1;  // node
   Gesture gesture;

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdlib>
 
+#include "app/ik_poles.h"
 #include "app/joint_picking.h"
 #include "app/actions.h"
 #include "app/key_codes.h"
@@ -127,7 +128,7 @@ void startPosing(ViewerState& s, const ui::ViewportRect& v) {
     }
     case DragTool::Ik:
       g.kind = Gesture::Kind::Ik;
-      g.ik.emplace(s.doc.model, s.doc.pose, joint, s.camera.camera(), v.size);
+      g.ik.emplace(s.doc.model, s.doc.pose, joint, s.camera.camera(), v.size, &s.ik);
       break;
   }
 }
@@ -270,6 +271,12 @@ void handleViewportMouse(ViewerState& s, const std::vector<ui::ViewportRect>& vi
       if (s.hover.hit) s.painter->dab(s, s.hover, s.hoverRadius, s.camera.camera().eye());
       return;
     }
+    // The IK tool: the selected joint's pole target, dragged in the view plane.
+    if (const auto pole = selectedPolePixel(s, v); pole && glm::length(cursor - *pole) <= 10.0f * g_gizmoScale) {
+      g.kind = Gesture::Kind::Pole;
+      g.pressedJoint = s.selected;
+      return;
+    }
     g.kind = Gesture::Kind::Click;
     g.pressedJoint = jointUnderCursor(s, v, cursor);
     // On a handle of the selected joint's gizmo (and not on another joint): the drag uses it.
@@ -324,6 +331,10 @@ void handleViewportMouse(ViewerState& s, const std::vector<ui::ViewportRect>& vi
       } else {
         startPosing(s, v);
       }
+      break;
+    case Gesture::Kind::Pole:
+      if (auto pole = s.ik.poles.find(g.pressedJoint); pole != s.ik.poles.end())
+        pole->second = cursorOnViewPlane(s.camera.camera(), v.size, local, pole->second);
       break;
     case Gesture::Kind::Orbit: s.camera.orbit(delta); break;
     case Gesture::Kind::Pan: s.camera.pan(delta, v.size); break;

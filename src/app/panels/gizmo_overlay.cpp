@@ -5,6 +5,7 @@
 
 #include <cstdio>
 
+#include "app/ik_poles.h"
 #include "app/panels/panels.h"
 #include "app/viewport_input.h"
 
@@ -91,6 +92,18 @@ void gizmoOverlay(ViewerState& s, const std::vector<ViewportRect>& viewports) {
   const Gesture& gesture = s.gesture;
   for (size_t i = 0; i < viewports.size(); ++i) {
     const ViewportRect& vp = viewports[i];
+    // The IK tool: the selected effector's pole, a diamond joined to the limb's middle joint.
+    if (const auto pole = selectedPolePixel(s, vp)) {
+      const int middle = s.doc.model.nodes[s.selected].parent;
+      const bool hot = gesture.kind == Gesture::Kind::Pole || glm::length(mouse - *pole) <= 10.0f * gizmoScale();
+      const float r = 7.0f * gizmoScale();
+      dl->PushClipRect(im(vp.pos), im(vp.pos + vp.size), true);
+      if (const auto m = jointWindowPixel(s, vp, middle)) dl->AddLine(im(*m), im(*pole), IM_COL32(255, 160, 230, 160), 1.5f * gizmoScale());
+      const ImVec2 c = im(*pole);
+      dl->AddQuadFilled(ImVec2(c.x, c.y - r), ImVec2(c.x + r, c.y), ImVec2(c.x, c.y + r), ImVec2(c.x - r, c.y),
+                        hot ? kHot : IM_COL32(255, 120, 220, 230));
+      dl->PopClipRect();
+    }
     const auto shape = selectedGizmo(s, vp);
     if (!shape || !vp.contains(shape->centre)) continue;
     // Held: the handle pressed (in the viewport dragged in); else the one under the pointer.

@@ -141,6 +141,7 @@ void toolSection(ViewerState& s, UiState& ui) {
       chain += " < " + nodeName(s.doc.model, p);
     ImGui::SetTooltip("Moves: %s", chain.c_str());
   }
+  ikSection(s, ui);
 }
 
 namespace {

@@ -28,6 +28,8 @@ void avatarSection(ViewerState& s);
 void inspectorPanel(ViewerState& s, UiState& ui, glm::vec2 pos, glm::vec2 size);
 void jointSection(ViewerState& s, UiState& ui);
 void toolSection(ViewerState& s, UiState& ui);
+// The IK tool's pole target and joint limit for the selected joint (ik_section.cpp).
+void ikSection(ViewerState& s, UiState& ui);
 void animationSection(ViewerState& s, UiState& ui);
 // Import a BVH capture onto the rig: the joint map and the retarget's report (motion_panel.cpp).
 void motionSection(ViewerState& s, UiState& ui);
