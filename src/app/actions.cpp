@@ -123,6 +123,13 @@ std::vector<Action> makeActions() {
          viewFromFront(c.s, v.empty() ? 1.0f : v[0].size.x / std::max(v[0].size.y, 1.0f));
          return Ok{};
        }},
+      {"view", "front|back|right|left|top|bottom", "a view preset about the model's front (Blender's 1, 3, 7; Ctrl for the opposite)", false,
+       [](C& c, A a) -> Status {
+         const auto& v = c.ui.viewports;
+         if (!viewPreset(c.s, a, v.empty() ? 1.0f : v[0].size.x / std::max(v[0].size.y, 1.0f)))
+           return Error{"view needs front, back, right, left, top or bottom"};
+         return Ok{};
+       }},
       // Methods and views.
       {"method", "METHOD", "the first viewport's skinning method", false,
        [](C& c, A a) { return methodArgument(a, "method", c.s.view.methods[0]); }},

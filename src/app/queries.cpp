@@ -177,6 +177,8 @@ std::vector<Query> makeQueries() {
       {"difference", "the difference view", [](C& c, A) { return onOff(c.s.view.difference); }},
       {"camera_distance", "the camera's distance to its target (model units, 4 digits)",
        [](C& c, A) { return fixed(c.s.camera.camera().distance, 4); }},
+      {"camera_pitch", "the camera's pitch in degrees (positive looks down)",
+       [](C& c, A) { return std::to_string(std::lround(c.s.camera.camera().pitchDegrees)); }},
       {"camera_yaw", "the camera's yaw in degrees, -180 to 180 (0: on +Z looking toward -Z)",
        [](C& c, A) {
          const float y = std::remainder(c.s.camera.camera().yawDegrees, 360.0f);

@@ -204,6 +204,24 @@ void frameView(ViewerState& s, float aspect, bool wholeModel) {
   if (!b.empty()) s.camera.frame(b, aspect);
 }
 
+bool viewPreset(ViewerState& s, const std::string& name, float aspect) {
+  struct Preset {
+    const char* name;
+    float yaw, pitch;  // yaw about the front's, degrees; pitch positive looks down
+  };
+  // The orbit keeps pitch inside +-89 degrees so the view never flips: top and bottom stop there.
+  static const Preset kPresets[] = {{"front", 0, 0},   {"back", 180, 0}, {"right", 90, 0},
+                                    {"left", -90, 0},  {"top", 0, 89},   {"bottom", 0, -89}};
+  for (const Preset& p : kPresets)
+    if (name == p.name) {
+      s.camera.camera().yawDegrees = frontYawDegrees(s.facing.front) + p.yaw;
+      s.camera.camera().pitchDegrees = p.pitch;
+      frameView(s, aspect, true);
+      return true;
+    }
+  return false;
+}
+
 void viewFromFront(ViewerState& s, float aspect) {
   const render::Camera defaults;
   s.camera.camera().yawDegrees = frontYawDegrees(s.facing.front) + defaults.yawDegrees;

@@ -2,6 +2,7 @@
 // The viewport's mouse and the viewer's keyboard shortcuts, read from ImGui's IO (fed by GLFW,
 // or by the script runner), acting on ViewerState. No GL: it runs on the null backend too.
 #include <optional>
+#include <string>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -39,6 +40,10 @@ int jointUnderCursor(const ViewerState& s, const ui::ViewportRect& v, glm::vec2 
 // F: the selected joint with its bones around it, or the whole posed model (always the whole
 // model when `wholeModel`).
 void frameView(ViewerState& s, float aspect, bool wholeModel = false);
+// Blender's view presets about the model's front (s.facing): front, back, right, left (from
+// the model's right or left side as seen from its front), top, bottom, framing all of it.
+// False for another name.
+bool viewPreset(ViewerState& s, const std::string& name, float aspect);
 // The view a model opens with: the camera's default angles (yaw 30, pitch 15) taken about the
 // model's front (s.facing: a VRM 0.x avatar faces -Z, most glTF +Z), framing all of it.
 void viewFromFront(ViewerState& s, float aspect);

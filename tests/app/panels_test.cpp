@@ -349,6 +349,23 @@ TEST_F(ViewportMouse, ShortcutsToggleViews) {
 }
 
 
+TEST_F(ViewportMouse, NumberKeysGiveBlendersViewPresets) {
+  struct Case {
+    char key;
+    bool ctrl;
+    float yaw, pitch;  // the candy wrapper faces +Z: the front view's yaw is 0
+  };
+  for (const Case& k : {Case{'1', false, 0, 0}, Case{'1', true, 180, 0}, Case{'3', false, 90, 0}, Case{'3', true, -90, 0},
+                        Case{'7', false, 0, 89}, Case{'7', true, 0, -89}}) {
+    imgui.key(k.key, k.ctrl);
+    imgui.frame(s, ui);
+    imgui.frame(s, ui);  // released, so the next press counts
+    EXPECT_NEAR(std::remainder(s.camera.camera().yawDegrees - k.yaw, 360.0f), 0.0f, 1e-3f) << k.key << (k.ctrl ? " ctrl" : "");
+    EXPECT_FLOAT_EQ(s.camera.camera().pitchDegrees, k.pitch) << k.key;
+  }
+  EXPECT_FALSE(s.history.canUndo());  // views are no edits
+}
+
 // The gizmos through the viewport's input: each handle's drag, typed values, snapping, Escape.
 class GizmoDrag : public ViewportMouse {
  protected:
