@@ -103,6 +103,7 @@ add_library(skin_core STATIC
   src/core/doc/clip_edit.cpp
   src/core/anim/sample.cpp
   src/core/anim/keys.cpp
+  src/core/anim/frame_rate.cpp
   src/core/anim/record.cpp
   src/core/motion/bvh.cpp
   src/core/motion/bvh_units.cpp

@@ -4,11 +4,15 @@
 // interpolation.
 #include <imgui.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <optional>
+#include <string>
 
 #include "app/keying.h"
 #include "app/panels/panels.h"
+#include "core/anim/frame_rate.h"
 
 namespace skin::app::ui {
 namespace {
@@ -74,8 +78,12 @@ void transport(ViewerState& s, UiState& ui) {
 void timeline(ViewerState& s, UiState& ui, const Animation* clip) {
   const float start = s.player.start(), end = std::max(s.player.end(), s.player.start() + 1e-3f);
   float t = s.player.time();
+  // Frames when the clip's keys lie on a frame grid (frame_rate.h), else seconds alone.
+  const std::optional<float> rate = clip ? keyedFrameRate(*clip) : std::nullopt;
+  char format[64] = "%.3f s";
+  if (rate) std::snprintf(format, sizeof format, "%%.3f s   frame %ld (%g fps)", std::lround(t * *rate), *rate);
   ImGui::SetNextItemWidth(-1);
-  if (ImGui::SliderFloat("##timeline", &t, start, end, "%.3f s")) setTime(s, t);
+  if (ImGui::SliderFloat("##timeline", &t, start, end, format)) setTime(s, t);
   s.scrubbing = ImGui::IsItemActive();
   rememberWidget(ui, "timeline");
   const ImVec2 lo = ImGui::GetItemRectMin(), hi = ImGui::GetItemRectMax();
@@ -94,6 +102,33 @@ void timeline(ViewerState& s, UiState& ui, const Animation* clip) {
   ui.widgets["keystrip-mid"] = glm::vec2((x0 + x1) * 0.5f, cy0);
   ui.widgets["keystrip-end"] = glm::vec2(x1, cy0);
   draw->AddRectFilled(ImVec2(lo.x, strip.y), ImVec2(hi.x, strip.y + h), IM_COL32(40, 40, 48, 255));
+  // A frame ruler: ticks at a step of 1, 2, 5, 10, ... frames at least 6 pixels apart, and the
+  // frame number beside every fifth, small, inside the strip (the panel keeps its height).
+  if (rate && end > start) {
+    const float perFrame = (x1 - x0) / ((end - start) * *rate);
+    const long step = [&] {
+      for (long magnitude = 1; magnitude < 100000000; magnitude *= 10)
+        for (long m : {1L, 2L, 5L})
+          if (static_cast<float>(m * magnitude) * perFrame >= scaled(6)) return m * magnitude;
+      return 100000000L;
+    }();
+    float labelEnd = -1e30f;  // labels never overlap: one too close to the last is left out
+    const long first = static_cast<long>(std::ceil(start * *rate / step)) * step;
+    for (long f = first; f <= static_cast<long>(std::floor(end * *rate)); f += step) {
+      const float x = xOf(static_cast<float>(f) / *rate);
+      const bool major = (f / step) % 5 == 0;
+      draw->AddLine(ImVec2(x, strip.y + h - (major ? h * 0.5f : h * 0.25f)), ImVec2(x, strip.y + h), IM_COL32(120, 120, 135, 255));
+      if (major) {
+        const std::string label = std::to_string(f);
+        const float size = h - 1.0f;
+        const float w = ImGui::GetFont()->CalcTextSizeA(size, FLT_MAX, 0.0f, label.c_str()).x;
+        const float left = std::min(x + scaled(2), hi.x - w);
+        if (left < labelEnd + scaled(4)) continue;
+        draw->AddText(ImGui::GetFont(), size, ImVec2(left, strip.y), IM_COL32(135, 135, 150, 255), label.c_str());
+        labelEnd = left + w;
+      }
+    }
+  }
   // The key time, where K puts the next key.
   if (s.keyTime >= start && s.keyTime <= end)
     draw->AddLine(ImVec2(xOf(s.keyTime), strip.y), ImVec2(xOf(s.keyTime), strip.y + h), IM_COL32(230, 160, 60, 255));
