@@ -88,6 +88,7 @@ add_library(skin_core STATIC
   src/core/paint/influences.cpp
   src/core/paint/brush.cpp
   src/core/paint/mesh_ops.cpp
+  src/core/paint/selection.cpp
   src/core/paint/computed_weights.cpp
   src/core/paint/mirror.cpp
   src/core/paint/point_locator.cpp

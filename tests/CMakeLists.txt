@@ -76,7 +76,7 @@ set_tests_properties(cli_errors PROPERTIES TIMEOUT 120)
 
 # The real window under Xvfb, driven by scripts of input events (tests/ui).
 foreach(ui candy_wrapper shared_model ik_and_files paint autoweights grid_views bind methods sweep keyframes
-        gizmo_translate gizmo_axis gizmo_views)
+        gizmo_translate gizmo_axis gizmo_views select)
   set(dir ${CMAKE_CURRENT_BINARY_DIR}/ui/${ui})
   file(MAKE_DIRECTORY ${dir})
   set(model "")
@@ -180,7 +180,7 @@ set_tests_properties(ui_idle_cpu PROPERTIES TIMEOUT 300)
 # once: the window tests take turns.
 set_tests_properties(ui_candy_wrapper ui_shared_model ui_ik_and_files ui_file_browser ui_real_input
                      ui_layout_persists ui_paint ui_recovery ui_autoweights ui_grid_views ui_source_changed ui_sweep
-                     ui_idle_cpu ui_gizmo_translate ui_gizmo_axis ui_gizmo_views ui_gizmo_views_scale2
+                     ui_idle_cpu ui_gizmo_translate ui_gizmo_axis ui_gizmo_views ui_gizmo_views_scale2 ui_select
                      PROPERTIES RESOURCE_LOCK xvfb)
 
 # The WebP texture test encodes its image with libwebp itself.

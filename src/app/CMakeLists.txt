@@ -37,6 +37,7 @@ add_library(skin_app STATIC
   queries.cpp
   viewer_state.cpp
   paint_session.cpp
+  vertex_selection.cpp
   paint_surface_job.cpp
   off_thread_release.cpp
   autosave.cpp
@@ -74,6 +75,7 @@ add_library(skin_app STATIC
   panels/overlays.cpp
   panels/gizmo_overlay.cpp
   panels/ik_section.cpp
+  panels/selection_overlay.cpp
 )
 # script.cpp and settings.cpp are skin_app_formats (top level), GL-free for the fuzzers.
 target_link_libraries(skin_app PUBLIC skin_render skin_app_formats PkgConfig::IMGUI PRIVATE nlohmann_json::nlohmann_json)

@@ -39,6 +39,7 @@ void modelChanged(ViewerState& s) {
   s.comparer.reset();
   s.methodData.invalidate();
   s.painter->forgetGeometry();
+  s.vertexSelection.clear();  // flags per vertex of meshes that changed
   s.restBounds = posedBounds(s.doc.model, restPose(s.doc.model), Method::Lbs);
   poseChanged(s);
 }

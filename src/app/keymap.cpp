@@ -31,6 +31,7 @@ const std::vector<KeyBinding>& keyBindings() {
       {letter('k'), false, false, "key", "", "K", "key the selected joint's ticked channels at the key time"},
       {letter('k'), false, true, "key", "all", "Shift+K", "key every joint at the key time"},
       {letter('w'), false, false, "paint", "", "W", "weight paint mode: left drag paints, right drag orbits"},
+      {letter('b'), false, false, "select-tool", "", "B", "paint mode: the Select tool (click, box, Alt+drag lasso)"},
       {keys::kSpace, false, false, "toggle-play", "", "Space", "play / pause"},
   };
   return table;

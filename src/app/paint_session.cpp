@@ -452,9 +452,13 @@ size_t PaintSession::applyToAll(ViewerState& s, Operation op) {
   awaitSurface(s);  // its topology, rather than welding the mesh again here
   std::map<Key, std::vector<paint::VertexChange>> parts;
   size_t changed = 0;
+  // With a vertex selection, only its vertices change (a smooth still reads their neighbours).
+  const bool selection = !s.vertexSelection.empty();
   for (const auto& d : s.draws) {
     const Key key = keyOf(s.doc.model, d);
     if (parts.count(key)) continue;
+    const auto chosen = s.vertexSelection.find(key);
+    if (selection && chosen == s.vertexSelection.end()) continue;
     Primitive& prim = s.doc.model.meshes[key.first].primitives[key.second];
     std::vector<paint::VertexChange> c;
     switch (op) {
@@ -465,6 +469,12 @@ size_t PaintSession::applyToAll(ViewerState& s, Operation op) {
         c = paint::smoothAll(prim, topology(s.doc.model, key.first, key.second), s.paint.smoothIterations, s.paint.rules);
         break;
     }
+    if (selection)
+      c.erase(std::remove_if(c.begin(), c.end(),
+                             [&](const paint::VertexChange& ch) {
+                               return ch.vertex >= chosen->second.size() || !chosen->second[ch.vertex];
+                             }),
+              c.end());
     const int slotsBefore = prim.influences;
     paint::applyChanges(prim, c);
     touch(s.doc, key.first, key.second, c, slotsBefore);
@@ -472,7 +482,8 @@ size_t PaintSession::applyToAll(ViewerState& s, Operation op) {
     parts[key] = std::move(c);
   }
   const char* names[] = {"Normalize all", "Prune weights", "Smooth all", "Limit influences"};
-  record(s, names[static_cast<int>(op)], std::move(parts));
+  const char* selectedNames[] = {"Normalize selected", "Prune selected", "Smooth selected", "Limit selected"};
+  record(s, (selection ? selectedNames : names)[static_cast<int>(op)], std::move(parts));
   if (changed) weightsChanged(s);
   return changed;
 }
@@ -487,10 +498,19 @@ size_t PaintSession::floodFill(ViewerState& s, const RayHit* island, float value
     const Key key = keyOf(s.doc.model, s.draws[d]);
     if (slot < 0 || parts.count(key)) continue;
     if (island && (!island->hit || island->part != static_cast<int>(d))) continue;
+    // Without an island: the selected vertices when there are any (a primitive with none of
+    // them is left alone), else the whole primitive.
+    const auto chosen = s.vertexSelection.find(key);
+    if (!island && !s.vertexSelection.empty() && chosen == s.vertexSelection.end()) continue;
     Primitive& prim = s.doc.model.meshes[key.first].primitives[key.second];
     const auto& topo = topology(s.doc.model, key.first, key.second);
     std::vector<uint32_t> points;
     if (island) points = paint::island(topo, topo.weld[island->nearestVertex]);
+    else if (chosen != s.vertexSelection.end()) {
+      for (size_t p = 0; p < topo.points(); ++p)
+        if (topo.members[p][0] < chosen->second.size() && chosen->second[topo.members[p][0]]) points.push_back(static_cast<uint32_t>(p));
+      if (points.empty()) continue;  // (empty would mean the whole primitive)
+    }
     auto c = paint::floodFill(prim, topo, points, static_cast<uint16_t>(slot), value, s.paint.rules);
     const int slotsBefore = prim.influences;
     paint::applyChanges(prim, c);
@@ -498,7 +518,8 @@ size_t PaintSession::floodFill(ViewerState& s, const RayHit* island, float value
     changed += c.size();
     parts[key] = std::move(c);
   }
-  record(s, "Fill " + nodeName(s.doc.model, s.selected), std::move(parts));
+  record(s, std::string(!island && !s.vertexSelection.empty() ? "Fill selected " : "Fill ") + nodeName(s.doc.model, s.selected),
+         std::move(parts));
   if (changed) weightsChanged(s);
   return changed;
 }

@@ -35,6 +35,9 @@ struct PaintSettings {
   bool showWeights = true;       // heat map of the selected joint, else the shaded deformation
   bool frontFacesOnly = true;    // points whose surface faces away from the viewer are left alone
   bool fillTool = false;         // a click fills the island under the cursor instead of painting
+  bool selectTool = false;       // left click and drag select vertices instead of painting (B)
+  bool selectThrough = false;    // box and lasso take the back-facing vertices too
+  float influenceThreshold = 0.5f;  // "select by influence": the selected joint's weight above it
   float pruneThreshold = 0.01f;
   AutoMethod autoMethod = AutoMethod::Heat;
   bool autoSelectedOnly = false;  // replace only the selected joint's weight (the rest rescales)

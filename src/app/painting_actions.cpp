@@ -2,6 +2,7 @@
 #include <sstream>
 
 #include "app/action_arguments.h"
+#include "app/vertex_selection.h"
 #include "core/weights/methods.h"
 
 namespace skin::app {
@@ -17,6 +18,27 @@ std::vector<Action> paintingActions() {
          const bool was = c.s.paintMode;
          c.s.paintMode = parseOnOff(a, c.s.paintMode);
          if (was && !c.s.paintMode) c.s.painter->endStroke(c.s);
+         return Ok{};
+       }},
+      {"select-tool", "[on|off]", "paint mode's Select tool: click, box (drag), lasso (Alt+drag) select vertices", false,
+       [](C& c, A a) { return toggle(c.s.paint.selectTool, a); }},
+      {"select-through", "[on|off]", "box and lasso take back-facing vertices too", false,
+       [](C& c, A a) { return toggle(c.s.paint.selectThrough, a); }},
+      {"select-vertices", "all|none|invert|grow|shrink|influence T", "change the vertex selection", false,
+       [](C& c, A a) -> Status {
+         if (a.rfind("influence", 0) == 0) {
+           float t = c.s.paint.influenceThreshold;
+           if (a.size() > 9 && !number(a.substr(9), t)) return Error{"influence needs a threshold"};
+           if (!selectByInfluence(c.s, t)) return Error{"select a joint of the skin first"};
+           return Ok{};
+         }
+         SelectionOp op = SelectionOp::All;
+         if (Status st = choose<SelectionOp>({{"all", SelectionOp::All}, {"none", SelectionOp::None}, {"invert", SelectionOp::Invert},
+                                              {"grow", SelectionOp::Grow}, {"shrink", SelectionOp::Shrink}},
+                                             a, "select-vertices", op);
+             !st)
+           return st;
+         editVertexSelection(c.s, op);
          return Ok{};
        }},
       {"paint-reference", "[on|off]", "picking and brushes test every triangle and skin the whole mesh (the reference the fast paths are checked against)", false,
@@ -82,7 +104,7 @@ std::vector<Action> paintingActions() {
          c.s.painter->applyToAll(c.s, op);
          return Ok{};
        }},
-      {"fill", "", "fill the selected joint's weight over the whole mesh", true,
+      {"fill", "", "fill the selected joint's weight over the selected vertices, else the whole mesh", true,
        [](C& c, A) -> Status {
          c.s.painter->floodFill(c.s, nullptr, c.s.paint.brush.value);
          return Ok{};

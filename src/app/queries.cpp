@@ -8,6 +8,7 @@
 #include "app/actions.h"
 #include "core/util/text.h"
 #include "app/autosave.h"
+#include "app/vertex_selection.h"
 #include "app/ik_poles.h"
 #include "app/method_data.h"
 #include "app/panels/panels.h"
@@ -92,6 +93,7 @@ std::string turnedAbout(ActionContext& c, const std::string& a) {
 struct WeightChanges {
   bool marked = true;
   size_t changed = 0, outsideStroke = 0;
+  size_t outsideSelection = 0;  // changed where no vertex is selected
 };
 
 WeightChanges weightChanges(ActionContext& c) {
@@ -120,6 +122,8 @@ WeightChanges weightChanges(ActionContext& c) {
           same = now[k].joint == then[k].joint && std::abs(now[k].weight - then[k].weight) <= 1e-6f;
         if (same) continue;
         ++w.changed;
+        const auto* chosen = vertexSelectionOf(s, static_cast<int>(m), static_cast<int>(p));
+        if (!chosen || v >= chosen->size() || !(*chosen)[v]) ++w.outsideSelection;
         bool near = false;
         for (const auto& centre : path) near = near || (posed && glm::length((*posed)[v] - centre) <= r);
         if (!near) ++w.outsideStroke;
@@ -323,6 +327,17 @@ std::vector<Query> makeQueries() {
          const WeightChanges w = weightChanges(c);
          return w.marked ? std::to_string(w.outsideStroke) : std::string("no mark");
        }},
+      {"changed_outside_selection", "vertices whose weights changed since mark-weights but are not selected",
+       [](C& c, A) {
+         const WeightChanges w = weightChanges(c);
+         return w.marked ? std::to_string(w.outsideSelection) : std::string("no mark");
+       }},
+      {"weights_changed", "vertices whose weights changed since mark-weights",
+       [](C& c, A) {
+         const WeightChanges w = weightChanges(c);
+         return w.marked ? std::to_string(w.changed) : std::string("no mark");
+       }},
+      {"selected_vertices", "vertices selected (paint mode's Select tool)", [](C& c, A) { return std::to_string(selectedVertexCount(c.s)); }},
       {"widget", "widget:NAME, where a widget was drawn (for debugging scripts)",
        [](C& c, A a) {
          auto it = c.ui.widgets.find(a);

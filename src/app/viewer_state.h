@@ -61,7 +61,8 @@ LoadedModel builtInCandyWrapper();
 
 // The drag in progress in the viewport, from press to release.
 struct Gesture {
-  enum class Kind { None, Orbit, Pan, Rotate, Translate, Scale, Ik, Pole, Click, Paint } kind = Kind::None;
+  enum class Kind { None, Orbit, Pan, Rotate, Translate, Scale, Ik, Pole, Click, Paint, Select } kind = Kind::None;
+  std::vector<glm::vec2> lasso;  // Select: the path of an Alt+drag (window pixels); empty: a box
   std::optional<RotateGesture> rotate;
   std::optional<TranslateGesture> translate;
   std::optional<ScaleGesture> scale;
@@ -102,6 +103,9 @@ struct ModelState {
   // opens; edited in the inspector) and pole targets, which IK drags honour and pose files keep.
   IkSetup ik;
   size_t inferredLimits = 0;  // how many the model opened with
+  // Vertices selected for weight work, a flag per vertex of each (mesh, primitive) holding any
+  // (app/vertex_selection.h): kept through posing; fills and whole-mesh operations act on it.
+  std::map<std::pair<int, int>, std::vector<char>> vertexSelection;
 
   int selected = -1;  // node
   Gesture gesture;

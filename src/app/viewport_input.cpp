@@ -11,6 +11,7 @@
 #include "app/actions.h"
 #include "app/key_codes.h"
 #include "app/keymap.h"
+#include "app/vertex_selection.h"
 
 namespace skin::app {
 namespace {
@@ -262,6 +263,14 @@ void handleViewportMouse(ViewerState& s, const std::vector<ui::ViewportRect>& vi
     g.viewport = over;
     g.pressAt = g.last = cursor;
     g.button = left ? 0 : middle ? 2 : 1;
+    if (left && s.paintMode && s.paint.selectTool) {
+      // Select: a click picks the vertex under the pointer, a drag a box (Alt: a lasso); Shift
+      // adds and Ctrl takes away, so Shift+left does not pan here (the middle button does).
+      g.kind = Gesture::Kind::Select;
+      g.lasso.clear();
+      if (io.KeyAlt) g.lasso.push_back(cursor);
+      return;
+    }
     if (middle || (left && io.KeyShift)) {
       g.kind = Gesture::Kind::Pan;
       return;
@@ -314,6 +323,29 @@ void handleViewportMouse(ViewerState& s, const std::vector<ui::ViewportRect>& vi
   const ui::ViewportRect& v = viewports[std::min<size_t>(g.viewport, viewports.size() - 1)];
   const glm::vec2 local = cursor - v.pos;
   const bool held = io.MouseDown[g.button];
+  if (g.kind == Gesture::Kind::Select) {
+    if (keyPressed(keys::kEscape)) {
+      g = Gesture{};
+      return;
+    }
+    if (!g.lasso.empty() && glm::length(cursor - g.lasso.back()) >= 2.0f) g.lasso.push_back(cursor);
+    if (glm::length(cursor - g.pressAt) > 3.0f) g.moved = true;
+    if (!io.MouseDown[0]) {
+      const SelectMode mode = io.KeyShift ? SelectMode::Add : io.KeyCtrl ? SelectMode::Subtract : SelectMode::Replace;
+      if (!g.moved) {
+        s.hoverViewport = -1;  // picked again at the release point
+        updateHover(s, v, g.viewport, cursor);
+        selectAtHit(s, s.hover, mode);
+      } else if (g.lasso.size() >= 3) {
+        selectInPolygon(s, v, g.lasso, mode);
+      } else {
+        const glm::vec2 a = glm::min(g.pressAt, cursor), b = glm::max(g.pressAt, cursor);
+        selectInPolygon(s, v, {a, {b.x, a.y}, b, {a.x, b.y}}, mode);
+      }
+      g = Gesture{};
+    }
+    return;
+  }
   if (g.kind == Gesture::Kind::Paint) {
     // Dabs along the drag, spaced a fifth of the radius apart, then one undo step at release.
     if (!io.MouseDown[0] || keyPressed(keys::kEscape)) {

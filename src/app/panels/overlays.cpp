@@ -65,6 +65,7 @@ void viewportOverlays(ViewerState& s, const std::vector<ViewportRect>& viewports
   }
   if (viewports.empty()) return;
   gizmoOverlay(s, viewports);
+  selectionOverlay(s, viewports);
   // The name of the joint under the pointer, so picking among close joints is not guesswork.
   // (In paint mode only with Ctrl, which picks joints there; else the vertex inspector is shown.)
   if (s.gesture.kind == Gesture::Kind::None && !ImGui::GetIO().WantCaptureMouse &&

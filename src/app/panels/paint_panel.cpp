@@ -6,8 +6,58 @@
 
 #include "app/file_requests.h"
 #include "app/panels/panels.h"
+#include "app/vertex_selection.h"
 
 namespace skin::app::ui {
+
+namespace {
+
+// The Select tool, what changes the selection, and the selected vertices' influences.
+void selectionSection(ViewerState& s, UiState& ui) {
+  PaintSettings& p = s.paint;
+  ImGui::Checkbox("Select (B)", &p.selectTool);
+  rememberWidget(ui, "select-tool");
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("Click a vertex, drag a box, Alt+drag a lasso; Shift adds, Ctrl takes away.\n"
+                      "Fills, smooth, normalize, prune and limit then act on the selection.");
+  ImGui::SameLine();
+  ImGui::Checkbox("Through", &p.selectThrough);
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("Box and lasso select back-facing vertices too.");
+  const size_t n = selectedVertexCount(s);
+  ImGui::SameLine();
+  ImGui::TextDisabled(n ? "%zu selected" : "none selected", n);
+  if (ImGui::SmallButton("All")) editVertexSelection(s, SelectionOp::All);
+  ImGui::SameLine();
+  if (ImGui::SmallButton("None")) editVertexSelection(s, SelectionOp::None);
+  ImGui::SameLine();
+  if (ImGui::SmallButton("Invert")) editVertexSelection(s, SelectionOp::Invert);
+  ImGui::SameLine();
+  if (ImGui::SmallButton("Grow")) editVertexSelection(s, SelectionOp::Grow);
+  ImGui::SameLine();
+  if (ImGui::SmallButton("Shrink")) editVertexSelection(s, SelectionOp::Shrink);
+  ImGui::BeginDisabled(s.selected < 0);
+  if (ImGui::SmallButton("By influence >")) selectByInfluence(s, p.influenceThreshold);
+  ImGui::EndDisabled();
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(-1);
+  ImGui::SliderFloat("##influence", &p.influenceThreshold, 0.0f, 1.0f, "%.2f");
+  if (n == 0) return;
+  // Its influences: the average over the selected vertices and the range.
+  if (ImGui::BeginTable("selection-influences", 3, ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingStretchProp)) {
+    for (const auto& in : selectionInfluences(s)) {
+      ImGui::TableNextRow();
+      ImGui::TableSetColumnIndex(0);
+      ImGui::TextUnformatted(in.joint.c_str());
+      ImGui::TableSetColumnIndex(1);
+      ImGui::Text("%.3f", in.average);
+      ImGui::TableSetColumnIndex(2);
+      ImGui::TextDisabled("%.2f-%.2f", in.min, in.max);
+    }
+    ImGui::EndTable();
+  }
+}
+
+}  // namespace
 
 void paintSection(ViewerState& s, UiState& ui) {
   if (ImGui::Checkbox("Weight paint mode (W)", &s.paintMode) && !s.paintMode) s.painter->endStroke(s);
@@ -94,18 +144,23 @@ void paintSection(ViewerState& s, UiState& ui) {
     ImGui::TreePop();
   }
   ImGui::Separator();
+  selectionSection(s, ui);
+  ImGui::Separator();
   ImGui::Checkbox("Fill tool: click fills the part under the cursor", &p.fillTool);
   ImGui::BeginDisabled(!paintable);
-  if (ImGui::Button("Fill whole mesh")) s.painter->floodFill(s, nullptr, p.brush.value);
+  // The operations below act on the selected vertices when there are any.
+  const bool selection = hasVertexSelection(s);
+  if (ImGui::Button(selection ? "Fill selected" : "Fill whole mesh")) s.painter->floodFill(s, nullptr, p.brush.value);
+  rememberWidget(ui, "fill");
   ImGui::EndDisabled();
   ImGui::SameLine();
   ImGui::TextDisabled("with weight %.2f", p.brush.value);
-  if (ImGui::Button("Normalize all")) s.painter->applyToAll(s, PaintSession::Operation::Normalize);
+  if (ImGui::Button(selection ? "Normalize selected" : "Normalize all")) s.painter->applyToAll(s, PaintSession::Operation::Normalize);
   if (ImGui::Button("Prune below")) s.painter->applyToAll(s, PaintSession::Operation::Prune);
   ImGui::SameLine();
   ImGui::SetNextItemWidth(-1);
   ImGui::SliderFloat("##prune", &p.pruneThreshold, 0.0f, 0.5f, "%.3f");
-  if (ImGui::Button("Smooth all")) s.painter->applyToAll(s, PaintSession::Operation::Smooth);
+  if (ImGui::Button(selection ? "Smooth selected" : "Smooth all")) s.painter->applyToAll(s, PaintSession::Operation::Smooth);
   ImGui::SameLine();
   ImGui::SetNextItemWidth(-1);
   ImGui::SliderInt("##smooth", &p.smoothIterations, 1, 50, "%d iterations");

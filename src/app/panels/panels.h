@@ -51,6 +51,8 @@ void viewportOverlays(ViewerState& s, const std::vector<ViewportRect>& viewports
 // (gizmo_overlay.cpp).
 void gizmoOverlay(ViewerState& s, const std::vector<ViewportRect>& viewports);
 std::string gestureReadout(const ViewerState& s);
+// Paint mode's selected vertices and a selection drag's box or lasso (selection_overlay.cpp).
+void selectionOverlay(ViewerState& s, const std::vector<ViewportRect>& viewports);
 // Autosaved weights from an earlier run: `open` opens a copy as the document.
 void recoveryPopup(ViewerState& s, UiState& ui, std::vector<Recovery>& recoveries,
                    const std::function<void(const std::string&)>& open);
