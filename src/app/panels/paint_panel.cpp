@@ -144,8 +144,6 @@ void paintSection(ViewerState& s, UiState& ui) {
     ImGui::TreePop();
   }
   ImGui::Separator();
-  selectionSection(s, ui);
-  ImGui::Separator();
   ImGui::Checkbox("Fill tool: click fills the part under the cursor", &p.fillTool);
   ImGui::BeginDisabled(!paintable);
   // The operations below act on the selected vertices when there are any.
@@ -233,6 +231,9 @@ void paintSection(ViewerState& s, UiState& ui) {
     ImGui::EndDisabled();
   }
   for (const auto& note : s.painter->autoNotes()) ImGui::TextWrapped("%s", note.c_str());
+  // Last, so that choosing a selection moves none of the rows above.
+  ImGui::Separator();
+  selectionSection(s, ui);
   ImGui::Separator();
   if (ImGui::Button("Save (Ctrl+S)")) saveDocument(s, ui);
   if (const std::string note = compressionNote(s.doc.model); !note.empty() && ImGui::IsItemHovered())
