@@ -22,6 +22,7 @@ add_library(skin_app STATIC
   orbit_controller.cpp
   script_runner.cpp
   script_input.cpp
+  script_anchor.cpp
   joint_picking.cpp
   joint_drag.cpp
   ik_poles.cpp
@@ -37,6 +38,7 @@ add_library(skin_app STATIC
   queries.cpp
   viewer_state.cpp
   paint_session.cpp
+  paint_session_autoweights.cpp
   vertex_selection.cpp
   paint_surface_job.cpp
   off_thread_release.cpp

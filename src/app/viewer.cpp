@@ -19,7 +19,7 @@
 #include "app/actions.h"
 #include "app/binding.h"
 #include "app/frame_stats.h"
-#include "app/ik_poles.h"
+#include "app/script_anchor.h"
 #include "app/imgui_setup.h"
 #include "app/window_events.h"
 #include "app/sweeping.h"
@@ -338,24 +338,7 @@ void Viewer::frame(float dt) {
   s_.methodData.setDeferred(true);
   if (script_) {
     ScriptHooks hooks;
-    hooks.jointPixel = [&](const std::string& name) -> std::optional<glm::vec2> {
-      if (name.rfind("ui:", 0) == 0) {  // a widget drawn last frame
-        auto it = ui_.widgets.find(name.substr(3));
-        if (it == ui_.widgets.end()) return std::nullopt;
-        return it->second;
-      }
-      if (name == "gizmo:pole")  // the selected joint's pole target (the IK tool)
-        return viewports_.empty() ? std::nullopt : selectedPolePixel(s_, viewports_[0]);
-      if (name.rfind("gizmo:", 0) == 0) {  // a handle of the selected joint's gizmo, in the first viewport
-        const auto part = gizmoPartNamed(name.substr(6));
-        const auto shape = viewports_.empty() ? std::nullopt : selectedGizmo(s_, viewports_[0]);
-        if (!part || !shape) return std::nullopt;
-        return gizmoAnchor(*shape, *part);
-      }
-      const int node = findNode(s_, name);
-      if (node < 0 || viewports_.empty()) return std::nullopt;
-      return jointWindowPixel(s_, viewports_[0], node);
-    };
+    hooks.jointPixel = [&](const std::string& name) { return scriptAnchor(s_, ui_, viewports_, name); };
     hooks.command = [&](const std::string& n, const std::string& a) {
       ActionContext c = actionContext();
       return runAction(c, n, a);
