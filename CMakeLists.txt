@@ -86,6 +86,7 @@ add_library(skin_core STATIC
   src/core/rig/pose_file.cpp
   src/core/doc/document.cpp
   src/core/paint/influences.cpp
+  src/core/paint/parts.cpp
   src/core/paint/brush.cpp
   src/core/paint/mesh_ops.cpp
   src/core/paint/selection.cpp

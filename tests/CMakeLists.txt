@@ -76,12 +76,15 @@ set_tests_properties(cli_errors PROPERTIES TIMEOUT 120)
 
 # The real window under Xvfb, driven by scripts of input events (tests/ui).
 foreach(ui candy_wrapper shared_model ik_and_files paint autoweights grid_views bind methods sweep keyframes
-        gizmo_translate gizmo_axis gizmo_views select)
+        gizmo_translate gizmo_axis gizmo_views select seam)
   set(dir ${CMAKE_CURRENT_BINARY_DIR}/ui/${ui})
   file(MAKE_DIRECTORY ${dir})
   set(model "")
   if(ui STREQUAL "shared_model" OR ui STREQUAL "paint" OR ui STREQUAL "autoweights")
     set(model ${SKINLAB_SHARED}/assets/CesiumMan/CesiumMan.glb)
+  endif()
+  if(ui STREQUAL "seam")
+    set(model ${CMAKE_SOURCE_DIR}/assets/gloved_arm.glb)
   endif()
   if(ui STREQUAL "bind")
     set(model ${CMAKE_CURRENT_SOURCE_DIR}/data/unbound_candy_wrapper.glb)

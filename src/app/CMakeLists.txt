@@ -33,12 +33,15 @@ add_library(skin_app STATIC
   draw_settings.cpp
   actions.cpp
   painting_actions.cpp
+  painting_queries.cpp
   keymap.cpp
   file_requests.cpp
   queries.cpp
   viewer_state.cpp
   paint_session.cpp
   paint_session_autoweights.cpp
+  paint_session_surface.cpp
+  paint_groups.cpp
   vertex_selection.cpp
   paint_surface_job.cpp
   off_thread_release.cpp

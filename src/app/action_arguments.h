@@ -67,6 +67,8 @@ inline Status toggle(bool& flag, const std::string& a) {
 namespace skin::app {
 // The weight-painting entries of the action table (painting_actions.cpp).
 std::vector<Action> paintingActions();
+// Queries about painted surfaces of several primitives (painting_queries.cpp).
+std::vector<Query> paintingQueries();
 // Binding a mesh to a skin (binding_actions.cpp).
 std::vector<Action> bindingActions();
 // Sweeps (sweep_actions.cpp): the actions and the queries.

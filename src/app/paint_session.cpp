@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <set>
 
 #include "app/joint_drag.h"
 #include "app/viewer_state.h"
@@ -13,129 +14,45 @@
 namespace skin::app {
 namespace {
 
-using Key = std::pair<int, int>;
+using Key = PrimitiveKey;
 
-Key keyOf(const Model& m, const SkinnedDraw& d) { return {m.nodes[d.node].mesh, d.primitive}; }
+// Each part's influence slots before an edit (the document hears when an edit grows them).
+std::vector<int> slotsOf(const ViewerState& s, const PaintGroup& group) {
+  std::vector<int> out;
+  for (const auto& [mesh, primitive] : group.keys) out.push_back(s.doc.model.meshes[mesh].primitives[primitive].influences);
+  return out;
+}
+
+// Writes changes numbered across a surface's parts into its primitives.
+void writeParts(ViewerState& s, const PaintGroup& group, const paint::Parts& parts, const std::vector<paint::VertexChange>& changes) {
+  auto perPart = paint::splitByPart(parts, changes);
+  for (size_t i = 0; i < perPart.size(); ++i)
+    if (!perPart[i].empty()) paint::applyChanges(s.doc.model.meshes[group.keys[i].first].primitives[group.keys[i].second], perPart[i]);
+}
+
+// After writeParts: the changes split by part, each told to the document.
+std::vector<std::vector<paint::VertexChange>> touchParts(ViewerState& s, const PaintGroup& group, const paint::Parts& parts,
+                                                         std::vector<paint::VertexChange> changes, const std::vector<int>& slotsBefore) {
+  auto perPart = paint::splitByPart(parts, std::move(changes));
+  for (size_t i = 0; i < perPart.size(); ++i)
+    if (!perPart[i].empty()) touch(s.doc, group.keys[i].first, group.keys[i].second, perPart[i], slotsBefore[i]);
+  return perPart;
+}
+
+// The vertex selection over a surface's parts, in its numbering (empty: none of it selected).
+std::vector<char> selectionOver(const ViewerState& s, const PaintGroup& group, const paint::Parts& parts) {
+  std::vector<char> flags;
+  for (size_t i = 0; i < group.keys.size(); ++i) {
+    auto it = s.vertexSelection.find(group.keys[i]);
+    if (it == s.vertexSelection.end()) continue;
+    if (flags.empty()) flags.assign(parts.vertexCount(), 0);
+    const size_t n = std::min(it->second.size(), parts.part(i).vertexCount());
+    std::copy(it->second.begin(), it->second.begin() + static_cast<std::ptrdiff_t>(n), flags.begin() + parts.first(i));
+  }
+  return flags;
+}
 
 }  // namespace
-
-void PaintSession::refresh(const ViewerState& s) {
-  const Method method = s.view.methods[0];  // the brush works on the surface the first viewport shows
-  if (posedSeen_ != 0 && !s.doc.changes.since(Change::Pose, posedSeen_) &&
-      !s.doc.changes.since(Change::Weights, posedSeen_) && posedMethod_ == method &&
-      posed_.size() == s.draws.size())
-    return;
-  posed_ = deformDraws(s.doc.model, s.draws, s.doc.pose, {method, Kernel::Fast, 0});
-  if (triangles_.size() != s.draws.size()) {
-    triangles_.clear();
-    trees_.clear();
-    loose_.clear();
-    for (const auto& d : s.draws)
-      triangles_.push_back(s.doc.model.meshes[s.doc.model.nodes[d.node].mesh].primitives[d.primitive].triangles());
-  }
-  treesFitted_ = false;  // refitted when next picked or painted, not on every pose change
-  posedSeen_ = s.doc.changes.latest();
-  posedMethod_ = method;
-}
-
-void PaintSession::fitTrees(const ViewerState& s) {
-  refresh(s);
-  if (treesFitted_) return;
-  if (trees_.size() != posed_.size()) {
-    trees_.clear();
-    for (size_t d = 0; d < posed_.size(); ++d)
-      trees_.push_back(TriangleBvh::fromIndexList(posed_[d].positions, triangles_[d]));
-  } else {
-    for (size_t d = 0; d < posed_.size(); ++d) trees_[d].refit(posed_[d].positions, 0);
-  }
-  treesFitted_ = true;
-}
-
-void PaintSession::prepare(ViewerState& s) {
-  if (surfaceJob_) {
-    if (!surfaceJob_->done()) return;
-    land(s);
-    s.hoverViewport = -1;  // the pointer's hit, unknown while preparing, is picked again
-    return;
-  }
-  const bool made = triangles_.size() == s.draws.size() && trees_.size() == s.draws.size();
-  if (made || s.paint.referencePaths || surfaceTriangles(s.doc.model, s.draws) < s.paint.backgroundFrom) return;
-  surfaceJob_ = std::make_shared<PaintSurfaceJob>(sharedModel(s), s.draws, s.doc.pose, s.view.methods[0], s.doc.changes.latest());
-}
-
-void PaintSession::awaitSurface(const ViewerState& s) {
-  if (!surfaceJob_) return;
-  surfaceJob_->wait();
-  land(s);
-}
-
-bool PaintSession::land(const ViewerState& s) {
-  Releasing job(s.offThread, std::move(surfaceJob_));
-  // Another mesh since (a binding, an undo of one): made from geometry that is gone.
-  if (s.doc.changes.since(Change::Model, job->serial())) return false;
-  PaintSurface surface = job->take();
-  if (surface.trees.size() != s.draws.size()) return false;  // cancelled
-  triangles_ = std::move(surface.triangles);
-  trees_ = std::move(surface.trees);
-  for (auto& [key, topo] : surface.topology) topology_.try_emplace(key, std::move(topo));
-  for (auto& [key, points] : surface.loose) loose_.try_emplace(key, std::move(points));
-  if (!s.doc.changes.since(Change::Pose, job->serial()) && !s.doc.changes.since(Change::Weights, job->serial()) &&
-      job->method() == s.view.methods[0]) {
-    posed_ = std::move(surface.posed);
-    posedMethod_ = job->method();
-    posedSeen_ = job->serial();
-    treesFitted_ = true;
-  } else {
-    posedSeen_ = 0;  // posed again at the next pick, and the trees refitted to it
-    treesFitted_ = false;
-  }
-  return true;
-}
-
-paint::PointLocator PaintSession::locator(const ViewerState& s, size_t draw) {
-  const Key key = keyOf(s.doc.model, s.draws[draw]);
-  auto it = loose_.find(key);
-  if (it == loose_.end())
-    it = loose_.emplace(key, paint::loosePoints(topology(s.doc.model, key.first, key.second), triangles_[draw])).first;
-  return {&trees_[draw], &it->second, &marks_};
-}
-
-bool PaintSession::followDab(const ViewerState& s, const std::map<Key, std::vector<uint32_t>>& vertices) {
-  const DeformOptions options{*posedMethod_, Kernel::Fast, 1};
-  for (size_t d = 0; d < s.draws.size() && d < posed_.size(); ++d) {
-    auto it = vertices.find(keyOf(s.doc.model, s.draws[d]));
-    if (it == vertices.end()) continue;
-    if (!redeformVertices(s.doc.model, s.draws, d, s.doc.pose, options, it->second, posed_[d])) return false;
-    if (treesFitted_ && d < trees_.size()) trees_[d].refitVertices(posed_[d].positions, it->second);
-  }
-  posedSeen_ = s.doc.changes.latest();  // up to date with this dab's weights
-  return true;
-}
-
-const paint::Topology& PaintSession::topology(const Model& model, int mesh, int primitive) {
-  auto it = topology_.find({mesh, primitive});
-  if (it == topology_.end()) {
-    // Seams weld within a millionth of the primitive's size (the tolerance every tool shares).
-    it = topology_.emplace(Key{mesh, primitive}, weldTopology(model.meshes[mesh].primitives[primitive])).first;
-  }
-  return it->second;
-}
-
-const std::vector<uint32_t>& PaintSession::mirrorOf(const Model& model, int mesh, int primitive, int axis) {
-  if (axis != mirrorAxis_) {
-    mirror_.clear();
-    mirrorAxis_ = axis;
-  }
-  auto it = mirror_.find({mesh, primitive});
-  if (it == mirror_.end()) {
-    const auto& t = topology(model, mesh, primitive);
-    const Primitive& prim = model.meshes[mesh].primitives[primitive];
-    // Tolerance from the primitive's own (mesh-space) size.
-    const float tolerance = std::max(1e-3f * boundsOf(prim.positions).diagonal(), 1e-9f);
-    it = mirror_.emplace(Key{mesh, primitive}, paint::mirrorPoints(prim, t, axis, tolerance)).first;
-  }
-  return it->second;
-}
 
 void PaintSession::syncMirrorAxis(ViewerState& s) {
   if (axisSet_ >= 0 && s.paint.mirrorAxis != axisSet_) axisChosen_ = true;  // the user's choice stays
@@ -226,44 +143,49 @@ size_t PaintSession::dab(ViewerState& s, const RayHit& hit, float radius, const 
   path_.push_back(hit.point);
   pathRadius_ = radius;
   size_t changed = 0;
-  std::map<Key, bool> done;  // a primitive drawn by several nodes is painted once
+  std::set<SurfaceKey> done;  // a surface drawn by several nodes is painted once
   std::map<Key, std::vector<uint32_t>> moved;  // the vertices whose weights this dab changed
-  for (size_t d = 0; d < s.draws.size(); ++d) {
-    const int slot = jointSlot(s, d);
-    if (slot < 0) continue;
-    const Key key = keyOf(s.doc.model, s.draws[d]);
-    if (done[key]) continue;
-    Primitive& prim = s.doc.model.meshes[key.first].primitives[key.second];
-    const auto& topo = topology(s.doc.model, key.first, key.second);
-    // On the primitive under the cursor, the connected surface there; on others, the sphere.
-    const paint::PointLocator near = reference ? paint::PointLocator{} : locator(s, d);
-    paint::Footprint fp = static_cast<int>(d) == hit.part
-                              ? paint::connectedFootprint(topo, posed_[d].positions, topo.weld[hit.nearestVertex],
-                                                          hit.point, radius, s.paint.brush, reference ? nullptr : &marks_)
-                              : paint::footprint(topo, posed_[d].positions, hit.point, radius, s.paint.brush, &near);
+  for (size_t g = 0; g < groups_.size(); ++g) {
+    const PaintGroup& group = groups_[g];
+    const int slot = jointSlot(s, group.draws[0]);
+    if (slot < 0 || done.count(group.keys)) continue;
+    const paint::Parts parts = partsOf(s.doc.model, group);
+    const auto& topo = topology(s.doc.model, group);
+    const PosedSurface posed = posedOf(g);
+    // On the surface under the cursor, the connected surface there, across its parts' seams;
+    // on others, the sphere.
+    const int hitPart = hit.part >= 0 ? partOf(group, static_cast<size_t>(hit.part)) : -1;
+    paint::Footprint fp;
+    if (hitPart >= 0) {
+      fp = paint::connectedFootprint(topo, *posed.positions, topo.weld[parts.first(hitPart) + hit.nearestVertex], hit.point,
+                                     radius, s.paint.brush, reference ? nullptr : &marks_);
+    } else {
+      const paint::PointLocator near = reference ? paint::PointLocator{} : locator(s, g);
+      fp = paint::footprint(topo, *posed.positions, hit.point, radius, s.paint.brush, &near);
+    }
     if (fp.points.empty()) continue;
-    done[key] = true;
-    if (s.paint.frontFacesOnly && !posed_[d].normals.empty()) {
+    done.insert(group.keys);
+    if (s.paint.frontFacesOnly && !posed.normals->empty()) {
       // Leave out points whose surface faces away: the far side of a thin limb, the back.
       paint::Footprint front;
       for (size_t i = 0; i < fp.points.size(); ++i) {
         const uint32_t v = topo.members[fp.points[i]][0];
-        if (glm::dot(posed_[d].normals[v], eye - posed_[d].positions[v]) > 0.0f) {
+        if (glm::dot((*posed.normals)[v], eye - (*posed.positions)[v]) > 0.0f) {
           front.points.push_back(fp.points[i]);
           front.factor.push_back(fp.factor[i]);
         }
       }
       fp = std::move(front);
     }
-    const int slotsBefore = prim.influences;
-    auto changes = paint::applyBrush(prim, topo, fp, s.paint.brush, static_cast<uint16_t>(slot), s.paint.rules);
-    paint::applyChanges(prim, changes);
+    const std::vector<int> slotsBefore = slotsOf(s, group);
+    auto changes = paint::applyBrush(parts, topo, fp, s.paint.brush, static_cast<uint16_t>(slot), s.paint.rules);
+    writeParts(s, group, parts, changes);
     // A sided joint without a partner is never written onto the other side: mirroring skips it.
-    const int partner = s.paint.mirror ? jointMirror(s.doc.model, s.draws[d].skin, s.paint.mirrorAxis).joints[slot].partner : -1;
+    const int partner = s.paint.mirror ? jointMirror(s.doc.model, s.draws[group.draws[0]].skin, s.paint.mirrorAxis).joints[slot].partner : -1;
     if (partner >= 0) {
       // The same dab on the other side, for the mirrored joint (a centre joint: itself), at the mirrored points.
       const uint16_t other = static_cast<uint16_t>(partner);
-      const auto& mirror = mirrorOf(s.doc.model, key.first, key.second, s.paint.mirrorAxis);
+      const auto& mirror = mirrorOf(s.doc.model, group, s.paint.mirrorAxis);
       paint::Footprint mfp;
       for (size_t i = 0; i < fp.points.size(); ++i) {
         const uint32_t m = mirror[fp.points[i]];
@@ -271,17 +193,20 @@ size_t PaintSession::dab(ViewerState& s, const RayHit& hit, float radius, const 
         mfp.points.push_back(m);
         mfp.factor.push_back(fp.factor[i]);
       }
-      auto mchanges = paint::applyBrush(prim, topo, mfp, s.paint.brush, other, s.paint.rules);
-      paint::applyChanges(prim, mchanges);
+      auto mchanges = paint::applyBrush(parts, topo, mfp, s.paint.brush, other, s.paint.rules);
+      writeParts(s, group, parts, mchanges);
       paint::mergeChanges(changes, mchanges);
     }
-    touch(s.doc, key.first, key.second, changes, slotsBefore);
     changed += changes.size();
-    auto& list = moved[key];
-    for (const auto& c : changes) list.push_back(c.vertex);
-    radixSort(list);
-    list.erase(std::unique(list.begin(), list.end()), list.end());
-    stroke_[key].merge(std::move(changes));
+    auto perPart = touchParts(s, group, parts, std::move(changes), slotsBefore);
+    for (size_t i = 0; i < perPart.size(); ++i) {
+      if (perPart[i].empty()) continue;
+      auto& list = moved[group.keys[i]];
+      for (const auto& c : perPart[i]) list.push_back(c.vertex);
+      radixSort(list);
+      list.erase(std::unique(list.begin(), list.end()), list.end());
+      stroke_[group.keys[i]].merge(std::move(perPart[i]));
+    }
   }
   if (!changed) return 0;
   if (reference) {
@@ -326,40 +251,43 @@ void PaintSession::cancelStroke(ViewerState& s) {
 
 size_t PaintSession::applyToAll(ViewerState& s, Operation op) {
   awaitSurface(s);  // its topology, rather than welding the mesh again here
-  std::map<Key, std::vector<paint::VertexChange>> parts;
+  syncGroups(s);
+  std::map<Key, std::vector<paint::VertexChange>> recorded;
+  std::set<SurfaceKey> done;
   size_t changed = 0;
   // With a vertex selection, only its vertices change (a smooth still reads their neighbours).
   const bool selection = !s.vertexSelection.empty();
-  for (const auto& d : s.draws) {
-    const Key key = keyOf(s.doc.model, d);
-    if (parts.count(key)) continue;
-    const auto chosen = s.vertexSelection.find(key);
-    if (selection && chosen == s.vertexSelection.end()) continue;
-    Primitive& prim = s.doc.model.meshes[key.first].primitives[key.second];
+  for (const PaintGroup& group : groups_) {
+    if (!done.insert(group.keys).second) continue;
+    const paint::Parts parts = partsOf(s.doc.model, group);
+    const std::vector<char> chosen = selection ? selectionOver(s, group, parts) : std::vector<char>{};
+    if (selection && chosen.empty()) continue;
     std::vector<paint::VertexChange> c;
-    switch (op) {
-      case Operation::Normalize: c = paint::normalizeAll(prim, s.paint.rules); break;
-      case Operation::Prune: c = paint::pruneAll(prim, s.paint.pruneThreshold, s.paint.rules); break;
-      case Operation::Limit: c = paint::limitAll(prim, s.paint.limitTo, s.paint.rules); break;
-      case Operation::Smooth:
-        c = paint::smoothAll(prim, topology(s.doc.model, key.first, key.second), s.paint.smoothIterations, s.paint.rules);
-        break;
+    if (op == Operation::Smooth) {
+      c = paint::smoothAll(parts, topology(s.doc.model, group), s.paint.smoothIterations, s.paint.rules);  // across the seams
+    } else {
+      for (size_t i = 0; i < parts.count(); ++i) {
+        const Primitive& prim = parts.part(i);
+        auto part = op == Operation::Normalize ? paint::normalizeAll(prim, s.paint.rules)
+                    : op == Operation::Prune   ? paint::pruneAll(prim, s.paint.pruneThreshold, s.paint.rules)
+                                               : paint::limitAll(prim, s.paint.limitTo, s.paint.rules);
+        for (auto& ch : part) {
+          ch.vertex += parts.first(i);
+          c.push_back(std::move(ch));
+        }
+      }
     }
     if (selection)
-      c.erase(std::remove_if(c.begin(), c.end(),
-                             [&](const paint::VertexChange& ch) {
-                               return ch.vertex >= chosen->second.size() || !chosen->second[ch.vertex];
-                             }),
-              c.end());
-    const int slotsBefore = prim.influences;
-    paint::applyChanges(prim, c);
-    touch(s.doc, key.first, key.second, c, slotsBefore);
+      c.erase(std::remove_if(c.begin(), c.end(), [&](const paint::VertexChange& ch) { return !chosen[ch.vertex]; }), c.end());
+    const std::vector<int> slotsBefore = slotsOf(s, group);
+    writeParts(s, group, parts, c);
     changed += c.size();
-    parts[key] = std::move(c);
+    auto perPart = touchParts(s, group, parts, std::move(c), slotsBefore);
+    for (size_t i = 0; i < perPart.size(); ++i) recorded[group.keys[i]] = std::move(perPart[i]);
   }
   const char* names[] = {"Normalize all", "Prune weights", "Smooth all", "Limit influences"};
   const char* selectedNames[] = {"Normalize selected", "Prune selected", "Smooth selected", "Limit selected"};
-  record(s, (selection ? selectedNames : names)[static_cast<int>(op)], std::move(parts));
+  record(s, (selection ? selectedNames : names)[static_cast<int>(op)], std::move(recorded));
   if (changed) weightsChanged(s);
   return changed;
 }
@@ -367,35 +295,37 @@ size_t PaintSession::applyToAll(ViewerState& s, Operation op) {
 size_t PaintSession::floodFill(ViewerState& s, const RayHit* island, float value) {
   awaitSurface(s);
   refresh(s);
-  std::map<Key, std::vector<paint::VertexChange>> parts;
+  std::map<Key, std::vector<paint::VertexChange>> recorded;
+  std::set<SurfaceKey> done;
   size_t changed = 0;
-  for (size_t d = 0; d < s.draws.size(); ++d) {
-    const int slot = jointSlot(s, d);
-    const Key key = keyOf(s.doc.model, s.draws[d]);
-    if (slot < 0 || parts.count(key)) continue;
-    if (island && (!island->hit || island->part != static_cast<int>(d))) continue;
-    // Without an island: the selected vertices when there are any (a primitive with none of
-    // them is left alone), else the whole primitive.
-    const auto chosen = s.vertexSelection.find(key);
-    if (!island && !s.vertexSelection.empty() && chosen == s.vertexSelection.end()) continue;
-    Primitive& prim = s.doc.model.meshes[key.first].primitives[key.second];
-    const auto& topo = topology(s.doc.model, key.first, key.second);
+  for (const PaintGroup& group : groups_) {
+    const int slot = jointSlot(s, group.draws[0]);
+    if (slot < 0 || done.count(group.keys)) continue;
+    const int hitPart = island && island->hit && island->part >= 0 ? partOf(group, static_cast<size_t>(island->part)) : -1;
+    if (island && hitPart < 0) continue;
+    // Without an island: the selected vertices when there are any (a surface with none of
+    // them is left alone), else the whole surface.
+    const paint::Parts parts = partsOf(s.doc.model, group);
+    const std::vector<char> chosen = selectionOver(s, group, parts);
+    if (!island && !s.vertexSelection.empty() && chosen.empty()) continue;
+    done.insert(group.keys);
+    const auto& topo = topology(s.doc.model, group);
     std::vector<uint32_t> points;
-    if (island) points = paint::island(topo, topo.weld[island->nearestVertex]);
-    else if (chosen != s.vertexSelection.end()) {
+    if (island) points = paint::island(topo, topo.weld[parts.first(hitPart) + island->nearestVertex]);
+    else if (!chosen.empty()) {
       for (size_t p = 0; p < topo.points(); ++p)
-        if (topo.members[p][0] < chosen->second.size() && chosen->second[topo.members[p][0]]) points.push_back(static_cast<uint32_t>(p));
-      if (points.empty()) continue;  // (empty would mean the whole primitive)
+        if (chosen[topo.members[p][0]]) points.push_back(static_cast<uint32_t>(p));
+      if (points.empty()) continue;  // (empty would mean the whole surface)
     }
-    auto c = paint::floodFill(prim, topo, points, static_cast<uint16_t>(slot), value, s.paint.rules);
-    const int slotsBefore = prim.influences;
-    paint::applyChanges(prim, c);
-    touch(s.doc, key.first, key.second, c, slotsBefore);
+    auto c = paint::floodFill(parts, topo, points, static_cast<uint16_t>(slot), value, s.paint.rules);
+    const std::vector<int> slotsBefore = slotsOf(s, group);
+    writeParts(s, group, parts, c);
     changed += c.size();
-    parts[key] = std::move(c);
+    auto perPart = touchParts(s, group, parts, std::move(c), slotsBefore);
+    for (size_t i = 0; i < perPart.size(); ++i) recorded[group.keys[i]] = std::move(perPart[i]);
   }
   record(s, std::string(!island && !s.vertexSelection.empty() ? "Fill selected " : "Fill ") + nodeName(s.doc.model, s.selected),
-         std::move(parts));
+         std::move(recorded));
   if (changed) weightsChanged(s);
   return changed;
 }

@@ -12,6 +12,7 @@
 
 #include "app/autoweights_job.h"
 #include "app/background_value.h"
+#include "app/paint_groups.h"
 #include "app/paint_surface_job.h"
 #include "core/mesh/raycast.h"
 #include "core/paint/brush.h"
@@ -79,6 +80,9 @@ class PaintSession {
     loose_.clear();
     topology_.clear();
     mirror_.clear();
+    groups_.clear();
+    groupsFor_.clear();
+    joined_.clear();
   }
 
   // Each frame in paint mode: on a large mesh, starts preparing the brush's surface on a thread
@@ -141,19 +145,32 @@ class PaintSession {
   void syncMirrorAxis(ViewerState& s);
   std::string mirrorDescription(const ViewerState& s, paint::JointMirror* mirror = nullptr) const;
 
+  // Per draw, as the brush sees it (after refresh()).
   const std::vector<DeformedPrimitive>& posed() const { return posed_; }
-  const paint::Topology& topology(const Model& model, int mesh, int primitive);
+  // The surfaces painted as one (app/paint_groups.h), for the viewer's draws now.
+  const std::vector<PaintGroup>& groups(const ViewerState& s);
+  // A surface's welded topology, numbered across its parts.
+  const paint::Topology& topology(const Model& model, const PaintGroup& group);
+  // Surface `group`'s posed positions and normals in its parts' numbering (after refresh();
+  // normals empty when a part has none).
+  struct PosedSurface {
+    const std::vector<glm::vec3>* positions = nullptr;
+    const std::vector<glm::vec3>* normals = nullptr;
+  };
+  PosedSurface posedOf(size_t group);
 
  private:
   // The skin-joint index of the selected node in a draw's skin (-1: not a joint of that skin).
   static int jointSlot(const ViewerState& s, size_t draw);
-  const std::vector<uint32_t>& mirrorOf(const Model& model, int mesh, int primitive, int axis);
+  const std::vector<uint32_t>& mirrorOf(const Model& model, const PaintGroup& group, int axis);
+  // The draws changed: the groups and what was joined for them are made again.
+  void syncGroups(const ViewerState& s);
   // The triangle trees over the posed surface, per draw: built once for the draws' triangles,
   // refitted to each new pose, updated where a dab moved vertices.
   void fitTrees(const ViewerState& s);
   // Takes a finished preparation's surface if it still fits the model (false: it does not).
   bool land(const ViewerState& s);
-  paint::PointLocator locator(const ViewerState& s, size_t draw);
+  paint::PointLocator locator(const ViewerState& s, size_t group);
   // After a dab changed `vertices` of some primitives: the posed surface and the trees follow
   // at those vertices alone (false: the method needs the whole mesh; refresh() redoes it).
   bool followDab(const ViewerState& s, const std::map<std::pair<int, int>, std::vector<uint32_t>>& vertices);
@@ -165,10 +182,20 @@ class PaintSession {
   std::vector<std::vector<uint32_t>> triangles_;  // per draw
   std::vector<TriangleBvh> trees_;                // per draw, fitted to posed_ (empty: not built yet)
   bool treesFitted_ = false;
-  std::map<std::pair<int, int>, std::vector<uint32_t>> loose_;  // points on no triangle, per primitive
+  using SurfaceKey = std::vector<PrimitiveKey>;  // a PaintGroup's keys
+  std::map<SurfaceKey, std::vector<uint32_t>> loose_;  // points on no triangle, per surface
   paint::VisitMarks marks_;
-  std::map<std::pair<int, int>, paint::Topology> topology_;
-  std::map<std::pair<int, int>, std::vector<uint32_t>> mirror_;
+  std::map<SurfaceKey, paint::Topology> topology_;
+  std::map<SurfaceKey, std::vector<uint32_t>> mirror_;
+  std::vector<PaintGroup> groups_;
+  std::vector<std::pair<int, int>> groupsFor_;  // the draws' (node, primitive) the groups were made for
+  // Per group of several parts, the posed surface joined in the parts' numbering (made when
+  // first asked after the posed surface changed; a dab updates the vertices it moved).
+  struct Joined {
+    bool valid = false;
+    std::vector<glm::vec3> positions, normals;
+  };
+  std::vector<Joined> joined_;
   int mirrorAxis_ = -1;
   const paint::JointMirroring& jointMirror(const Model& model, int skin, int axis) const;
   // (skin, axis) -> the joint names it was made for, and the pairing.

@@ -8,13 +8,7 @@
 #include "core/weights/bones.h"
 
 namespace skin::app {
-namespace {
-
-using Key = std::pair<int, int>;
-
-Key keyOf(const Model& m, const SkinnedDraw& d) { return {m.nodes[d.node].mesh, d.primitive}; }
-
-}  // namespace
+using Key = PrimitiveKey;
 
 std::vector<weights::Bone> PaintSession::bones(const ViewerState& s) const {
   const int skin = activeSkin(s);
@@ -78,7 +72,7 @@ void PaintSession::startAutoWeights(ViewerState& s) {
   const std::shared_ptr<const Model> snapshot = sharedModel(s);
   std::vector<AutoWeightsJob::Key> keys;
   for (const auto& d : s.draws)
-    if (d.skin == skin && std::find(keys.begin(), keys.end(), keyOf(s.doc.model, d)) == keys.end()) keys.push_back(keyOf(s.doc.model, d));
+    if (d.skin == skin && std::find(keys.begin(), keys.end(), primitiveKey(s.doc.model, d)) == keys.end()) keys.push_back(primitiveKey(s.doc.model, d));
   jobSkin_ = skin;
   jobSelectedOnly_ = s.paint.autoSelectedOnly && s.selected >= 0;
   if (jobSelectedOnly_) {

@@ -32,14 +32,16 @@ void PaintSurfaceJob::run() {
   // the surface is the one it would have made.
   s.posed = deformDraws(*model_, draws_, pose_, {method_, Kernel::Fast, 0});
   for (size_t d = 0; d < draws_.size() && !cancel_.load(); ++d) {
-    const PaintSurface::Key key{model_->nodes[draws_[d].node].mesh, draws_[d].primitive};
-    const Primitive& prim = model_->meshes[key.first].primitives[key.second];
+    const Primitive& prim = model_->meshes[model_->nodes[draws_[d].node].mesh].primitives[draws_[d].primitive];
     s.triangles.push_back(prim.triangles());
     s.trees.push_back(TriangleBvh::fromIndexList(s.posed[d].positions, s.triangles.back()));
+  }
+  for (const PaintGroup& group : paintGroups(*model_, draws_)) {
     if (cancel_.load()) break;
-    auto topo = s.topology.find(key);
-    if (topo == s.topology.end()) topo = s.topology.emplace(key, weldTopology(prim)).first;
-    if (!s.loose.count(key)) s.loose.emplace(key, paint::loosePoints(topo->second, s.triangles.back()));
+    if (s.topology.count(group.keys)) continue;
+    const paint::Parts parts = partsOf(*model_, group);
+    const auto& topo = s.topology.emplace(group.keys, paint::weldParts(parts)).first->second;
+    s.loose.emplace(group.keys, paint::loosePoints(topo, joinTriangles(group, s.triangles, parts)));
   }
   if (!cancel_.load()) surface_ = std::move(s);
   done_.store(true);

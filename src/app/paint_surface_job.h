@@ -1,7 +1,7 @@
 #pragma once
 // Preparing the surface the brush works on, off the UI thread: each draw's triangle list, the
-// triangle tree over its posed surface, each primitive's welded topology and the points on no
-// triangle. Made once per mesh (the trees are refitted to later poses), but at 1M vertices the
+// triangle tree over its posed surface, each surface's welded topology (a node's primitives
+// welded as one, app/paint_groups.h) and the points on no triangle. Made once per mesh (the trees are refitted to later poses), but at 1M vertices the
 // first making takes more than a second, which entering paint mode would otherwise block on.
 #include <atomic>
 #include <map>
@@ -10,6 +10,7 @@
 #include <utility>
 #include <vector>
 
+#include "app/paint_groups.h"
 #include "core/mesh/raycast.h"
 #include "core/mesh/topology.h"
 #include "core/model.h"
@@ -18,9 +19,10 @@
 
 namespace skin::app {
 
-// What the brush needs of the meshes, per draw (posed, triangles, trees) and per primitive.
+// What the brush needs of the meshes, per draw (posed, triangles, trees) and per surface (the
+// primitives of a PaintGroup, by their keys).
 struct PaintSurface {
-  using Key = std::pair<int, int>;  // mesh, primitive
+  using Key = std::vector<PrimitiveKey>;
   std::vector<DeformedPrimitive> posed;
   std::vector<std::vector<uint32_t>> triangles;
   std::vector<TriangleBvh> trees;  // over `posed`

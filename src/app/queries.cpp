@@ -361,6 +361,7 @@ const std::vector<Query>& queries() {
     for (auto& q : sweepQueries()) all.push_back(std::move(q));
     for (auto& q : keyingQueries()) all.push_back(std::move(q));
     for (auto& q : motionQueries()) all.push_back(std::move(q));
+    for (auto& q : paintingQueries()) all.push_back(std::move(q));
     return all;
   }();
   return table;

@@ -1,7 +1,7 @@
 #pragma once
 // Where a script's `@NAME` position is (window pixels): `@ui:WIDGET` a widget drawn last frame,
 // `@gizmo:HANDLE` a handle of the selected joint's gizmo (or `@gizmo:pole`, its pole target),
-// else a joint by name; all in the first viewport. nullopt when it is not on screen.
+// `@at:X,Y,Z` a world point, else a joint by name; all in the first viewport. nullopt when it is not on screen.
 #include <optional>
 #include <string>
 #include <vector>

@@ -6,9 +6,7 @@
 namespace skin::app {
 namespace {
 
-using Key = std::pair<int, int>;
-
-Key keyOf(const Model& m, const SkinnedDraw& d) { return {m.nodes[d.node].mesh, d.primitive}; }
+using Key = PrimitiveKey;
 
 // Puts `picked` (flags) into the stored selection of `key` as the mode says.
 void apply(ViewerState& s, const Key& key, const std::vector<char>& picked, SelectMode mode) {
@@ -21,11 +19,39 @@ void apply(ViewerState& s, const Key& key, const std::vector<char>& picked, Sele
   if (std::none_of(sel.begin(), sel.end(), [](char c) { return c != 0; })) s.vertexSelection.erase(key);
 }
 
+// The same for flags over a surface's parts (app/paint_groups.h), part by part.
+void applyOver(ViewerState& s, const PaintGroup& group, const paint::Parts& parts, const std::vector<char>& picked, SelectMode mode) {
+  for (size_t i = 0; i < group.keys.size(); ++i) {
+    const auto from = picked.begin() + parts.first(i);
+    apply(s, group.keys[i], std::vector<char>(from, from + static_cast<std::ptrdiff_t>(parts.part(i).vertexCount())), mode);
+  }
+}
+
+// The stored selection over a surface's parts, in its numbering (zeros where none).
+std::vector<char> flagsOver(const ViewerState& s, const PaintGroup& group, const paint::Parts& parts) {
+  std::vector<char> flags(parts.vertexCount(), 0);
+  for (size_t i = 0; i < group.keys.size(); ++i) {
+    auto it = s.vertexSelection.find(group.keys[i]);
+    if (it == s.vertexSelection.end() || it->second.size() != parts.part(i).vertexCount()) continue;
+    std::copy(it->second.begin(), it->second.end(), flags.begin() + parts.first(i));
+  }
+  return flags;
+}
+
+// The distinct surfaces the viewer draws skinned (a mesh drawn by several nodes once).
+std::vector<size_t> surfacesDrawn(ViewerState& s) {
+  const auto& groups = s.painter->groups(s);
+  std::vector<size_t> out;
+  for (size_t g = 0; g < groups.size(); ++g)
+    if (std::none_of(out.begin(), out.end(), [&](size_t o) { return groups[o].keys == groups[g].keys; })) out.push_back(g);
+  return out;
+}
+
 // The distinct primitives the viewer draws skinned, with a draw of each.
 std::vector<std::pair<Key, size_t>> primitivesDrawn(const ViewerState& s) {
   std::vector<std::pair<Key, size_t>> out;
   for (size_t d = 0; d < s.draws.size(); ++d) {
-    const Key k = keyOf(s.doc.model, s.draws[d]);
+    const Key k = primitiveKey(s.doc.model, s.draws[d]);
     if (std::none_of(out.begin(), out.end(), [&](const auto& e) { return e.first == k; })) out.push_back({k, d});
   }
   return out;
@@ -52,12 +78,12 @@ void selectInPolygon(ViewerState& s, const ui::ViewportRect& v, const std::vecto
   const glm::mat4 vp = cam.projection(v.size.x / std::max(v.size.y, 1.0f)) * cam.view();
   std::vector<glm::vec2> local;
   for (glm::vec2 p : polygon) local.push_back(p - v.pos);
-  for (const auto& [key, d] : primitivesDrawn(s)) {
-    if (d >= s.painter->posed().size()) continue;
-    const DeformedPrimitive& posed = s.painter->posed()[d];
-    const auto inside = paint::verticesInPolygon(posed.positions, posed.normals, vp, v.size, local, !s.paint.selectThrough, cam.eye());
-    const auto& topo = s.painter->topology(s.doc.model, key.first, key.second);
-    apply(s, key, paint::selectionOf(topo, posed.positions.size(), inside), mode);
+  for (size_t g : surfacesDrawn(s)) {
+    const PaintGroup& group = s.painter->groups(s)[g];
+    const auto posed = s.painter->posedOf(g);
+    const auto inside = paint::verticesInPolygon(*posed.positions, *posed.normals, vp, v.size, local, !s.paint.selectThrough, cam.eye());
+    const paint::Parts parts = partsOf(s.doc.model, group);
+    applyOver(s, group, parts, paint::selectionOf(s.painter->topology(s.doc.model, group), parts.vertexCount(), inside), mode);
   }
 }
 
@@ -67,31 +93,34 @@ void selectAtHit(ViewerState& s, const RayHit& hit, SelectMode mode) {
     return;
   }
   if (mode == SelectMode::Replace) s.vertexSelection.clear();
-  const Key key = keyOf(s.doc.model, s.draws[hit.part]);
-  const size_t n = s.doc.model.meshes[key.first].primitives[key.second].vertexCount();
-  apply(s, key, paint::selectionOf(s.painter->topology(s.doc.model, key.first, key.second), n, {hit.nearestVertex}), mode);
+  // The vertex and its copies, across the seams of its surface's parts.
+  const auto& groups = s.painter->groups(s);
+  for (const PaintGroup& group : groups) {
+    const int part = partOf(group, static_cast<size_t>(hit.part));
+    if (part < 0) continue;
+    const paint::Parts parts = partsOf(s.doc.model, group);
+    applyOver(s, group, parts, paint::selectionOf(s.painter->topology(s.doc.model, group), parts.vertexCount(), {parts.first(part) + hit.nearestVertex}),
+              mode);
+    return;
+  }
 }
 
 void editVertexSelection(ViewerState& s, SelectionOp op) {
-  for (const auto& [key, d] : primitivesDrawn(s)) {
-    const size_t n = s.doc.model.meshes[key.first].primitives[key.second].vertexCount();
-    if (op == SelectionOp::None) {
-      s.vertexSelection.erase(key);
-      continue;
-    }
-    std::vector<char> flags(n, 0);
-    if (auto it = s.vertexSelection.find(key); it != s.vertexSelection.end() && it->second.size() == n) flags = it->second;
-    const auto& topo = s.painter->topology(s.doc.model, key.first, key.second);
+  for (size_t g : surfacesDrawn(s)) {
+    const PaintGroup& group = s.painter->groups(s)[g];
+    const paint::Parts parts = partsOf(s.doc.model, group);
+    std::vector<char> flags = op == SelectionOp::None ? std::vector<char>(parts.vertexCount(), 0) : flagsOver(s, group, parts);
+    const auto& topo = s.painter->topology(s.doc.model, group);
     switch (op) {
       case SelectionOp::All: std::fill(flags.begin(), flags.end(), 1); break;
       case SelectionOp::Invert:
         for (char& f : flags) f = !f;
         break;
-      case SelectionOp::Grow: paint::growSelection(topo, flags); break;
+      case SelectionOp::Grow: paint::growSelection(topo, flags); break;  // across the seams between parts
       case SelectionOp::Shrink: paint::shrinkSelection(topo, flags); break;
       case SelectionOp::None: break;
     }
-    apply(s, key, flags, SelectMode::Replace);
+    applyOver(s, group, parts, flags, SelectMode::Replace);
   }
 }
 

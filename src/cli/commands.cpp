@@ -52,8 +52,9 @@ std::string bakeHelp() {
 const char* kMakeRigsHelp =
     "usage: skinlab make-rigs [--output-dir DIR] [--large N]\n"
     "  Writes the project's own rigs into DIR (default: assets): candy_wrapper.glb (two-joint\n"
-    "  cylinder; animation 0 'twist' 0-180 degrees, 1 'bend' 0-150 degrees) and\n"
-    "  eight_influences.glb (8 influences per vertex over JOINTS_0 and JOINTS_1).\n"
+    "  cylinder; animation 0 'twist' 0-180 degrees, 1 'bend' 0-150 degrees),\n"
+    "  eight_influences.glb (8 influences per vertex over JOINTS_0 and JOINTS_1) and\n"
+    "  gloved_arm.glb (the cylinder as two primitives of one mesh, a sleeve and a glove, seamed at x = 1.25).\n"
     "  --large N   instead, only large_rig_N.glb: a standing figure of about N vertices (N from\n"
     "              2000 to 20000000) with a 50-joint skeleton, 4 smooth influences per vertex and a\n"
     "              'walk' clip, for measuring how costs grow with the mesh (not committed).\n";
@@ -213,6 +214,7 @@ int runMakeRigs(int argc, char** argv) {
   } else {
     rigs.emplace_back("candy_wrapper.glb", makeCandyWrapperRig());
     rigs.emplace_back("eight_influences.glb", makeEightInfluenceRig());
+    rigs.emplace_back("gloved_arm.glb", makeGlovedArmRig());
   }
   for (const auto& [name, model] : rigs) {
     std::string path = dir + "/" + name;

@@ -43,7 +43,7 @@ TEST(DabLocality, TheTreeFindsTheSameFootprintAsMeasuringEveryPoint) {
   const auto loose = paint::loosePoints(topo, indices);
   ASSERT_EQ(loose.size(), 1u);
   paint::VisitMarks marks;
-  const paint::PointLocator locator{&bvh, &loose, &marks};
+  const paint::PointLocator locator{{{&bvh, 0}}, &loose, &marks};
   paint::Brush brush;
   int nonEmpty = 0;
   for (const glm::vec3 c : {glm::vec3(1.0f, 0.25f, 0.0f), glm::vec3(1.0f, 0.05f, 0.0f), glm::vec3(0.3f, 0.0f, 0.25f), glm::vec3(1.7f, -0.2f, 0.1f),

@@ -28,7 +28,8 @@ TEST(Rigs, CommittedAssetsMatchTheGenerator) {
   fs::path dir = fs::temp_directory_path() / ("skinlab-rigs-" + std::to_string(::getpid()));
   fs::create_directories(dir);
   for (auto& [name, model] : {std::pair{"candy_wrapper.glb", makeCandyWrapperRig()},
-                              std::pair{"eight_influences.glb", makeEightInfluenceRig()}}) {
+                              std::pair{"eight_influences.glb", makeEightInfluenceRig()},
+                              std::pair{"gloved_arm.glb", makeGlovedArmRig()}}) {
     ASSERT_TRUE(exportGltf(model, (dir / name).string()).ok());
     EXPECT_EQ(bytesOf(dir / name), bytesOf(fs::path(test::projectAssets()) / name))
         << name << " differs from what `skinlab make-rigs` writes: run it and commit assets/";
@@ -37,7 +38,7 @@ TEST(Rigs, CommittedAssetsMatchTheGenerator) {
 }
 
 TEST(Rigs, LoadWithoutWarnings) {
-  for (const char* name : {"candy_wrapper.glb", "eight_influences.glb"}) {
+  for (const char* name : {"candy_wrapper.glb", "eight_influences.glb", "gloved_arm.glb"}) {
     Warnings w;
     auto m = importGltf(test::projectAssets() + "/" + name, w);
     ASSERT_TRUE(m.ok()) << m.error().message;

@@ -81,15 +81,17 @@ Footprint footprint(const Topology& topology, const std::vector<glm::vec3>& pose
     fp.points.push_back(p);
     fp.factor.push_back(f);
   };
-  if (locator && locator->bvh && locator->loose && locator->marks) {
-    // Every point's first vertex is on a triangle of the tree or in the loose list, and a leaf
+  if (locator && !locator->trees.empty() && locator->loose && locator->marks) {
+    // Every point's first vertex is on a triangle of a tree or in the loose list, and a leaf
     // box holds its triangles' vertices, so the leaves meeting the sphere reach every point in it.
     VisitMarks& marks = *locator->marks;
     marks.begin(topology.points());
-    locator->bvh->forEachVertexNear(center, radius, [&](uint32_t v) {
-      const uint32_t p = topology.weld[v];
-      if (topology.members[p][0] == v && marks.mark(p)) consider(p);
-    });
+    for (const auto& tree : locator->trees)
+      tree.bvh->forEachVertexNear(center, radius, [&](uint32_t local) {
+        const uint32_t v = tree.first + local;
+        const uint32_t p = topology.weld[v];
+        if (topology.members[p][0] == v && marks.mark(p)) consider(p);
+      });
     for (uint32_t p : *locator->loose) consider(p);
     return sortedByPoint(std::move(fp));
   }
@@ -140,13 +142,13 @@ float brushed(const Brush& brush, float w, float f) {
 
 // Smooth's target weights: averages over neighbours, iterated on a working copy of the joint's
 // weight field so that several iterations spread as far as they would on the whole mesh.
-std::vector<float> smoothed(const Primitive& prim, const Topology& topology, const Footprint& fp, const Brush& brush,
+std::vector<float> smoothed(const Parts& parts, const Topology& topology, const Footprint& fp, const Brush& brush,
                             uint16_t joint) {
   std::unordered_map<uint32_t, float> field;
   auto weightAt = [&](uint32_t point) {
     auto it = field.find(point);
     if (it != field.end()) return it->second;
-    const float w = weightOf(read(prim, topology.members[point][0]), joint);
+    const float w = weightOf(parts.read(topology.members[point][0]), joint);
     field.emplace(point, w);
     return w;
   };
@@ -173,12 +175,12 @@ std::vector<float> smoothed(const Primitive& prim, const Topology& topology, con
 
 }  // namespace
 
-std::vector<VertexChange> applyBrush(const Primitive& prim, const Topology& topology, const Footprint& fp,
+std::vector<VertexChange> applyBrush(const Parts& parts, const Topology& topology, const Footprint& fp,
                                      const Brush& brush, uint16_t joint, const Rules& rules) {
   std::vector<VertexChange> changes;
-  if (prim.influences == 0 || fp.points.empty()) return changes;
+  if (!parts.weighted() || fp.points.empty()) return changes;
   const bool smooth = brush.mode == BrushMode::Smooth;
-  const std::vector<float> smoothTarget = smooth ? smoothed(prim, topology, fp, brush, joint) : std::vector<float>{};
+  const std::vector<float> smoothTarget = smooth ? smoothed(parts, topology, fp, brush, joint) : std::vector<float>{};
   changes.reserve(fp.points.size());
   VertexChange c;
   for (size_t i = 0; i < fp.points.size(); ++i) {
@@ -186,7 +188,7 @@ std::vector<VertexChange> applyBrush(const Primitive& prim, const Topology& topo
     float target = 0;
     for (size_t m = 0; m < members.size(); ++m) {
       c.vertex = members[m];
-      c.before = read(prim, c.vertex);
+      c.before = parts.read(c.vertex);
       // The point's weight is its first vertex's (the others are seam copies).
       if (m == 0) target = smooth ? smoothTarget[i] : brushed(brush, weightOf(c.before, joint), fp.factor[i]);
       c.after = c.before;
@@ -199,6 +201,20 @@ std::vector<VertexChange> applyBrush(const Primitive& prim, const Topology& topo
 
 void applyChanges(Primitive& prim, const std::vector<VertexChange>& changes, bool undo) {
   for (const auto& c : changes) write(prim, c.vertex, undo ? c.before : c.after);
+}
+
+std::vector<std::vector<VertexChange>> splitByPart(const Parts& parts, std::vector<VertexChange> changes) {
+  std::vector<std::vector<VertexChange>> out(parts.count());
+  if (parts.count() == 1) {
+    out[0] = std::move(changes);
+    return out;
+  }
+  for (auto& c : changes) {
+    const auto [part, v] = parts.local(c.vertex);
+    c.vertex = v;
+    out[part].push_back(std::move(c));
+  }
+  return out;
 }
 
 }  // namespace skin::paint

@@ -8,6 +8,7 @@
 #include <glm/glm.hpp>
 
 #include "core/paint/influences.h"
+#include "core/paint/parts.h"
 #include "core/paint/point_locator.h"
 #include "core/paint/topology.h"
 
@@ -53,11 +54,15 @@ struct VertexChange {
 };
 
 // The changes a brush makes over a footprint to `joint`'s weight, for every vertex of each
-// point (seams stay welded). Vertices whose influences do not change are left out.
-std::vector<VertexChange> applyBrush(const Primitive& prim, const Topology& topology, const Footprint& footprint,
+// point (seams stay welded, across parts too). Vertices whose influences do not change are left
+// out; vertices are numbered as `parts` numbers them.
+std::vector<VertexChange> applyBrush(const Parts& parts, const Topology& topology, const Footprint& footprint,
                                      const Brush& brush, uint16_t joint, const Rules& rules);
 
 // Writes changes into the primitive (after, or before when undoing).
 void applyChanges(Primitive& prim, const std::vector<VertexChange>& changes, bool undo = false);
+
+// Changes numbered across `parts` as each part's own changes, in its numbering (part order).
+std::vector<std::vector<VertexChange>> splitByPart(const Parts& parts, std::vector<VertexChange> changes);
 
 }  // namespace skin::paint

@@ -36,12 +36,12 @@ std::vector<VertexChange> limitAll(const Primitive& prim, int k, const Rules& ru
   return perVertex(prim, [&](Influences& l) { limit(l, k, rules); });
 }
 
-std::vector<VertexChange> smoothAll(const Primitive& prim, const Topology& t, int iterations, const Rules& rules) {
-  if (prim.influences == 0) return {};
+std::vector<VertexChange> smoothAll(const Parts& parts, const Topology& t, int iterations, const Rules& rules) {
+  if (!parts.weighted()) return {};
   // The weight fields per welded point, as sparse maps joint -> weight.
   std::vector<std::map<uint16_t, float>> field(t.points());
   for (uint32_t p = 0; p < t.points(); ++p)
-    for (const auto& in : read(prim, t.members[p][0])) field[p][in.joint] = in.weight;
+    for (const auto& in : parts.read(t.members[p][0])) field[p][in.joint] = in.weight;
   for (int it = 0; it < iterations; ++it) {
     auto next = field;
     for (uint32_t p = 0; p < t.points(); ++p) {
@@ -71,7 +71,7 @@ std::vector<VertexChange> smoothAll(const Primitive& prim, const Topology& t, in
     for (uint32_t v : t.members[p]) {
       VertexChange c;
       c.vertex = v;
-      c.before = read(prim, v);
+      c.before = parts.read(v);
       c.after = after;
       std::sort(c.after.begin(), c.after.end(), [](const Influence& x, const Influence& y) {
         return x.weight != y.weight ? x.weight > y.weight : x.joint < y.joint;
@@ -82,20 +82,20 @@ std::vector<VertexChange> smoothAll(const Primitive& prim, const Topology& t, in
   return out;
 }
 
-std::vector<VertexChange> floodFill(const Primitive& prim, const Topology& t, const std::vector<uint32_t>& points,
+std::vector<VertexChange> floodFill(const Parts& parts, const Topology& t, const std::vector<uint32_t>& points,
                                     uint16_t joint, float value, const Rules& rules) {
   std::vector<VertexChange> out;
-  if (prim.influences == 0) return out;
+  if (!parts.weighted()) return out;
   auto fill = [&](uint32_t v) {
     VertexChange c;
     c.vertex = v;
-    c.before = read(prim, v);
+    c.before = parts.read(v);
     c.after = c.before;
     setWeight(c.after, joint, value, rules);
     if (c.after != c.before) out.push_back(std::move(c));
   };
   if (points.empty()) {
-    for (uint32_t v = 0; v < prim.vertexCount(); ++v) fill(v);
+    for (uint32_t v = 0; v < parts.vertexCount(); ++v) fill(v);
   } else {
     for (uint32_t p : points)
       for (uint32_t v : t.members[p]) fill(v);

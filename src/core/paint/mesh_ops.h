@@ -12,11 +12,11 @@ std::vector<VertexChange> normalizeAll(const Primitive& prim, const Rules& rules
 std::vector<VertexChange> pruneAll(const Primitive& prim, float threshold, const Rules& rules);
 std::vector<VertexChange> limitAll(const Primitive& prim, int maxInfluences, const Rules& rules);
 // Every joint's weight averaged with the neighbours', `iterations` times (factor 0.5 each),
-// then renormalised: what Blender's Smooth does for all groups.
-std::vector<VertexChange> smoothAll(const Primitive& prim, const Topology& topology, int iterations,
+// then renormalised: what Blender's Smooth does for all groups. Across the seams between parts.
+std::vector<VertexChange> smoothAll(const Parts& parts, const Topology& topology, int iterations,
                                     const Rules& rules);
-// Sets `joint` to `value` on `points` (welded points; empty: the whole primitive).
-std::vector<VertexChange> floodFill(const Primitive& prim, const Topology& topology, const std::vector<uint32_t>& points,
+// Sets `joint` to `value` on `points` (welded points; empty: every vertex of the parts).
+std::vector<VertexChange> floodFill(const Parts& parts, const Topology& topology, const std::vector<uint32_t>& points,
                                     uint16_t joint, float value, const Rules& rules);
 
 // Changes of several operations in a row on the same primitive, merged into one list (the first

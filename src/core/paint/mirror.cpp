@@ -286,12 +286,12 @@ std::string describeMirror(const Model& model, const Skin& skin, const JointMirr
   return "Mirror: no partner, mirroring skips it";
 }
 
-std::vector<uint32_t> mirrorPoints(const Primitive& prim, const Topology& t, int axis, float tolerance) {
+std::vector<uint32_t> mirrorPoints(const Parts& parts, const Topology& t, int axis, float tolerance) {
   std::vector<uint32_t> out(t.points(), kNoMirror);
   // Sorted by the mirrored coordinate, then a window search: O(n log n).
   std::vector<uint32_t> order(t.points());
   for (uint32_t p = 0; p < t.points(); ++p) order[p] = p;
-  auto pos = [&](uint32_t p) { return prim.positions[t.members[p][0]]; };
+  auto pos = [&](uint32_t p) { return parts.position(t.members[p][0]); };
   std::sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) { return pos(a)[axis] < pos(b)[axis]; });
   std::vector<float> keys(order.size());
   for (size_t i = 0; i < order.size(); ++i) keys[i] = pos(order[i])[axis];

@@ -26,6 +26,7 @@
 #include <vector>
 
 #include "core/model.h"
+#include "core/paint/parts.h"
 #include "core/paint/topology.h"
 
 namespace skin::paint {
@@ -77,6 +78,6 @@ std::string describeMirror(const Model& model, const Skin& skin, const JointMirr
 
 constexpr uint32_t kNoMirror = 0xFFFFFFFFu;
 // Per welded point, the point at the mirrored position (within `tolerance`), else kNoMirror.
-std::vector<uint32_t> mirrorPoints(const Primitive& prim, const Topology& topology, int axis, float tolerance);
+std::vector<uint32_t> mirrorPoints(const Parts& parts, const Topology& topology, int axis, float tolerance);
 
 }  // namespace skin::paint

@@ -27,12 +27,19 @@ class VisitMarks {
   uint32_t epoch_ = 0;
 };
 
-// Points whose first vertex (the one footprints measure) is on no triangle of `indices`.
+// Points whose first vertex (the one footprints measure) is on no triangle of `indices` (in the
+// topology's numbering: across the parts when it welds several).
 std::vector<uint32_t> loosePoints(const Topology& topology, const std::vector<uint32_t>& indices);
 
 struct PointLocator {
-  const TriangleBvh* bvh = nullptr;                 // over the primitive's triangles, fitted to the posed positions
-  const std::vector<uint32_t>* loose = nullptr;     // loosePoints() of the same primitive
+  // The tree over each part's triangles (core/paint/parts.h), fitted to its posed positions,
+  // and the number of the part's first vertex across the parts (0 for a single primitive).
+  struct Tree {
+    const TriangleBvh* bvh = nullptr;
+    uint32_t first = 0;
+  };
+  std::vector<Tree> trees;
+  const std::vector<uint32_t>* loose = nullptr;     // loosePoints() of the same surface
   VisitMarks* marks = nullptr;                      // scratch, any size
 };
 

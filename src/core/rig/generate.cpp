@@ -82,6 +82,34 @@ AnimSampler rotationRamp(const glm::vec3& axis, float degrees, float duration) {
   return s;
 }
 
+// The triangles for which `keep(centroid)` holds, as a primitive of their own: the vertices
+// they use, renumbered in their order, with every attribute.
+template <class Keep>
+Primitive trianglesWhere(const Primitive& p, Keep keep) {
+  Primitive out;
+  out.influences = p.influences;
+  std::vector<uint32_t> renumbered(p.vertexCount(), UINT32_MAX);
+  auto use = [&](uint32_t v) {
+    if (renumbered[v] == UINT32_MAX) {
+      renumbered[v] = static_cast<uint32_t>(out.positions.size());
+      out.positions.push_back(p.positions[v]);
+      out.normals.push_back(p.normals[v]);
+      out.texcoords.push_back(p.texcoords[v]);
+      for (int k = 0; k < p.influences; ++k) {
+        out.joints.push_back(p.joints[v * p.influences + k]);
+        out.weights.push_back(p.weights[v * p.influences + k]);
+      }
+    }
+    return renumbered[v];
+  };
+  for (size_t i = 0; i + 2 < p.indices.size(); i += 3) {
+    const glm::vec3 c = (p.positions[p.indices[i]] + p.positions[p.indices[i + 1]] + p.positions[p.indices[i + 2]]) / 3.0f;
+    if (!keep(c)) continue;
+    for (int k = 0; k < 3; ++k) out.indices.push_back(use(p.indices[i + k]));
+  }
+  return out;
+}
+
 Material plainMaterial(const char* name, glm::vec4 color) {
   Material m;
   m.name = name;
@@ -136,6 +164,22 @@ Model makeCandyWrapperRig() {
   m.materials = {plainMaterial("Candy", glm::vec4(0.85f, 0.35f, 0.3f, 1.0f))};
   m.scenes = {Scene{"Scene", {0, 2}}};
   m.defaultScene = 0;
+  return m;
+}
+
+Model makeGlovedArmRig() {
+  constexpr float kSeam = GlovedArmShape::kSeamX;
+  Model m = makeCandyWrapperRig();
+  m.path = "gloved_arm.glb";
+  m.nodes[2].name = "Arm";
+  m.meshes[0].name = "Arm";
+  const Primitive whole = m.meshes[0].primitives[0];
+  Primitive sleeve = trianglesWhere(whole, [&](const glm::vec3& c) { return c.x < kSeam; });
+  Primitive glove = trianglesWhere(whole, [&](const glm::vec3& c) { return c.x >= kSeam; });
+  sleeve.material = 0;
+  glove.material = 1;
+  m.meshes[0].primitives = {sleeve, glove};
+  m.materials = {plainMaterial("Sleeve", glm::vec4(0.3f, 0.45f, 0.8f, 1.0f)), plainMaterial("Glove", glm::vec4(0.9f, 0.75f, 0.3f, 1.0f))};
   return m;
 }
 

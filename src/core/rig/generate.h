@@ -18,6 +18,15 @@ struct CandyWrapperShape {
 };
 Model makeCandyWrapperRig();
 
+// The candy wrapper with its cylinder cut in two primitives of one mesh at x = kSeamX, as an
+// exporter splits a mesh by material: `Sleeve` (x up to the seam) and `Glove` (beyond it), the
+// seam ring's vertices copied into both, at the same positions with the same weights. One node
+// draws both under one skin: painting treats them as one surface (app/paint_groups.h).
+struct GlovedArmShape {
+  static constexpr float kSeamX = 1.25f;
+};
+Model makeGlovedArmRig();
+
 // A tube along +y with a chain of 8 joints; every vertex has 8 non-zero influences (JOINTS_0 and
 // JOINTS_1), Gaussian in the distance to each joint. Animation 0 `wave` bends the chain.
 Model makeEightInfluenceRig();
