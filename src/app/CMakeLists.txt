@@ -34,6 +34,8 @@ add_library(skin_app STATIC
   actions.cpp
   painting_actions.cpp
   painting_queries.cpp
+  camera_actions.cpp
+  camera_history.cpp
   keymap.cpp
   file_requests.cpp
   queries.cpp

@@ -67,6 +67,9 @@ inline Status toggle(bool& flag, const std::string& a) {
 namespace skin::app {
 // The weight-painting entries of the action table (painting_actions.cpp).
 std::vector<Action> paintingActions();
+// The camera (camera_actions.cpp): framing, views, its own undo history, and the queries.
+std::vector<Action> cameraActions();
+std::vector<Query> cameraQueries();
 // Queries about painted surfaces of several primitives (painting_queries.cpp).
 std::vector<Query> paintingQueries();
 // Binding a mesh to a skin (binding_actions.cpp).

@@ -111,25 +111,6 @@ std::vector<Action> makeActions() {
          c.s.ikChain = static_cast<int>(f);
          return Ok{};
        }},
-      {"frame", "", "frame the selected joint, or the model", false,
-       [](C& c, A) -> Status {
-         const auto& v = c.ui.viewports;
-         frameView(c.s, v.empty() ? 1.0f : v[0].size.x / std::max(v[0].size.y, 1.0f));
-         return Ok{};
-       }},
-      {"front", "", "view the model from its front at the opening angles, all of it in view", false,
-       [](C& c, A) -> Status {
-         const auto& v = c.ui.viewports;
-         viewFromFront(c.s, v.empty() ? 1.0f : v[0].size.x / std::max(v[0].size.y, 1.0f));
-         return Ok{};
-       }},
-      {"view", "front|back|right|left|top|bottom", "a view preset about the model's front (Blender's 1, 3, 7; Ctrl for the opposite)", false,
-       [](C& c, A a) -> Status {
-         const auto& v = c.ui.viewports;
-         if (!viewPreset(c.s, a, v.empty() ? 1.0f : v[0].size.x / std::max(v[0].size.y, 1.0f)))
-           return Error{"view needs front, back, right, left, top or bottom"};
-         return Ok{};
-       }},
       // Methods and views.
       {"method", "METHOD", "the first viewport's skinning method", false,
        [](C& c, A a) { return methodArgument(a, "method", c.s.view.methods[0]); }},
@@ -401,9 +382,10 @@ std::vector<Action> makeActions() {
          return Ok{};
        }},
       // Script marks.
-      {"mark", "", "remember the pose (pose_at_mark compares with it)", false,
+      {"mark", "", "remember the pose and the view (pose_at_mark, camera_at_mark compare with them)", false,
        [](C& c, A) -> Status {
          c.ui.marks.pose = c.s.doc.pose;
+         c.ui.marks.camera = c.s.camera.camera();
          return Ok{};
        }},
       {"mark-weights", "", "remember every weight (weights_at_mark compares with them)", false,
@@ -426,6 +408,7 @@ const std::vector<Action>& actions() {
   static const std::vector<Action> table = [] {
     std::vector<Action> all = makeActions();
     for (auto& a : paintingActions()) all.push_back(std::move(a));
+    for (auto& a : cameraActions()) all.push_back(std::move(a));
     for (auto& a : bindingActions()) all.push_back(std::move(a));
     for (auto& a : sweepActions()) all.push_back(std::move(a));
     for (auto& a : keyingActions()) all.push_back(std::move(a));

@@ -13,6 +13,7 @@ struct KeyBinding {
   std::string argument;
   std::string keys;    // as the help shows it: "Ctrl+Shift+Z"
   std::string help;
+  bool alt = false;    // with Ctrl: Alt held too, exactly (Ctrl+Alt+Z); letters alone ignore it
 };
 
 const std::vector<KeyBinding>& keyBindings();

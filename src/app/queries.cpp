@@ -362,6 +362,7 @@ const std::vector<Query>& queries() {
     for (auto& q : keyingQueries()) all.push_back(std::move(q));
     for (auto& q : motionQueries()) all.push_back(std::move(q));
     for (auto& q : paintingQueries()) all.push_back(std::move(q));
+    for (auto& q : cameraQueries()) all.push_back(std::move(q));
     return all;
   }();
   return table;

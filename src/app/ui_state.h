@@ -12,6 +12,7 @@
 #include "app/viewport_rect.h"
 #include "core/paint/influences.h"
 #include "core/rig/pose.h"
+#include "render/camera.h"
 
 namespace skin::app {
 
@@ -45,6 +46,7 @@ struct SourceChangedQuestion {
 struct ScriptMarks {
   using Weights = std::vector<std::vector<paint::Influences>>;  // per mesh primitive, per vertex
   Pose pose;
+  render::Camera camera;  // `command mark` remembers the view too (camera_at_mark)
   Weights weights;
   std::map<std::string, Weights> kept;  // `keep-weights NAME`: compared exactly by weights_as:NAME
 };

@@ -25,6 +25,8 @@ struct ViewOptions {
   float exposure = 1.0f;
   std::string tonemap = "reinhard";  // an id of render::tonemapOperators()
   float white = 4.0f;                // the white point of the operators that take one
+  bool zoomToCursor = true;       // the wheel zooms toward the point under the cursor, else the target
+  bool orbitBelowGround = false;  // the orbit may take the eye under the ground grid
   bool antialias = true;  // 4x MSAA; off roughly halves the frame time on llvmpipe
   MethodSettings methodSettings;  // the skinning methods' parameters (compare panel)
 

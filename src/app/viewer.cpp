@@ -384,6 +384,9 @@ void Viewer::frame(float dt) {
   if (!framedOnce_) {
     viewFromFront(s_, aspect);  // a new model: the whole of it, from its front
     framedOnce_ = true;
+    s_.cameraHistory.reset(s_.camera.camera());
+  } else if (viewports_.size() != framedViewports_) {
+    s_.cameraHistory.adopt(s_.camera.camera());  // the layout's doing, not a move to undo
   }
   framedViewports_ = viewports_.size();
   framedAspect_ = aspect;
@@ -392,6 +395,9 @@ void Viewer::frame(float dt) {
     ActionContext c = actionContext();
     runDeferredActions(c);
   }
+  // A camera move that ended (a drag released, the wheel still) becomes a camera undo step.
+  s_.cameraHistory.settle(s_.camera.camera(), s_.gesture.kind != Gesture::Kind::None, ImGui::GetIO().MouseWheel != 0,
+                          glfwGetTime());
   if (shownTitle_ != s_.displayName) updateTitle();
   s_.painter->poll(s_);  // automatic weights that finished on their thread
   pollBind(s_);          // a binding that finished on its thread

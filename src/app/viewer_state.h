@@ -16,6 +16,7 @@
 #include "app/joint_drag.h"
 #include "app/method_data_job.h"
 #include "app/motion_import.h"
+#include "app/camera_history.h"
 #include "app/orbit_controller.h"
 #include "app/off_thread_release.h"
 #include "app/paint_session.h"
@@ -186,6 +187,7 @@ struct ViewerState : ModelState {
 
   ViewOptions view;
   OrbitController camera;
+  CameraHistory cameraHistory;  // camera moves, undone apart from edits (Ctrl+Alt+Z)
   bool comparisonWanted = true;  // panels or the difference view show it
 
   // Messages for the user: the last error stays until dismissed; info fades in the status bar.

@@ -187,9 +187,37 @@ int jointUnderCursor(const ViewerState& s, const ui::ViewportRect& v, glm::vec2 
   return pickJoint(screen, cursor - v.pos, 10.0f * g_gizmoScale);
 }
 
+static std::optional<float> orbitGround(const ViewerState& s) {
+  // The grid lies at the bottom of the model at rest (draw_settings.cpp).
+  if (s.view.orbitBelowGround || s.restBounds.empty()) return std::nullopt;
+  return s.restBounds.min.y;
+}
+
+// The selected vertices as the brush sees them posed (empty: none selected).
+static Bounds selectedVertexBounds(ViewerState& s) {
+  Bounds b;
+  if (s.vertexSelection.empty()) return b;
+  s.painter->refresh(s);
+  const auto& posed = s.painter->posed();
+  for (size_t d = 0; d < s.draws.size() && d < posed.size(); ++d) {
+    const auto* flags = vertexSelectionOf(s, s.doc.model.nodes[s.draws[d].node].mesh, s.draws[d].primitive);
+    if (!flags) continue;
+    for (size_t v = 0; v < flags->size() && v < posed[d].positions.size(); ++v)
+      if ((*flags)[v]) b.add(posed[d].positions[v]);
+  }
+  return b;
+}
+
 void frameView(ViewerState& s, float aspect, bool wholeModel) {
   Bounds b;
-  if (s.selected >= 0 && !wholeModel) {
+  if (!wholeModel && s.paintMode) b = selectedVertexBounds(s);
+  if (!b.empty()) {
+    // A few vertices, or one: at least a tenth of the model around them.
+    const glm::vec3 c = b.center();
+    const float r = std::max(0.5f * b.diagonal(), 0.05f * s.modelSize);
+    b.add(c - glm::vec3(r));
+    b.add(c + glm::vec3(r));
+  } else if (s.selected >= 0 && !wholeModel) {
     const auto world = worldTransforms(s.doc.model, s.doc.pose);
     const glm::vec3 p(world[s.selected][3]);
     float r = 0.12f * s.modelSize;
@@ -256,7 +284,10 @@ void handleViewportMouse(ViewerState& s, const std::vector<ui::ViewportRect>& vi
       if (viewports[i].contains(cursor)) over = static_cast<int>(i);
     if (over < 0 || io.WantCaptureMouse) return;
     const ui::ViewportRect& v = viewports[over];
-    if (io.MouseWheel != 0) s.camera.zoom(io.MouseWheel);
+    if (io.MouseWheel != 0) {
+      if (s.view.zoomToCursor) s.camera.zoomToward(io.MouseWheel, cursor - v.pos, v.size);
+      else s.camera.zoom(io.MouseWheel);
+    }
     if (s.paintMode) updateHover(s, v, over, cursor);
     const bool left = io.MouseClicked[0], middle = io.MouseClicked[2], right = io.MouseClicked[1];
     if (!left && !middle && !right) return;
@@ -377,7 +408,7 @@ void handleViewportMouse(ViewerState& s, const std::vector<ui::ViewportRect>& vi
       if (!g.moved) break;
       if (g.pressedJoint < 0) {
         g.kind = Gesture::Kind::Orbit;
-        s.camera.orbit(cursor - g.pressAt);
+        s.camera.orbit(cursor - g.pressAt, orbitGround(s));
       } else {
         startPosing(s, v);
       }
@@ -386,7 +417,7 @@ void handleViewportMouse(ViewerState& s, const std::vector<ui::ViewportRect>& vi
       if (auto pole = s.ik.poles.find(g.pressedJoint); pole != s.ik.poles.end())
         pole->second = cursorOnViewPlane(s.camera.camera(), v.size, local, pole->second);
       break;
-    case Gesture::Kind::Orbit: s.camera.orbit(delta); break;
+    case Gesture::Kind::Orbit: s.camera.orbit(delta, orbitGround(s)); break;
     case Gesture::Kind::Pan: s.camera.pan(delta, v.size); break;
     default: break;
   }
@@ -429,7 +460,7 @@ void handleShortcuts(ViewerState& s, UiState& ui) {
   ActionContext c{s, ui, nullptr};
   for (const KeyBinding& k : keyBindings())
     // With Ctrl the Shift state tells bindings apart (Ctrl+Z, Ctrl+Shift+Z); letters alone ignore it.
-    if (k.ctrl == io.KeyCtrl && (!k.ctrl || k.shift == io.KeyShift) && keyPressed(k.key)) {
+    if (k.ctrl == io.KeyCtrl && (!k.ctrl || (k.shift == io.KeyShift && k.alt == io.KeyAlt)) && keyPressed(k.key)) {
       if (Status st = requestAction(c, k.action, k.argument); !st) s.info = st.error().message;
       return;
     }

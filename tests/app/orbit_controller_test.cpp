@@ -1,6 +1,8 @@
 // The viewport camera: orbit, pan that keeps the grabbed point under the cursor, zoom, frame.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "app/orbit_controller.h"
 
 namespace skin {
@@ -54,6 +56,55 @@ TEST(Orbit, ZoomStepsAndFrame) {
     EXPECT_GE(s.y, 0);
     EXPECT_LE(s.y, 600);
   }
+}
+
+TEST(Orbit, ZoomTowardTheCursorKeepsThePointUnderIt) {
+  app::OrbitController o;
+  const glm::vec2 vp(800, 600), cursor(620, 170);
+  // The point under the cursor at the target's depth.
+  const render::Camera& c = o.camera();
+  const glm::vec3 eye = c.eye(), forward = glm::normalize(c.target - eye);
+  const glm::mat4 inv = glm::inverse(c.projection(vp.x / vp.y) * c.view());
+  glm::vec4 far = inv * glm::vec4(2 * cursor.x / vp.x - 1, 1 - 2 * cursor.y / vp.y, 1, 1);
+  const glm::vec3 dir = glm::normalize(glm::vec3(far) / far.w - eye);
+  const glm::vec3 p = eye + dir * (glm::dot(c.target - eye, forward) / glm::dot(dir, forward));
+  ASSERT_NEAR(project(c, p, vp).x, cursor.x, 0.05f);
+  const float d = c.distance;
+  const float yaw = c.yawDegrees, pitch = c.pitchDegrees;
+  for (float steps : {2.0f, 1.0f, -3.0f, 0.5f}) {
+    o.zoomToward(steps, cursor, vp);
+    const glm::vec2 at = project(o.camera(), p, vp);
+    EXPECT_NEAR(at.x, cursor.x, 0.05f);
+    EXPECT_NEAR(at.y, cursor.y, 0.05f);
+  }
+  EXPECT_NEAR(o.camera().distance, d * std::pow(0.88f, 0.5f), 1e-4f);
+  EXPECT_FLOAT_EQ(o.camera().yawDegrees, yaw);  // only the distance and the target move
+  EXPECT_FLOAT_EQ(o.camera().pitchDegrees, pitch);
+  // At the centre it is the plain zoom toward the target.
+  app::OrbitController centre;
+  centre.zoomToward(1, vp * 0.5f, vp);
+  EXPECT_LT(glm::length(centre.camera().target - render::Camera{}.target), 1e-4f);
+}
+
+TEST(Orbit, TheOrbitStopsAtTheGroundUnlessAsked) {
+  app::OrbitController o;
+  o.camera().target = {0, 1, 0};
+  o.camera().distance = 4;
+  o.camera().pitchDegrees = 10;
+  o.orbit({0, -1000}, 0.0f);  // down hard: the eye stops at the ground (y = 0)
+  EXPECT_GE(o.camera().eye().y, 0.0f);
+  EXPECT_LT(o.camera().eye().y, 0.05f);
+  const float stopped = o.camera().pitchDegrees;
+  o.orbit({0, 20}, 0.0f);  // up again: free
+  EXPECT_GT(o.camera().pitchDegrees, stopped);
+  // Without a ground it goes under.
+  o.orbit({0, -1000});
+  EXPECT_FLOAT_EQ(o.camera().pitchDegrees, -89.0f);
+  // A camera already under the ground may come up but not go further down.
+  o.orbit({0, -10}, 0.0f);
+  EXPECT_FLOAT_EQ(o.camera().pitchDegrees, -89.0f);
+  o.orbit({0, 10}, 0.0f);
+  EXPECT_FLOAT_EQ(o.camera().pitchDegrees, -85.0f);
 }
 
 }  // namespace
