@@ -18,6 +18,7 @@
 
 #include "app/actions.h"
 #include "app/binding.h"
+#include "app/camera_framing.h"
 #include "app/frame_stats.h"
 #include "app/script_anchor.h"
 #include "app/imgui_setup.h"
@@ -101,9 +102,7 @@ class Viewer final : public ViewerHost {
   std::unique_ptr<ScriptRunner> script_;
   std::vector<ui::ViewportRect> viewports_;
   std::string settingsPath_, iniPath_;
-  bool framedOnce_ = false;
-  size_t framedViewports_ = 0;  // how many viewports the camera's framing was made for
-  float framedAspect_ = 1.0f;
+  CameraFraming framing_;
   bool realInput_ = false;
   bool closeRequested_ = false;  // the script asked to close the window as a user would
   bool quitNow_ = false;         // the quit action ran: the loop ends after this frame
@@ -177,7 +176,7 @@ bool Viewer::open(const std::string& path) {
   adoptModel(s_, std::move(loaded), adopted);
   ui_.jointFilter[0] = 0;  // the search belonged to the previous model's names
   gpuMirror_.reset();
-  framedOnce_ = false;
+  framing_.framedOnce = false;
   if (!adopted.empty()) {
     std::error_code ec;
     auto abs = std::filesystem::absolute(adopted, ec);
@@ -373,31 +372,13 @@ void Viewer::frame(float dt) {
     s_.player.advance(dt);
     evaluateAnimation(s_);
   }
-  const float aspect = viewports_.empty() ? 1.0f : viewports_[0].size.x / std::max(viewports_[0].size.y, 1.0f);
-  // A new layout (split, 2x2) changes the viewports' shape: this frame's viewports already have
-  // it (they are laid out before the shortcuts run), so the view keeps what the user set and
-  // only its distance follows the new aspect.
-  if (framedOnce_ && viewports_.size() != framedViewports_ && !viewports_.empty()) {
-    Bounds b = posedBounds(s_.doc.model, s_.doc.pose, s_.view.methods[0], &s_.methodData, s_.view.methodSettings);
-    s_.camera.keepFraming(b.empty() ? s_.restBounds : b, framedAspect_, aspect);
-  }
-  if (!framedOnce_) {
-    viewFromFront(s_, aspect);  // a new model: the whole of it, from its front
-    framedOnce_ = true;
-    s_.cameraHistory.reset(s_.camera.camera());
-  } else if (viewports_.size() != framedViewports_) {
-    s_.cameraHistory.adopt(s_.camera.camera());  // the layout's doing, not a move to undo
-  }
-  framedViewports_ = viewports_.size();
-  framedAspect_ = aspect;
+  followLayout(s_, framing_, viewports_);
   {
     // What the panels and shortcuts asked of the window: opening, quitting.
     ActionContext c = actionContext();
     runDeferredActions(c);
   }
-  // A camera move that ended (a drag released, the wheel still) becomes a camera undo step.
-  s_.cameraHistory.settle(s_.camera.camera(), s_.gesture.kind != Gesture::Kind::None, ImGui::GetIO().MouseWheel != 0,
-                          glfwGetTime());
+  settleCamera(s_, ImGui::GetIO().MouseWheel != 0, glfwGetTime());
   if (shownTitle_ != s_.displayName) updateTitle();
   s_.painter->poll(s_);  // automatic weights that finished on their thread
   pollBind(s_);          // a binding that finished on its thread
