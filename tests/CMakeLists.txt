@@ -118,6 +118,14 @@ add_test(NAME ui_vrm
           ${SKINLAB_SHARED}/real-world/Godette/Godette_vrm_v4.vrm
   WORKING_DIRECTORY ${dir})
 set_tests_properties(ui_vrm PROPERTIES TIMEOUT 300 RESOURCE_LOCK xvfb)
+# The joint tree on a 68-joint avatar: expand and collapse all, elided names, eye and padlock.
+set(dir ${CMAKE_CURRENT_BINARY_DIR}/ui/joint_tree)
+file(MAKE_DIRECTORY ${dir})
+add_test(NAME ui_joint_tree
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/ui/run_script.sh $<TARGET_FILE:skinlab> ${CMAKE_CURRENT_SOURCE_DIR}/ui/joint_tree.txt
+          ${SKINLAB_SHARED}/real-world/Godette/Godette_vrm_v4.vrm
+  WORKING_DIRECTORY ${dir})
+set_tests_properties(ui_joint_tree PROPERTIES TIMEOUT 300 RESOURCE_LOCK xvfb)
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/ui/ik_and_files/bad.gltf "{ this is not json")
 # Painting on the generated 100k-vertex rig: the triangle tree and the per-dab re-skinning give
 # exactly the weights of the brute-force reference paths.

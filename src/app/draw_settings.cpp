@@ -12,6 +12,7 @@ render::DrawSettings drawSettingsFor(const ViewerState& s, const ui::ViewportRec
   d.weightNode = s.selected;
   d.skeleton = s.view.skeleton;
   d.selectedNode = s.selected;
+  d.hiddenNodes.assign(s.hiddenJoints.begin(), s.hiddenJoints.end());
   d.exposure = s.view.exposure;
   d.tonemap = s.view.tonemap;
   d.white = s.view.white;

@@ -1,4 +1,5 @@
 // The weight-painting entries of the viewer's action table.
+#include <algorithm>
 #include <sstream>
 
 #include "app/action_arguments.h"
@@ -89,6 +90,24 @@ std::vector<Action> paintingActions() {
          uint16_t slot = 0;
          if (Status st = skinSlot(c, a, slot); !st) return st;
          c.s.paint.rules.locked.erase(slot);
+         return Ok{};
+       }},
+      {"hide-joint", "JOINT", "hide a joint in the viewport (not drawn, not picked; the eye in the joint tree)", false,
+       [](C& c, A a) -> Status {
+         const int node = findNode(c.s, a);
+         if (node < 0 || !std::binary_search(c.s.joints.begin(), c.s.joints.end(), node)) return Error{"no joint '" + a + "'"};
+         c.s.hiddenJoints.insert(node);
+         return Ok{};
+       }},
+      {"show-joint", "JOINT|all", "show a hidden joint again (all: every one)", false,
+       [](C& c, A a) -> Status {
+         if (a == "all") {
+           c.s.hiddenJoints.clear();
+           return Ok{};
+         }
+         const int node = findNode(c.s, a);
+         if (node < 0) return Error{"no joint '" + a + "'"};
+         c.s.hiddenJoints.erase(node);
          return Ok{};
        }},
       {"weights-op", "normalize|prune|smooth|limit", "a whole-mesh weight operation", true,

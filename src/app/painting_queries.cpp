@@ -87,6 +87,23 @@ std::vector<Query> paintingQueries() {
        [](C& c, A) { return std::to_string(seamPoints(c.s)); }},
       {"primitives_changed", "the primitives (MESH.PRIMITIVE, comma separated) whose weights changed since mark-weights, or none",
        [](C& c, A) { return primitivesChanged(c); }},
+      {"joint_hidden", "joint_hidden:JOINT, hidden in the viewport (the tree's eye)",
+       [](C& c, A a) { return std::string(c.s.hiddenJoints.count(findNode(c.s, a)) ? "true" : "false"); }},
+      {"joint_locked", "joint_locked:JOINT, its weights locked for painting (the tree's padlock), in the active skin",
+       [](C& c, A a) -> std::string {
+         const int skin = activeSkin(c.s);
+         const int slot = skin >= 0 ? skinSlotOf(c.s.doc.model.skins[skin], findNode(c.s, a)) : -1;
+         if (slot < 0) return "not a joint of the active skin";
+         return c.s.paint.rules.locked.count(static_cast<uint16_t>(slot)) ? "true" : "false";
+       }},
+      {"tree_rows", "the joint tree's rows drawn last frame", [](C& c, A) { return std::to_string(c.ui.treeRows.size()); }},
+      {"tree_label", "tree_label:NODE, the joint tree's label as drawn (elided in the middle when narrow), or none",
+       [](C& c, A a) -> std::string {
+         const int node = findNode(c.s, a);
+         for (const auto& [n, label] : c.ui.treeRows)
+           if (n == node) return label;
+         return "none";
+       }},
       {"surfaces", "the surfaces painting sees, each as its primitives' count, comma separated",
        [](C& c, A) {
          std::string out;

@@ -80,6 +80,10 @@ struct UiState {
   SourceChangedQuestion sourceChanged;
   bool scrollTreeToSelection = false;
   int lastSelected = -1;
+  std::string treeFittedFor;  // the model the tree's width was fitted to when it opened
+  int treeOpenAll = 0;  // the joint tree's Expand all (1) or Collapse all (-1), done at the next frame
+  // The tree's rows as drawn this frame (node, label shown: elided in the middle when narrow).
+  std::vector<std::pair<int, std::string>> treeRows;
   // Where some widgets were drawn this frame (window pixels, centre), so scripts can click them
   // as a user would: `@ui:timeline`, `@ui:split`, `@ui:difference`, `@ui:play`.
   std::map<std::string, glm::vec2> widgets;

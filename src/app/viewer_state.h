@@ -4,6 +4,7 @@
 // Panels, keyboard shortcuts and the script runner all change the viewer through the actions
 // below, so each of them is one tested path and the panels can run without a window.
 #include <map>
+#include <set>
 #include <memory>
 #include <optional>
 #include <string>
@@ -107,6 +108,9 @@ struct ModelState {
   // Vertices selected for weight work, a flag per vertex of each (mesh, primitive) holding any
   // (app/vertex_selection.h): kept through posing; fills and whole-mesh operations act on it.
   std::map<std::pair<int, int>, std::vector<char>> vertexSelection;
+  // Joints hidden in the viewport (the eye in the joint tree): not drawn in the skeleton and
+  // not picked; their bones to their children are not drawn either.
+  std::set<int> hiddenJoints;
 
   int selected = -1;  // node
   Gesture gesture;

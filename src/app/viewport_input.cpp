@@ -177,13 +177,16 @@ float snapStep(const ViewerState& s, DragTool tool) {
 }
 
 int jointUnderCursor(const ViewerState& s, const ui::ViewportRect& v, glm::vec2 cursor) {
-  if (s.joints.empty()) return -1;
+  std::vector<int> shown;  // hidden joints (the tree's eye) are not picked
+  for (int j : s.joints)
+    if (!s.hiddenJoints.count(j)) shown.push_back(j);
+  if (shown.empty()) return -1;
   const auto world = worldTransforms(s.doc.model, s.doc.pose);
   std::vector<glm::vec3> positions;
-  positions.reserve(s.joints.size());
-  for (int j : s.joints) positions.emplace_back(world[j][3]);
+  positions.reserve(shown.size());
+  for (int j : shown) positions.emplace_back(world[j][3]);
   const glm::mat4 vp = s.camera.camera().projection(v.size.x / std::max(v.size.y, 1.0f)) * s.camera.camera().view();
-  const auto screen = projectJoints(s.joints, positions, vp, v.size);
+  const auto screen = projectJoints(shown, positions, vp, v.size);
   return pickJoint(screen, cursor - v.pos, 10.0f * g_gizmoScale);
 }
 
@@ -282,7 +285,13 @@ void handleViewportMouse(ViewerState& s, const std::vector<ui::ViewportRect>& vi
     int over = -1;
     for (size_t i = 0; i < viewports.size(); ++i)
       if (viewports[i].contains(cursor)) over = static_cast<int>(i);
-    if (over < 0 || io.WantCaptureMouse) return;
+    if (over < 0 || io.WantCaptureMouse) {
+      // Over a panel, a popup or a modal: no brush outline or vertex readout in the viewport
+      // behind it (picked again when the pointer comes back).
+      s.hover = RayHit{};
+      s.hoverViewport = -1;
+      return;
+    }
     const ui::ViewportRect& v = viewports[over];
     if (io.MouseWheel != 0) {
       if (s.view.zoomToCursor) s.camera.zoomToward(io.MouseWheel, cursor - v.pos, v.size);

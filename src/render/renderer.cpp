@@ -135,7 +135,7 @@ void Renderer::drawRect(const Model& model, GpuModel& gpu, const Pose& pose, con
   }
   glBindVertexArray(0);
   if (s.grid) drawGrid(s, viewProj);
-  if (s.skeleton) drawSkeleton(model, pose, viewProj, s.selectedNode, s.overlayScale);
+  if (s.skeleton) drawSkeleton(model, pose, viewProj, s);
 }
 
 void Renderer::drawLines(const std::vector<float>& v, GLenum mode, float pointSize) {
@@ -173,11 +173,13 @@ void Renderer::drawGrid(const DrawSettings& s, const glm::mat4& viewProj) {
   drawLines(v, GL_LINES, 1.0f);
 }
 
-void Renderer::drawSkeleton(const Model& model, const Pose& pose, const glm::mat4& viewProj, int selectedNode,
-                            float scale) {
+void Renderer::drawSkeleton(const Model& model, const Pose& pose, const glm::mat4& viewProj, const DrawSettings& s) {
+  const int selectedNode = s.selectedNode;
+  const float scale = s.overlayScale;
   const auto world = worldTransforms(model, pose);
   std::set<int> joints;
   for (const auto& skin : model.skins) joints.insert(skin.joints.begin(), skin.joints.end());
+  for (int hidden : s.hiddenNodes) joints.erase(hidden);
   std::vector<float> lines, points, selected;
   auto push = [](std::vector<float>& v, glm::vec3 p, glm::vec4 c) { v.insert(v.end(), {p.x, p.y, p.z, c.x, c.y, c.z, c.w}); };
   const glm::vec4 bone(1.0f, 0.62f, 0.15f, 1.0f), joint(1.0f, 0.95f, 0.6f, 1.0f);

@@ -2,6 +2,7 @@
 // Draws a posed model with GPU skinning into an offscreen framebuffer (4x multisampled) and
 // reads it back; the same draw path serves the viewer's window later.
 #include <memory>
+#include <vector>
 
 #include "core/model.h"
 #include "core/rig/pose.h"
@@ -21,6 +22,7 @@ struct DrawSettings {
   int weightNode = -1;
   bool skeleton = false;     // joints as points, bones as lines, on top
   int selectedNode = -1;     // drawn larger and highlighted in the skeleton overlay
+  std::vector<int> hiddenNodes;  // joints the skeleton overlay leaves out (and the bones to them), ascending
   float overlayScale = 1.0f; // joint point sizes, for HiDPI screens
   // Difference view: colour by |p_a - p_b| / differenceScale on the weight ramp for the two
   // methods of `difference` (the surface itself is placed by `method`).
@@ -61,7 +63,7 @@ class Renderer {
                                 const DrawSettings& settings, int width, int height);
 
  private:
-  void drawSkeleton(const Model& model, const Pose& pose, const glm::mat4& viewProj, int selectedNode, float scale);
+  void drawSkeleton(const Model& model, const Pose& pose, const glm::mat4& viewProj, const DrawSettings& s);
   void drawGrid(const DrawSettings& settings, const glm::mat4& viewProj);
   void drawLines(const std::vector<float>& vertices, GLenum mode, float pointSize);
   Status ensureTarget(int width, int height, int samples);

@@ -88,7 +88,9 @@ TEST_F(Tonemap, OperatorsDifferFromEachOther) {
   // A table entry whose GLSL never ran would draw like "none" (the fallback): each differs.
   const auto none = draw("none", 4.0f);
   for (const auto& t : render::tonemapOperators())
-    if (t.id != "none") EXPECT_GT(compare(none, draw(t.id, 2.0f)).first, 10) << t.id;
+    if (t.id != "none") {
+      EXPECT_GT(compare(none, draw(t.id, 2.0f)).first, 10) << t.id;
+    }
 }
 
 }  // namespace

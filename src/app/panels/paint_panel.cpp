@@ -130,18 +130,14 @@ void paintSection(ViewerState& s, UiState& ui) {
   if (line.empty()) ImGui::TextDisabled(" ");
   else if (p.mirror && m.kind == paint::JointMirror::Kind::Unpaired) ImGui::TextColored(ImVec4(1, 0.75f, 0.4f, 1), "%s", line.c_str());
   else ImGui::TextDisabled("%s", line.c_str());
-  if (skin >= 0 && ImGui::TreeNode("locks", "Locked joints (%zu)", p.rules.locked.size())) {
-    const auto& joints = s.doc.model.skins[skin].joints;
-    for (size_t j = 0; j < joints.size(); ++j) {
-      bool locked = p.rules.locked.count(static_cast<uint16_t>(j)) > 0;
-      ImGui::PushID(static_cast<int>(j));
-      if (ImGui::Checkbox(nodeName(s.doc.model, joints[j]).c_str(), &locked)) {
-        if (locked) p.rules.locked.insert(static_cast<uint16_t>(j));
-        else p.rules.locked.erase(static_cast<uint16_t>(j));
-      }
-      ImGui::PopID();
-    }
-    ImGui::TreePop();
+  // Locks are set per joint with the padlocks in the joint tree; here, how many and a way out.
+  if (skin >= 0) {
+    ImGui::AlignTextToFramePadding();
+    ImGui::TextDisabled("Locked joints: %zu (padlocks in the joint tree)", p.rules.locked.size());
+    ImGui::SameLine();
+    ImGui::BeginDisabled(p.rules.locked.empty());
+    if (ImGui::SmallButton("Unlock all")) p.rules.locked.clear();
+    ImGui::EndDisabled();
   }
   ImGui::Separator();
   ImGui::Checkbox("Fill tool: click fills the part under the cursor", &p.fillTool);
