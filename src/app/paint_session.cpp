@@ -127,7 +127,7 @@ VertexProbe PaintSession::probe(const ViewerState& s, const RayHit& hit) const {
   return p;
 }
 
-size_t PaintSession::dab(ViewerState& s, const RayHit& hit, float radius, const glm::vec3& eye) {
+size_t PaintSession::dab(ViewerState& s, const RayHit& hit, float radius, const glm::vec3& eye, float spacingOverRadius) {
   awaitSurface(s);
   refresh(s);
   const bool reference = s.paint.referencePaths;
@@ -142,6 +142,7 @@ size_t PaintSession::dab(ViewerState& s, const RayHit& hit, float radius, const 
   }
   path_.push_back(hit.point);
   pathRadius_ = radius;
+  const paint::Brush brush = paint::perDab(s.paint.brush, spacingOverRadius);
   size_t changed = 0;
   std::set<SurfaceKey> done;  // a surface drawn by several nodes is painted once
   std::map<Key, std::vector<uint32_t>> moved;  // the vertices whose weights this dab changed
@@ -158,10 +159,10 @@ size_t PaintSession::dab(ViewerState& s, const RayHit& hit, float radius, const 
     paint::Footprint fp;
     if (hitPart >= 0) {
       fp = paint::connectedFootprint(topo, *posed.positions, topo.weld[parts.first(hitPart) + hit.nearestVertex], hit.point,
-                                     radius, s.paint.brush, reference ? nullptr : &marks_);
+                                     radius, brush, reference ? nullptr : &marks_);
     } else {
       const paint::PointLocator near = reference ? paint::PointLocator{} : locator(s, g);
-      fp = paint::footprint(topo, *posed.positions, hit.point, radius, s.paint.brush, &near);
+      fp = paint::footprint(topo, *posed.positions, hit.point, radius, brush, &near);
     }
     if (fp.points.empty()) continue;
     done.insert(group.keys);
@@ -178,7 +179,7 @@ size_t PaintSession::dab(ViewerState& s, const RayHit& hit, float radius, const 
       fp = std::move(front);
     }
     const std::vector<int> slotsBefore = slotsOf(s, group);
-    auto changes = paint::applyBrush(parts, topo, fp, s.paint.brush, static_cast<uint16_t>(slot), s.paint.rules);
+    auto changes = paint::applyBrush(parts, topo, fp, brush, static_cast<uint16_t>(slot), s.paint.rules);
     writeParts(s, group, parts, changes);
     // A sided joint without a partner is never written onto the other side: mirroring skips it.
     const int partner = s.paint.mirror ? jointMirror(s.doc.model, s.draws[group.draws[0]].skin, s.paint.mirrorAxis).joints[slot].partner : -1;
@@ -193,7 +194,7 @@ size_t PaintSession::dab(ViewerState& s, const RayHit& hit, float radius, const 
         mfp.points.push_back(m);
         mfp.factor.push_back(fp.factor[i]);
       }
-      auto mchanges = paint::applyBrush(parts, topo, mfp, s.paint.brush, other, s.paint.rules);
+      auto mchanges = paint::applyBrush(parts, topo, mfp, brush, other, s.paint.rules);
       writeParts(s, group, parts, mchanges);
       paint::mergeChanges(changes, mchanges);
     }

@@ -104,7 +104,9 @@ class PaintSession {
 
   // One dab of the stroke in progress at `hit` (starts the stroke when none is going). The model
   // changes at once; the stroke becomes one undo step at endStroke. Returns vertices changed.
-  size_t dab(ViewerState& s, const RayHit& hit, float radius, const glm::vec3& eye);
+  // `spacingOverRadius`: how far apart the stroke's dabs fall, in radii; the brush's strength
+  // is shared over the dabs that reach a point (paint::perDab). 0: each dab at full strength.
+  size_t dab(ViewerState& s, const RayHit& hit, float radius, const glm::vec3& eye, float spacingOverRadius = 0.0f);
   void endStroke(ViewerState& s);
   // Escape mid-stroke: every dab of it taken back, nothing recorded.
   void cancelStroke(ViewerState& s);

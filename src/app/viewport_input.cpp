@@ -190,6 +190,9 @@ int jointUnderCursor(const ViewerState& s, const ui::ViewportRect& v, glm::vec2 
   return pickJoint(screen, cursor - v.pos, 10.0f * g_gizmoScale);
 }
 
+// Pixels between a stroke's dabs: a fifth of the radius.
+static float dabSpacing(const ViewerState& s) { return std::max(2.0f, 0.2f * s.paint.radiusPixels); }
+
 static std::optional<float> orbitGround(const ViewerState& s) {
   // The grid lies at the bottom of the model at rest (draw_settings.cpp).
   if (s.view.orbitBelowGround || s.restBounds.empty()) return std::nullopt;
@@ -335,7 +338,7 @@ void handleViewportMouse(ViewerState& s, const std::vector<ui::ViewportRect>& vi
       }
       g.kind = Gesture::Kind::Paint;
       s.lastDab = cursor;
-      if (s.hover.hit) s.painter->dab(s, s.hover, s.hoverRadius, s.camera.camera().eye());
+      if (s.hover.hit) s.painter->dab(s, s.hover, s.hoverRadius, s.camera.camera().eye(), dabSpacing(s) / s.paint.radiusPixels);
       return;
     }
     // The IK tool: the selected joint's pole target, dragged in the view plane.
@@ -395,9 +398,9 @@ void handleViewportMouse(ViewerState& s, const std::vector<ui::ViewportRect>& vi
       return;
     }
     updateHover(s, v, g.viewport, cursor);
-    const float spacing = std::max(2.0f, 0.2f * s.paint.radiusPixels);
+    const float spacing = dabSpacing(s);
     if (s.hover.hit && glm::length(cursor - s.lastDab) >= spacing) {
-      s.painter->dab(s, s.hover, s.hoverRadius, s.camera.camera().eye());
+      s.painter->dab(s, s.hover, s.hoverRadius, s.camera.camera().eye(), spacing / s.paint.radiusPixels);
       s.lastDab = cursor;
     }
     g.last = cursor;

@@ -65,6 +65,17 @@ Footprint sortedByPoint(Footprint fp) {
 
 }  // namespace
 
+Brush perDab(const Brush& brush, float spacingOverRadius) {
+  Brush b = brush;
+  if (b.mode == BrushMode::Smooth || !(spacingOverRadius > 0.0f)) return b;
+  // A point on the stroke's line is reached by dabs over a diameter, each weighted by the
+  // falloff at its distance: in all, (the falloff's integral across the diameter) / spacing
+  // dabs' worth. That integral is 1 for smooth and linear falloffs and 2 for constant.
+  const float width = b.falloff == Falloff::Constant ? 2.0f : 1.0f;
+  b.strength = std::clamp(brush.strength * spacingOverRadius / width, 0.0f, brush.strength);
+  return b;
+}
+
 Footprint footprint(const Topology& topology, const std::vector<glm::vec3>& posed, const glm::vec3& center,
                     float radius, const Brush& brush, const PointLocator* locator) {
   Footprint fp;

@@ -30,6 +30,13 @@ struct Brush {
 // 1 at the centre, 0 at the rim: smooth (smoothstep), linear, or constant (1 inside).
 float falloff(float distanceOverRadius, Falloff f);
 
+// The brush one dab of a stroke applies when dabs fall `spacingOverRadius` radii apart: Add,
+// Subtract and Set take their strength in proportion (over the falloff's width), so that a
+// stroke passing once over a point gives it about `strength` in all, whatever the spacing, as
+// Blender's brushes do; at strength 0.5 one short stroke no longer saturates a vertex. Smooth
+// keeps its strength (it converges on the neighbours' average rather than adding up).
+Brush perDab(const Brush& brush, float spacingOverRadius);
+
 // Welded points within `radius` of `center` (world) on `posed` (per vertex, world), each with
 // strength x falloff. Sorted by point. With a locator the search visits only the tree's leaves
 // near the sphere (the same points as without, at a cost that follows the footprint); without,
