@@ -76,7 +76,7 @@ set_tests_properties(cli_errors PROPERTIES TIMEOUT 120)
 
 # The real window under Xvfb, driven by scripts of input events (tests/ui).
 foreach(ui candy_wrapper shared_model ik_and_files paint autoweights grid_views bind methods sweep keyframes
-        gizmo_translate gizmo_axis gizmo_views select seam camera)
+        gizmo_translate gizmo_axis gizmo_views select seam camera save_continue)
   set(dir ${CMAKE_CURRENT_BINARY_DIR}/ui/${ui})
   file(MAKE_DIRECTORY ${dir})
   set(model "")

@@ -2,6 +2,7 @@
 
 #include <filesystem>
 
+#include "app/actions.h"
 #include "app/autosave.h"
 #include "app/panels/panels.h"
 
@@ -50,6 +51,33 @@ void saveDocument(ViewerState& s, UiState& ui) {
 
 void saveDocumentAs(ViewerState& s, UiState& ui, const std::string& path) {
   if (!askFirst(s, ui, path, true)) writeAs(s, path);
+}
+
+void continueAfterSave(ViewerState& s, UiState& ui) {
+  UiState::AfterSave& a = ui.afterSave;
+  if (!a.pending || ui.browser.purpose != BrowseFor::None || !ui.sourceChanged.target.empty() || !s.error.empty()) return;
+  if (!unsavedEdits(s)) {
+    const UiState::AfterSave done = a;
+    a = {};
+    ActionContext c{s, ui, nullptr};
+    if (done.open.empty()) requestAction(c, "discard-and-quit");
+    else requestAction(c, "discard-and-open", done.open);
+    return;
+  }
+  const bool modelUnsaved = s.weightsModified || s.animationsModified;
+  if (modelUnsaved && !a.modelTried) {
+    a.modelTried = true;
+    saveDocument(s, ui);
+    return;
+  }
+  if (!modelUnsaved && s.poseEditsUnsaved && !a.poseTried) {
+    a.poseTried = true;
+    ui::openBrowser(ui, BrowseFor::SavePose, ".");
+    return;
+  }
+  // A save was cancelled or failed: nothing is dropped, and the open or quit does not happen.
+  a = {};
+  s.info = "Not continued: some edits are still unsaved";
 }
 
 Status answerSourceChanged(ViewerState& s, UiState& ui, const std::string& answer) {

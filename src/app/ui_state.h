@@ -75,6 +75,13 @@ struct UiState {
   // when it is empty.
   bool askDiscard = false;
   std::string discardThenOpen;
+  // "Save and continue" in that question: the edits are saved (the model, then the pose), then
+  // the model opens or the viewer quits (app/file_requests.h, continueAfterSave).
+  struct AfterSave {
+    bool pending = false;
+    std::string open;  // the model to open; empty: quit
+    bool modelTried = false, poseTried = false;
+  } afterSave;
   std::string prompt = "none";  // the message popup showing: none, error, discard, recover, source-changed
   bool offerRecovery = false;    // autosaved weights were found at start
   SourceChangedQuestion sourceChanged;

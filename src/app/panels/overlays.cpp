@@ -7,6 +7,7 @@
 
 #include "app/actions.h"
 #include "app/method_data.h"
+#include "app/file_requests.h"
 #include "app/panels/panels.h"
 #include "app/viewport_input.h"
 
@@ -173,6 +174,7 @@ void viewportOverlays(ViewerState& s, const std::vector<ViewportRect>& viewports
 }
 
 void messagePopups(ViewerState& s, UiState& ui) {
+  continueAfterSave(s, ui);  // "Save and open" / "Save and quit", once no dialog is open
   // One popup at a time: opening one closes any other at the same level, so a message waits
   // until nothing else is asking the user something.
   const bool anyOpen = ImGui::IsPopupOpen(nullptr, ImGuiPopupFlags_AnyPopupId | ImGuiPopupFlags_AnyPopupLevel);
@@ -212,6 +214,15 @@ void messagePopups(ViewerState& s, UiState& ui) {
       ImGui::CloseCurrentPopup();
     }
     rememberWidget(ui, "discard");
+    ImGui::SameLine();
+    if (ImGui::Button(opening ? "Save and open" : "Save and quit")) {
+      ui.afterSave = {true, ui.discardThenOpen, false, false};
+      ui.discardThenOpen.clear();
+      ImGui::CloseCurrentPopup();
+    }
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip("Save the edits first (the model, then the pose: each asks for a file if it has none), then go on");
+    rememberWidget(ui, "save-continue");
     ImGui::SameLine();
     if (ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape), false)) {
       ui.discardThenOpen.clear();
