@@ -36,6 +36,7 @@ add_library(skin_app STATIC
   painting_queries.cpp
   camera_actions.cpp
   camera_history.cpp
+  mouse_queue.cpp
   camera_framing.cpp
   keymap.cpp
   file_requests.cpp

@@ -361,6 +361,13 @@ void Viewer::frame(float dt) {
     for (int k = GLFW_KEY_A; k <= GLFW_KEY_Z; ++k) io.KeysDown[k] = false;
     for (int k = GLFW_KEY_A; k <= GLFW_KEY_Z; ++k)
       if (window_events::letterDown(k)) io.KeysDown[letterAt_[k]] = true;
+    // Presses where they happened, one button change a frame (ImGui 1.86 reads the pointer once).
+    float pos[2];
+    bool down[5];
+    if (window_events::nextMouse(pos, down)) {
+      if (glfwGetWindowAttrib(window_, GLFW_FOCUSED)) io.MousePos = ImVec2(pos[0], pos[1]);
+      for (int b = 0; b < 5; ++b) io.MouseDown[b] = down[b];
+    }
   }
   ImGui::NewFrame();
   viewports_ = ui::drawPanels(s_, ui_);

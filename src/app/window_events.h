@@ -21,5 +21,9 @@ std::vector<std::string> takeDropped();
 // loop hands them to ImGui as the letters the user's layout prints on them, so Ctrl+Z is Z on a
 // QWERTZ or AZERTY keyboard too. `glfwKey` in GLFW_KEY_A..GLFW_KEY_Z.
 bool letterDown(int glfwKey);
+// The pointer for this frame from the queued mouse events (app/mouse_queue.h): true when any
+// were queued, with `pos` (window coordinates) and `down` (buttons 0-4) as of the first button
+// change among them. Events left for later frames keep the viewer drawing.
+bool nextMouse(float pos[2], bool down[5]);
 
 }  // namespace skin::app::window_events

@@ -36,7 +36,12 @@ read -r _ _ _ x y < <(grep '^joint Tip at' viewer.log)
 wid=$(xdotool search --sync --name '^skinlab' | head -1)
 # No window manager runs in Xvfb: give the window the focus GLFW asks about before reading the pointer.
 xdotool windowfocus --sync "$wid"
-xdotool mousemove --window "$wid" "$x" "$y" && sleep 0.3 && xdotool click 1
+# A click on Tip and the pointer moved on at once, in one xdotool run: the press must be taken
+# where it happened (app/mouse_queue.h), so Tip is selected. Timing decides whether the three
+# events reach the viewer within one frame (mouse_queue_test covers that case exactly); this
+# checks the queued path end to end.
+xdotool mousemove --window "$wid" $((x + 200)) $((y + 150)) && sleep 0.3
+xdotool mousemove --window "$wid" "$x" "$y" click 1 mousemove --window "$wid" $((x + 200)) $((y + 150))
 sleep 1
 xdotool mousemove --window "$wid" "$x" "$y" && sleep 0.3 && xdotool mousedown 1
 for k in $(seq 1 12); do sleep 0.05; xdotool mousemove --window "$wid" "$x" $((y - 10 * k)); done
