@@ -5,10 +5,11 @@
 
 namespace skin::app {
 
-render::DrawSettings drawSettingsFor(const ViewerState& s, const ui::ViewportRect& v, float overlayScale) {
+render::DrawSettings drawSettingsFor(const ViewerState& s, const ui::ViewportRect& v, float overlayScale, size_t index) {
   render::DrawSettings d;
   d.method = v.method;
-  d.weightView = s.paintMode && s.paint.showWeights && s.selected >= 0 && !s.view.difference;
+  const bool difference = s.view.difference && index == 0;
+  d.weightView = s.paintMode && s.paint.showWeights && s.selected >= 0 && !difference;
   d.weightNode = s.selected;
   d.skeleton = s.view.skeleton;
   d.selectedNode = s.selected;
@@ -19,7 +20,7 @@ render::DrawSettings drawSettingsFor(const ViewerState& s, const ui::ViewportRec
   d.difference = s.view.differencePair;
   d.samples = s.view.antialias ? 4 : 1;
   d.overlayScale = overlayScale;
-  d.differenceView = s.view.difference && !s.draws.empty();
+  d.differenceView = difference && !s.draws.empty();
   d.differenceScale = differenceScale(s);
   d.grid = s.view.grid;
   d.gridHeight = s.restBounds.empty() ? 0.0f : s.restBounds.min.y;

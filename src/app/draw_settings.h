@@ -8,6 +8,9 @@
 namespace skin::app {
 
 // `overlayScale`: joint point sizes (the UI scale times the framebuffer's).
-render::DrawSettings drawSettingsFor(const ViewerState& s, const ui::ViewportRect& viewport, float overlayScale);
+// `index`: the viewport's place in the layout; the difference map is drawn in the first only
+// (the others draw their methods shaded), so a split view shows it once, beside a method.
+render::DrawSettings drawSettingsFor(const ViewerState& s, const ui::ViewportRect& viewport, float overlayScale,
+                                     size_t index = 0);
 
 }  // namespace skin::app

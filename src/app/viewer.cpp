@@ -422,8 +422,9 @@ void Viewer::renderViewports(const std::vector<ui::ViewportRect>& viewports) {
   const float sx = io.DisplayFramebufferScale.x, sy = io.DisplayFramebufferScale.y;
   int fbW = 0, fbH = 0;
   glfwGetFramebufferSize(window_, &fbW, &fbH);
-  for (const auto& v : viewports) {
-    render::DrawSettings d = drawSettingsFor(s_, v, ui_.uiScale * sx);
+  for (size_t i = 0; i < viewports.size(); ++i) {
+    const ui::ViewportRect& v = viewports[i];
+    render::DrawSettings d = drawSettingsFor(s_, v, ui_.uiScale * sx, i);
     // A method whose per-vertex data is still being made draws as LBS (its label says so).
     if (!gpu_->methodReady(d.method)) d.method = Method::Lbs;
     if (!gpu_->methodReady(d.difference.first) || !gpu_->methodReady(d.difference.second)) d.differenceView = false;

@@ -74,6 +74,7 @@ struct Gesture {
   glm::vec2 pressAt{0.0f}, last{0.0f};
   int viewport = 0;
   int pressedJoint = -1;  // the joint under the cursor at press
+  glm::vec3 poleStart{0.0f};  // a pole drag: where the pole was at press (its undo step)
   int button = 0;         // ImGui's: 0 left, 2 middle
   RotateMode startMode = RotateMode::View;  // from where the press hit the gizmo
   RotateMode lastMode = RotateMode::View;

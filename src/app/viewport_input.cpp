@@ -60,6 +60,14 @@ void finishGesture(ViewerState& s) {
     g = Gesture{};  // ended before recording, so the step counts as a finished gesture
     recordGesture(s, label, startPose);
     return;
+  } else if (g.kind == Gesture::Kind::Pole) {
+    // One undo step per pole drag, as for a joint's.
+    auto p = s.ik.poles.find(g.pressedJoint);
+    if (p != s.ik.poles.end() && p->second != g.poleStart) {
+      s.history.record(std::make_unique<PoleEdit>(&s.ik, g.pressedJoint, "Move pole of " + nodeName(s.doc.model, g.pressedJoint),
+                                                  g.poleStart, p->second));
+      s.poseEditsUnsaved = true;  // poles are saved with the pose file
+    }
   } else if (g.kind == Gesture::Kind::Click && !g.moved && g.pressedJoint < 0) {
     select(s, -1);  // a click on empty space clears the selection, as in Blender
   }
@@ -345,6 +353,7 @@ void handleViewportMouse(ViewerState& s, const std::vector<ui::ViewportRect>& vi
     if (const auto pole = selectedPolePixel(s, v); pole && glm::length(cursor - *pole) <= 10.0f * g_gizmoScale) {
       g.kind = Gesture::Kind::Pole;
       g.pressedJoint = s.selected;
+      if (auto p = s.ik.poles.find(s.selected); p != s.ik.poles.end()) g.poleStart = p->second;
       return;
     }
     g.kind = Gesture::Kind::Click;
@@ -404,6 +413,12 @@ void handleViewportMouse(ViewerState& s, const std::vector<ui::ViewportRect>& vi
       s.lastDab = cursor;
     }
     g.last = cursor;
+    return;
+  }
+  if (keyPressed(keys::kEscape) && g.kind == Gesture::Kind::Pole) {
+    // Cancel: the pole back where it was, nothing recorded.
+    if (auto p = s.ik.poles.find(g.pressedJoint); p != s.ik.poles.end()) p->second = g.poleStart;
+    g = Gesture{};
     return;
   }
   if (keyPressed(keys::kEscape) && startPoseOf(g)) {

@@ -271,7 +271,7 @@ void animationSection(ViewerState& s, UiState& ui) {
   if (clip) clipName(s, ui, *clip);
   keyControls(s, ui);
   if (clip) keyList(s, ui, *clip);
-  else ImGui::TextDisabled("No clip open: the first key starts a new one.");
+  else hintText("No clip open: the first key starts a new one.");
   ImGui::TreePop();
 }
 

@@ -36,7 +36,7 @@ void jointSection(ViewerState& s, UiState& ui) {
   const Model& m = s.doc.model;
   const int n = s.selected;
   if (n < 0) {
-    ImGui::TextDisabled("No joint selected: click one in the tree or the viewport.");
+    hintText("No joint selected: click one in the tree or the viewport.");
   } else {
     const std::string title = nodeName(m, n) + (isPosable(s, n) ? "" : "  (not posable)");
     ImGui::Text("%s", title.c_str());

@@ -9,6 +9,12 @@
 
 namespace skin::app::ui {
 
+void hintText(const char* text) {
+  ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyle().Colors[ImGuiCol_TextDisabled]);
+  ImGui::TextWrapped("%s", text);
+  ImGui::PopStyleColor();
+}
+
 std::vector<ViewportRect> drawPanels(ViewerState& s, UiState& ui) {
   const ImGuiIO& io = ImGui::GetIO();
   ui.widgets.clear();

@@ -27,7 +27,8 @@ void helpWindow(UiState& ui) {
     std::vector<std::pair<std::string, std::string>> rows = {
         {"Left drag (empty space)", "orbit"},
         {"Middle drag, Shift+left drag", "pan"},
-        {"Wheel", "zoom"},
+        {"Wheel", "zoom toward the point under the cursor"},
+        {"Left drag (paint mode)", "paint; right drag orbits"},
         {"Click a joint", "select it"},
         {"Left drag a joint (Rotate tool)", "rotate about the view axis"},
         {"  ... holding X, Y or Z", "about the joint's own axis"},
@@ -38,12 +39,15 @@ void helpWindow(UiState& ui) {
     };
     for (const auto& k : keyBindings()) rows.emplace_back(k.keys, k.help);
     if (ImGui::BeginTable("keys", 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV)) {
+      // The keys as wide as they are, the help taking the rest (and wrapping in it).
+      ImGui::TableSetupColumn("keys", ImGuiTableColumnFlags_WidthFixed);
+      ImGui::TableSetupColumn("does", ImGuiTableColumnFlags_WidthStretch);
       for (auto& r : rows) {
         ImGui::TableNextRow();
         ImGui::TableSetColumnIndex(0);
         ImGui::TextUnformatted(r.first.c_str());
         ImGui::TableSetColumnIndex(1);
-        ImGui::TextUnformatted(r.second.c_str());
+        ImGui::TextWrapped("%s", r.second.c_str());  // wraps at the window's edge, never cut
       }
       ImGui::EndTable();
     }

@@ -125,7 +125,7 @@ void motionSection(ViewerState& s, UiState& ui) {
   ImGui::SameLine();
   if (ImGui::Button("Load map...")) openBrowser(ui, BrowseFor::LoadJointMap, ".");
   if (s.motion->report) reportTable(*s.motion->report);
-  for (const auto& n : s.motion->notes) ImGui::TextDisabled("%s", n.c_str());
+  for (const auto& n : s.motion->notes) hintText(n.c_str());
 }
 
 }  // namespace skin::app::ui

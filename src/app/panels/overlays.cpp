@@ -62,7 +62,7 @@ void viewportOverlays(ViewerState& s, const std::vector<ViewportRect>& viewports
       dl->AddLine(ImVec2(v.pos.x, v.pos.y), ImVec2(v.pos.x, v.pos.y + v.size.y), IM_COL32(15, 15, 18, 255), 2.0f);
     if (v.pos.y > viewports[0].pos.y)
       dl->AddLine(ImVec2(v.pos.x, v.pos.y), ImVec2(v.pos.x + v.size.x, v.pos.y), IM_COL32(15, 15, 18, 255), 2.0f);
-    if (s.view.difference) legend(s, dl, v);
+    if (s.view.difference && i == 0) legend(s, dl, v);  // the map is drawn in the first viewport only
   }
   if (viewports.empty()) return;
   gizmoOverlay(s, viewports);

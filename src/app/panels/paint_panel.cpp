@@ -63,7 +63,7 @@ void paintSection(ViewerState& s, UiState& ui) {
   if (ImGui::Checkbox("Weight paint mode (W)", &s.paintMode) && !s.paintMode) s.painter->endStroke(s);
   rememberWidget(ui, "paint-mode");
   if (!s.paintMode) {
-    ImGui::TextDisabled("Paint the selected joint's weights on the posed mesh.");
+    hintText("Paints the selected joint's weights.");
     return;
   }
   PaintSettings& p = s.paint;
@@ -98,7 +98,8 @@ void paintSection(ViewerState& s, UiState& ui) {
   ImGui::SliderFloat("Weight", &p.brush.value, 0.0f, 1.0f, "%.2f");
   ImGui::EndDisabled();
   ImGui::BeginDisabled(p.brush.mode != paint::BrushMode::Smooth);
-  ImGui::SliderInt("Iterations per dab", &p.brush.smoothIterations, 1, 20);
+  ImGui::SliderInt("Smooth steps", &p.brush.smoothIterations, 1, 20);
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("Smooth's iterations per dab");
   ImGui::EndDisabled();
   const char* falloffs[] = {"Smooth", "Linear", "Constant"};
   int f = static_cast<int>(p.brush.falloff);
@@ -133,14 +134,15 @@ void paintSection(ViewerState& s, UiState& ui) {
   // Locks are set per joint with the padlocks in the joint tree; here, how many and a way out.
   if (skin >= 0) {
     ImGui::AlignTextToFramePadding();
-    ImGui::TextDisabled("Locked joints: %zu (padlocks in the joint tree)", p.rules.locked.size());
+    ImGui::TextDisabled("Locked: %zu (tree padlocks)", p.rules.locked.size());
     ImGui::SameLine();
     ImGui::BeginDisabled(p.rules.locked.empty());
     if (ImGui::SmallButton("Unlock all")) p.rules.locked.clear();
     ImGui::EndDisabled();
   }
   ImGui::Separator();
-  ImGui::Checkbox("Fill tool: click fills the part under the cursor", &p.fillTool);
+  ImGui::Checkbox("Fill tool", &p.fillTool);
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("A click fills the part under the cursor with the weight below");
   ImGui::BeginDisabled(!paintable);
   // The operations below act on the selected vertices when there are any.
   const bool selection = hasVertexSelection(s);
@@ -220,7 +222,7 @@ void paintSection(ViewerState& s, UiState& ui) {
             ImGui::SameLine();
             if (ImGui::SmallButton("default")) p.envelopes.erase(j);
           }
-          ImGui::TextDisabled("The selected bone's capsules are drawn in the viewport.");
+          hintText("The selected bone's capsules are drawn in the viewport.");
         }
       }
     }
@@ -247,7 +249,7 @@ void paintSection(ViewerState& s, UiState& ui) {
     ImGui::Text("Vertex %u (mesh %d, primitive %d)", probe.vertex, probe.mesh, probe.primitive);
     for (const auto& [name, w] : probe.influences) ImGui::Text("  %-24s %.4f", name.c_str(), w);
   } else {
-    ImGui::TextDisabled("Point at the mesh to see a vertex's influences.");
+    hintText("Point at the mesh to see a vertex's influences.");
   }
 }
 

@@ -20,6 +20,9 @@ std::vector<ViewportRect> viewportGrid(glm::vec2 origin, glm::vec2 area, const s
 // Draws every panel for this frame and returns where the viewports go (the space they leave).
 std::vector<ViewportRect> drawPanels(ViewerState& s, UiState& ui);
 
+// A greyed hint that wraps at the panel's edge instead of running past it.
+void hintText(const char* text);
+
 void menuBar(ViewerState& s, UiState& ui);
 void jointTreePanel(ViewerState& s, UiState& ui, glm::vec2 pos, glm::vec2 size);
 // The tree's search: the node's name or its humanoid bone contains `filter` (any case).

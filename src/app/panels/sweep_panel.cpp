@@ -161,7 +161,7 @@ void sweepSection(ViewerState& s, UiState& ui) {
     rememberWidget(ui, "sweep-run");
   }
   if (!s.sweepTable) {
-    ImGui::TextDisabled("Run a sweep to plot volume, section and bulge.");
+    hintText("Run a sweep to plot volume, section and bulge.");
     return;
   }
   const SweepTable& t = *s.sweepTable;
