@@ -75,9 +75,16 @@ void viewportOverlays(ViewerState& s, const std::vector<ViewportRect>& viewports
     for (const auto& vp : viewports) {
       if (!vp.contains(mouse)) continue;
       const int hovered = jointUnderCursor(s, vp, mouse);
-      if (hovered >= 0)
-        outlinedText(dl, ImVec2(mouse.x + 14, mouse.y - 18), IM_COL32(255, 245, 190, 255),
-                     nodeName(s.doc.model, hovered).c_str());
+      if (hovered < 0) continue;
+      // Right of the pointer, or left of it where the viewport ends first: inside its viewport
+      // (a split view's neighbour does not get it), and cut at its edges if it must be.
+      const std::string name = nodeName(s.doc.model, hovered);
+      const ImVec2 size = ImGui::CalcTextSize(name.c_str());
+      float x = mouse.x + 14, y = std::max(mouse.y - 18, vp.pos.y + 2);
+      if (x + size.x > vp.pos.x + vp.size.x - 2) x = std::max(mouse.x - 14 - size.x, vp.pos.x + 2);
+      dl->PushClipRect(ImVec2(vp.pos.x, vp.pos.y), ImVec2(vp.pos.x + vp.size.x, vp.pos.y + vp.size.y), true);
+      outlinedText(dl, ImVec2(x, y), IM_COL32(255, 245, 190, 255), name.c_str());
+      dl->PopClipRect();
     }
   }
   // The brush outline: a circle of the brush's radius on the surface under the pointer.
