@@ -5,6 +5,7 @@
 #include <set>
 
 #include "app/joint_drag.h"
+#include "app/vertex_selection.h"
 #include "app/viewer_state.h"
 #include "core/mesh/bounds.h"
 #include "core/mesh/topology.h"
@@ -37,19 +38,6 @@ std::vector<std::vector<paint::VertexChange>> touchParts(ViewerState& s, const P
   for (size_t i = 0; i < perPart.size(); ++i)
     if (!perPart[i].empty()) touch(s.doc, group.keys[i].first, group.keys[i].second, perPart[i], slotsBefore[i]);
   return perPart;
-}
-
-// The vertex selection over a surface's parts, in its numbering (empty: none of it selected).
-std::vector<char> selectionOver(const ViewerState& s, const PaintGroup& group, const paint::Parts& parts) {
-  std::vector<char> flags;
-  for (size_t i = 0; i < group.keys.size(); ++i) {
-    auto it = s.vertexSelection.find(group.keys[i]);
-    if (it == s.vertexSelection.end()) continue;
-    if (flags.empty()) flags.assign(parts.vertexCount(), 0);
-    const size_t n = std::min(it->second.size(), parts.part(i).vertexCount());
-    std::copy(it->second.begin(), it->second.begin() + static_cast<std::ptrdiff_t>(n), flags.begin() + parts.first(i));
-  }
-  return flags;
 }
 
 }  // namespace

@@ -122,13 +122,11 @@ bool PaintSession::land(const ViewerState& s) {
 
 paint::PointLocator PaintSession::locator(const ViewerState& s, size_t group) {
   const PaintGroup& g = groups_[group];
-  auto it = loose_.find(g.keys);
-  if (it == loose_.end()) {
-    const paint::Parts parts = partsOf(s.doc.model, g);
-    it = loose_.emplace(g.keys, paint::loosePoints(topology(s.doc.model, g), joinTriangles(g, triangles_, parts))).first;
-  }
-  paint::PointLocator out{{}, &it->second, &marks_};
   const paint::Parts parts = partsOf(s.doc.model, g);
+  auto it = loose_.find(g.keys);
+  if (it == loose_.end())
+    it = loose_.emplace(g.keys, paint::loosePoints(topology(s.doc.model, g), joinTriangles(g, triangles_, parts))).first;
+  paint::PointLocator out{{}, &it->second, &marks_};
   for (size_t i = 0; i < g.draws.size(); ++i) out.trees.push_back({&trees_[g.draws[i]], parts.first(i)});
   return out;
 }

@@ -27,17 +27,6 @@ void applyOver(ViewerState& s, const PaintGroup& group, const paint::Parts& part
   }
 }
 
-// The stored selection over a surface's parts, in its numbering (zeros where none).
-std::vector<char> flagsOver(const ViewerState& s, const PaintGroup& group, const paint::Parts& parts) {
-  std::vector<char> flags(parts.vertexCount(), 0);
-  for (size_t i = 0; i < group.keys.size(); ++i) {
-    auto it = s.vertexSelection.find(group.keys[i]);
-    if (it == s.vertexSelection.end() || it->second.size() != parts.part(i).vertexCount()) continue;
-    std::copy(it->second.begin(), it->second.end(), flags.begin() + parts.first(i));
-  }
-  return flags;
-}
-
 // The distinct surfaces the viewer draws skinned (a mesh drawn by several nodes once).
 std::vector<size_t> surfacesDrawn(ViewerState& s) {
   const auto& groups = s.painter->groups(s);
@@ -66,6 +55,18 @@ size_t selectedVertexCount(const ViewerState& s) {
 }
 
 bool hasVertexSelection(const ViewerState& s) { return !s.vertexSelection.empty(); }
+
+std::vector<char> selectionOver(const ViewerState& s, const PaintGroup& group, const paint::Parts& parts) {
+  std::vector<char> flags;
+  for (size_t i = 0; i < group.keys.size(); ++i) {
+    auto it = s.vertexSelection.find(group.keys[i]);
+    if (it == s.vertexSelection.end()) continue;
+    if (flags.empty()) flags.assign(parts.vertexCount(), 0);
+    const size_t n = std::min(it->second.size(), parts.part(i).vertexCount());
+    std::copy(it->second.begin(), it->second.begin() + static_cast<std::ptrdiff_t>(n), flags.begin() + parts.first(i));
+  }
+  return flags;
+}
 
 const std::vector<char>* vertexSelectionOf(const ViewerState& s, int mesh, int primitive) {
   auto it = s.vertexSelection.find({mesh, primitive});
@@ -109,7 +110,8 @@ void editVertexSelection(ViewerState& s, SelectionOp op) {
   for (size_t g : surfacesDrawn(s)) {
     const PaintGroup& group = s.painter->groups(s)[g];
     const paint::Parts parts = partsOf(s.doc.model, group);
-    std::vector<char> flags = op == SelectionOp::None ? std::vector<char>(parts.vertexCount(), 0) : flagsOver(s, group, parts);
+    std::vector<char> flags = op == SelectionOp::None ? std::vector<char>{} : selectionOver(s, group, parts);
+    if (flags.empty()) flags.assign(parts.vertexCount(), 0);
     const auto& topo = s.painter->topology(s.doc.model, group);
     switch (op) {
       case SelectionOp::All: std::fill(flags.begin(), flags.end(), 1); break;

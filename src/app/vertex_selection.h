@@ -9,6 +9,7 @@
 
 #include <glm/glm.hpp>
 
+#include "app/paint_groups.h"
 #include "app/viewer_state.h"
 #include "app/viewport_rect.h"
 #include "core/paint/selection.h"
@@ -21,6 +22,9 @@ size_t selectedVertexCount(const ViewerState& s);
 bool hasVertexSelection(const ViewerState& s);
 // The flags of one primitive (empty when nothing of it is selected).
 const std::vector<char>* vertexSelectionOf(const ViewerState& s, int mesh, int primitive);
+// The selection over a surface's parts (app/paint_groups.h), in its numbering; empty when none
+// of its vertices is selected.
+std::vector<char> selectionOver(const ViewerState& s, const PaintGroup& group, const paint::Parts& parts);
 
 // Vertices inside `polygon` (window pixels) in viewport `v`, as the viewport shows them posed.
 void selectInPolygon(ViewerState& s, const ui::ViewportRect& v, const std::vector<glm::vec2>& polygon, SelectMode mode);
